@@ -1,0 +1,71 @@
+"""Exceptions raised by the engine.
+
+Every error a user can cause derives from :class:`ScaraError` and carries a message that
+names where the problem is (file and key, time and pose, joint). Front ends catch
+``ScaraError`` and show its message; anything else is a bug.
+"""
+
+from __future__ import annotations
+
+
+class ScaraError(Exception):
+    """Base class of all errors a user can act on."""
+
+
+class RobotFileError(ScaraError):
+    """A robot (or other engine) description file is missing, malformed or invalid.
+
+    Parameters
+    ----------
+    path : str
+        The file, as the user named it (or ``"<builtin>"``).
+    key : str
+        Dotted key path inside the file, e.g. ``"links.link1.mass_kg"``; empty for the whole file.
+    message : str
+        What is wrong, in plain words.
+    """
+
+    def __init__(self, path: str, key: str, message: str) -> None:
+        self.path = str(path)
+        self.key = key
+        self.message = message
+        where = f"{self.path}: {key}" if key else self.path
+        super().__init__(f"{where}: {message}")
+
+
+class UnreachableError(ScaraError):
+    """A pose the inverse kinematics cannot reach.
+
+    Attributes
+    ----------
+    reason : str
+        One of ``"outer_reach"``, ``"inner_dead_zone"``, ``"stroke"``, ``"joint_limit"``.
+    joint : int or None
+        Index (0-3) of the joint at fault for ``"joint_limit"`` and ``"stroke"``.
+    index : int or None
+        For batched calls, the flat index of the first offending pose.
+    """
+
+    def __init__(self, message: str, reason: str, joint: int | None = None,
+                 index: int | None = None) -> None:
+        self.reason = reason
+        self.joint = joint
+        self.index = index
+        super().__init__(message)
+
+
+class PlanningError(ScaraError):
+    """A motion cannot be planned (singularity, workspace, limits); the message says where."""
+
+    def __init__(self, message: str, time: float | None = None, joint: int | None = None) -> None:
+        self.time = time
+        self.joint = joint
+        super().__init__(message)
+
+
+class SimulationError(ScaraError):
+    """A simulation diverged or was asked for something impossible; the message gives the time."""
+
+    def __init__(self, message: str, time: float | None = None) -> None:
+        self.time = time
+        super().__init__(message)

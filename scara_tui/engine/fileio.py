@@ -1,0 +1,197 @@
+"""Reading and writing the project's human-edited files safely.
+
+* YAML is always read with the safe loader; syntax errors become a :class:`RobotFileError`
+  naming the file, line and column.
+* :class:`Fields` walks a mapping and turns a missing key, a wrong type or an out-of-range
+  value into one clear error that names the file and the dotted key.
+* :func:`atomic_write_text` writes through a temporary file in the same folder and renames it
+  over the target, so a crash leaves the old file or the new one, never a truncated one.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .errors import RobotFileError
+
+
+def load_yaml_text(text: str, path: str) -> Any:
+    """Parse YAML text with the safe loader.
+
+    Raises
+    ------
+    RobotFileError
+        On a YAML syntax error, with ``line L, column C`` (1-based) in the message.
+    """
+    try:
+        return yaml.safe_load(text)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = exc.problem or str(exc)
+        raise RobotFileError(path, where, f"YAML syntax error: {problem}") from None
+    except yaml.YAMLError as exc:  # pragma: no cover - other YAML errors carry no mark
+        raise RobotFileError(path, "", f"YAML error: {exc}") from None
+
+
+def load_yaml_file(path: str | os.PathLike[str]) -> Any:
+    """Read and parse a YAML file; a missing or unreadable file is a :class:`RobotFileError`."""
+    name = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise RobotFileError(name, "", "file not found") from None
+    except IsADirectoryError:
+        raise RobotFileError(name, "", "is a folder, not a file") from None
+    except PermissionError:
+        raise RobotFileError(name, "", "permission denied") from None
+    except UnicodeDecodeError:
+        raise RobotFileError(name, "", "not a UTF-8 text file") from None
+    except OSError as exc:
+        raise RobotFileError(name, "", f"cannot be read: {exc.strerror or exc}") from None
+    return load_yaml_text(text, name)
+
+
+def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
+    """Write ``text`` to ``path`` atomically (temporary file, fsync, rename).
+
+    The file's permission bits are kept when it already exists.
+    """
+    target = Path(path)
+    folder = target.parent if str(target.parent) else Path(".")
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        if target.exists():
+            os.chmod(tmp_name, target.stat().st_mode & 0o7777)
+        os.replace(tmp_name, target)
+    except BaseException:
+        try:
+            os.unlink(tmp_name)
+        except OSError:
+            pass
+        raise
+    try:
+        dir_fd = os.open(folder, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(dir_fd)
+    except OSError:
+        pass
+    finally:
+        os.close(dir_fd)
+
+
+class Fields:
+    """A validating view of one mapping in a file.
+
+    Parameters
+    ----------
+    data : object
+        The parsed value; it must be a mapping.
+    path : str
+        File name for messages.
+    prefix : str
+        Dotted key of this mapping inside the file ("" for the top level).
+    """
+
+    def __init__(self, data: Any, path: str, prefix: str = "") -> None:
+        self.path = path
+        self.prefix = prefix
+        if not isinstance(data, dict):
+            raise RobotFileError(path, prefix, f"expected a mapping, got {_kind(data)}")
+        self.data = data
+
+    def key(self, name: str) -> str:
+        """The dotted key of ``name`` inside this mapping."""
+        return f"{self.prefix}.{name}" if self.prefix else name
+
+    def error(self, name: str, message: str) -> RobotFileError:
+        """An error located at key ``name``."""
+        return RobotFileError(self.path, self.key(name), message)
+
+    def has(self, name: str) -> bool:
+        return name in self.data
+
+    def sub(self, name: str) -> "Fields":
+        """The nested mapping at ``name`` (required)."""
+        if name not in self.data:
+            raise self.error(name, "missing")
+        return Fields(self.data[name], self.path, self.key(name))
+
+    def optional_sub(self, name: str) -> "Fields | None":
+        return self.sub(name) if name in self.data else None
+
+    def number(self, name: str, default: float | None = None, *, minimum: float | None = None,
+               positive: bool = False, allow_none: bool = False) -> float:
+        """A finite real number at ``name``.
+
+        ``default`` makes the key optional; ``minimum`` is inclusive; ``positive`` means > 0.
+        """
+        if name not in self.data or (allow_none and self.data[name] is None):
+            if default is None:
+                raise self.error(name, "missing")
+            return float(default)
+        value = self.data[name]
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise self.error(name, f"expected a number, got {_kind(value)}")
+        value = float(value)
+        if not math.isfinite(value):
+            raise self.error(name, "must be a finite number")
+        if positive and value <= 0:
+            raise self.error(name, f"must be greater than 0, got {value:g}")
+        if minimum is not None and value < minimum:
+            raise self.error(name, f"must be at least {minimum:g}, got {value:g}")
+        return value
+
+    def text(self, name: str, default: str | None = None, choices: tuple[str, ...] | None = None) -> str:
+        """A string at ``name``, optionally one of ``choices``."""
+        if name not in self.data:
+            if default is None:
+                raise self.error(name, "missing")
+            return default
+        value = self.data[name]
+        if not isinstance(value, str):
+            raise self.error(name, f"expected text, got {_kind(value)}")
+        if choices is not None and value not in choices:
+            raise self.error(name, f"must be one of {', '.join(choices)}, got {value!r}")
+        return value
+
+    def reject_unknown(self, allowed: set[str] | tuple[str, ...]) -> None:
+        """Fail on a key that is not ``allowed`` (catches typos like ``mas_kg``)."""
+        for name in self.data:
+            if name not in allowed:
+                hint = _closest(str(name), allowed)
+                extra = f" (did you mean {hint}?)" if hint else ""
+                raise self.error(str(name), f"unknown key{extra}")
+
+
+def _kind(value: Any) -> str:
+    if value is None:
+        return "nothing"
+    if isinstance(value, bool):
+        return "true/false"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, str):
+        return f"text {value!r}"
+    return type(value).__name__
+
+
+def _closest(word: str, candidates: set[str] | tuple[str, ...]) -> str | None:
+    import difflib
+
+    match = difflib.get_close_matches(word, list(candidates), n=1, cutoff=0.6)
+    return match[0] if match else None

@@ -1,0 +1,255 @@
+"""The SCARA robot model: geometry, inertial parameters and joint limits (SI units).
+
+Joint vector ``q = (θ1, θ2, d3, θ4)`` in (rad, rad, m, rad):
+
+* θ1, θ2 — revolute joints about vertical axes (shoulder and elbow), D-H Table 1 rows 1-2;
+* d3 — the quill's stroke *downward* from its top position (0 = fully up). The seed's D-H
+  table has the D-H offset along z2 pointing up; our joint variable is its negative, which is
+  also what the seed's inverse kinematics (4.c) uses: ``d3 = d1 - z`` (with the tool length);
+* θ4 — the tool roll joint. The tool's angle in world coordinates is ``roll = θ1 + θ2 - θ4``
+  (the seed's A_4^0: the wrist frame is flipped by α3 = 180°, so θ4 turns the other way).
+
+Pose vector ``x = (x, y, z, roll)`` in (m, m, m, rad): the tool centre point in world
+coordinates (origin on the floor at joint 1's axis, z up) and the tool's angle about z.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import kinematics as _kin
+
+Hand = Literal["right", "left"]
+
+
+@dataclass(frozen=True)
+class LinkInertia:
+    """Mass properties of one moving body.
+
+    Attributes
+    ----------
+    mass : float
+        kg.
+    com : float
+        Distance (m) of the centre of mass from the body's joint axis along the link
+        (0 for the quill, tool and payload, which sit on the quill axis).
+    izz : float
+        Moment of inertia (kg·m²) about the vertical axis through the centre of mass.
+    """
+
+    mass: float
+    com: float
+    izz: float
+
+
+@dataclass(frozen=True)
+class Joint:
+    """One joint's kind and limits (SI: rad or m, rad/s or m/s, N·m or N)."""
+
+    name: str
+    kind: Literal["revolute", "prismatic"]
+    lower: float
+    upper: float
+    max_velocity: float
+    max_acceleration: float
+    max_effort: float
+    viscous: float = 0.0
+    coulomb: float = 0.0
+
+
+@dataclass(frozen=True)
+class Robot:
+    """A 4-axis SCARA: D-H geometry (seed Table 1), mass properties and limits.
+
+    Build one with :func:`scara_tui.engine.load_robot`. Instances are immutable; use
+    :meth:`with_payload` or :func:`dataclasses.replace` for variants.
+    """
+
+    name: str
+    base_height: float          #: d1 (m): quill top flange height above the floor at d3 = 0
+    link1: float                #: L1 (m)
+    link2: float                #: L2 (m)
+    tool_length: float          #: d4 (m): flange to tool centre point
+    link1_inertia: LinkInertia
+    link2_inertia: LinkInertia
+    quill_inertia: LinkInertia
+    tool_inertia: LinkInertia
+    payload: LinkInertia
+    joints: tuple[Joint, Joint, Joint, Joint]
+    gravity: float = 9.81
+    source: Path | None = field(default=None, compare=False)
+
+    # ----------------------------------------------------------------- limits
+    @property
+    def q_lower(self) -> NDArray[np.float64]:
+        """Lower joint limits, shape (4,)."""
+        return np.array([j.lower for j in self.joints])
+
+    @property
+    def q_upper(self) -> NDArray[np.float64]:
+        """Upper joint limits, shape (4,)."""
+        return np.array([j.upper for j in self.joints])
+
+    @property
+    def qd_max(self) -> NDArray[np.float64]:
+        """Joint speed limits, shape (4,) (rad/s, m/s)."""
+        return np.array([j.max_velocity for j in self.joints])
+
+    @property
+    def qdd_max(self) -> NDArray[np.float64]:
+        """Joint acceleration limits, shape (4,)."""
+        return np.array([j.max_acceleration for j in self.joints])
+
+    @property
+    def effort_max(self) -> NDArray[np.float64]:
+        """Torque/force limits, shape (4,) (N·m, N·m, N, N·m)."""
+        return np.array([j.max_effort for j in self.joints])
+
+    @property
+    def reach(self) -> float:
+        """Outer reach L1 + L2 (m)."""
+        return self.link1 + self.link2
+
+    @property
+    def inner_reach(self) -> float:
+        """Inner radius (m) of the annular workspace, set by |L1 - L2| and joint 2's limits."""
+        return _kin.inner_radius(self.link1, self.link2, self.joints[1].lower, self.joints[1].upper)
+
+    @property
+    def z_range(self) -> tuple[float, float]:
+        """(lowest, highest) tool height (m) over the quill's stroke."""
+        top = self.base_height - self.tool_length
+        return top - self.joints[2].upper, top - self.joints[2].lower
+
+    def within_limits(self, q: ArrayLike, tol: float = 1e-9) -> NDArray[np.bool_]:
+        """True where every joint of ``q`` (shape (..., 4)) is inside its position limits."""
+        q = np.asarray(q, dtype=float)
+        return np.all((q >= self.q_lower - tol) & (q <= self.q_upper + tol), axis=-1)
+
+    def home(self) -> NDArray[np.float64]:
+        """The home configuration, shape (4,).
+
+        θ1 = 0, θ2 = 90°, d3 = 0, θ4 = 90° (so the tool roll is 0): elbow bent at a right angle,
+        quill fully up; far from the singularities and inside every joint's limits.
+        """
+        return np.array([0.0, np.pi / 2, 0.0, np.pi / 2])
+
+    # ------------------------------------------------------------ kinematics
+    def fk(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Forward kinematics in closed form.
+
+        Parameters
+        ----------
+        q : array_like, shape (..., 4)
+            Joint vector(s) (rad, rad, m, rad).
+
+        Returns
+        -------
+        ndarray, shape (..., 4)
+            Pose(s) (x, y, z, roll) in (m, m, m, rad); roll wrapped to (-π, π].
+        """
+        return _kin.fk(self, q)
+
+    def fk_matrix(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Tool frame A_4^0 as the product of the D-H link matrices (seed eq. 3), shape (..., 4, 4)."""
+        return _kin.link_frames(self, q)[..., -1, :, :]
+
+    def link_frames(self, q: ArrayLike) -> NDArray[np.float64]:
+        """World frames of the base and of D-H frames 1-4 (plus the TCP), shape (..., 5, 4, 4).
+
+        Index 0 is the base frame at height d1 on joint 1's axis; 1 is at joint 2's axis; 2 at
+        the quill axis (link-2 tip, link plane); 3 at the quill flange (z = d1 - d3, flipped);
+        4 at the tool centre point (the last frame, ``fk_matrix``).
+        """
+        return _kin.link_frames(self, q)
+
+    def ik(self, pose: ArrayLike, hand: Hand = "right", q_ref: ArrayLike | None = None) -> NDArray[np.float64]:
+        """Closed-form inverse kinematics (seed eq. 4, with atan2).
+
+        Parameters
+        ----------
+        pose : array_like, shape (..., 4)
+            (x, y, z, roll) in (m, m, m, rad).
+        hand : {"right", "left"}
+            "right": θ2 > 0, the elbow to the right of the line from the base to the tool seen
+            from above, like a person's right arm; "left": θ2 < 0.
+        q_ref : array_like, shape (4,) or (..., 4), optional
+            Current joints; θ4 is unwrapped to the equivalent angle (±2πk) nearest q_ref[3]
+            that lies within joint 4's limits. Default: nearest 0.
+
+        Raises
+        ------
+        UnreachableError
+            Beyond the outer reach, inside the inner dead zone, height outside the stroke, or
+            a joint limit; the message says which and by how much.
+        """
+        return _kin.ik(self, pose, hand, q_ref)
+
+    def ik_mask(self, pose: ArrayLike, hand: Hand = "right",
+                q_ref: ArrayLike | None = None) -> tuple[NDArray[np.float64], NDArray[np.int8]]:
+        """Batched IK that never raises: joints and a reason code per pose (0 = reachable).
+
+        Codes: see :data:`scara_tui.engine.kinematics.REASONS`.
+        """
+        return _kin.ik_raw(self, pose, hand, q_ref)
+
+    def hand_of(self, q: ArrayLike) -> Hand:
+        """The hand ("right"/"left") of a configuration (θ2 ≥ 0 is right)."""
+        return "right" if float(np.asarray(q, dtype=float)[1]) >= 0.0 else "left"
+
+    def jacobian(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Analytic Jacobian d(x, y, z, roll)/dq in closed form, shape (..., 4, 4)."""
+        return _kin.jacobian(self, q)
+
+    def jacobian_dot(self, q: ArrayLike, qd: ArrayLike) -> NDArray[np.float64]:
+        """Time derivative of the Jacobian along joint velocity ``qd``, shape (..., 4, 4)."""
+        return _kin.jacobian_dot(self, q, qd)
+
+    def singularity_measure(self, q: ArrayLike) -> NDArray[np.float64] | float:
+        """|sin θ2| in [0, 1]: 0 with the arm stretched out or folded, 1 at a right-angle elbow.
+
+        det J = L1·L2·sin θ2, so this is |det J| / (L1·L2).
+        """
+        return _kin.singularity_measure(q)
+
+    # --------------------------------------------------------------- dynamics
+    def mass_matrix(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Joint-space inertia matrix H(q), shape (..., 4, 4) (payload included)."""
+        from . import dynamics
+        return dynamics.mass_matrix(self, q)
+
+    def bias(self, q: ArrayLike, qd: ArrayLike) -> NDArray[np.float64]:
+        """Coriolis and centrifugal vector h(q, q̇), shape (..., 4)."""
+        from . import dynamics
+        return dynamics.bias(self, q, qd)
+
+    def gravity_torque(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Gravity vector G(q), shape (..., 4): the effort that holds the robot still."""
+        from . import dynamics
+        return dynamics.gravity_torque(self, q)
+
+    def friction(self, qd: ArrayLike) -> NDArray[np.float64]:
+        """Friction effort of the real plant at joint velocity ``qd``, shape (..., 4)."""
+        from . import dynamics
+        return dynamics.friction(self, qd)
+
+    def inverse_dynamics(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> NDArray[np.float64]:
+        """τ = H(q) q̈ + h(q, q̇) + G(q) (no friction), shape (..., 4)."""
+        from . import dynamics
+        return dynamics.inverse_dynamics(self, q, qd, qdd)
+
+    def forward_dynamics(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike,
+                         friction: bool = False) -> NDArray[np.float64]:
+        """q̈ = H⁻¹(τ − h − G [− friction]), shape (..., 4)."""
+        from . import dynamics
+        return dynamics.forward_dynamics(self, q, qd, tau, friction=friction)
+
+    # --------------------------------------------------------------- variants
+    def with_payload(self, mass: float, izz: float = 0.0) -> "Robot":
+        """The same robot carrying a payload of ``mass`` kg and ``izz`` kg·m² on the tool."""
+        return replace(self, payload=LinkInertia(float(mass), 0.0, float(izz)))

@@ -1,0 +1,157 @@
+"""Loading and validating robot description files (YAML, mm and degrees for people).
+
+The format is documented by the bundled default, ``scara_tui/data/fara.robot.yaml``.
+Everything is converted to SI here, once.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from .errors import RobotFileError
+from .fileio import Fields, load_yaml_file, load_yaml_text
+from .robot import Joint, LinkInertia, Robot
+
+FORMAT = "scara-robot/1"
+DEFAULT_ROBOT_NAME = "fara.robot.yaml"
+
+_JOINT_KEYS = {
+    "revolute": ("min_deg", "max_deg", "max_velocity_deg_s", "max_acceleration_deg_s2",
+                 "max_torque_nm", "viscous_nm_s_rad", "coulomb_nm"),
+    "prismatic": ("min_mm", "max_mm", "max_velocity_mm_s", "max_acceleration_mm_s2",
+                  "max_force_n", "viscous_n_s_m", "coulomb_n"),
+}
+_EXPECTED_TYPES = ("revolute", "revolute", "prismatic", "revolute")
+
+
+def default_robot_text() -> str:
+    """The bundled default robot file's text."""
+    return resources.files("scara_tui.data").joinpath(DEFAULT_ROBOT_NAME).read_text(encoding="utf-8")
+
+
+def load_robot(path: str | os.PathLike[str] | None = None) -> Robot:
+    """Load a robot description.
+
+    Parameters
+    ----------
+    path : path-like, optional
+        A robot YAML file. ``None`` loads the bundled default (the seed's FARA SCARA).
+
+    Raises
+    ------
+    RobotFileError
+        Naming the file and key of the first problem found.
+    """
+    if path is None:
+        data = load_yaml_text(default_robot_text(), f"<builtin>/{DEFAULT_ROBOT_NAME}")
+        return robot_from_mapping(data, f"<builtin>/{DEFAULT_ROBOT_NAME}", source=None)
+    data = load_yaml_file(path)
+    return robot_from_mapping(data, str(path), source=Path(path))
+
+
+def robot_from_mapping(data: object, path: str, source: Path | None = None) -> Robot:
+    """Validate a parsed robot mapping and build a :class:`Robot` (SI units)."""
+    top = Fields(data, path)
+    top.reject_unknown({"format", "name", "geometry", "links", "payload", "gravity_m_s2", "joints"})
+    fmt = top.text("format", default=FORMAT)
+    if fmt != FORMAT:
+        raise top.error("format", f"unsupported format {fmt!r}; this version reads {FORMAT!r}")
+    name = top.text("name", default="SCARA")
+
+    geo = top.sub("geometry")
+    geo.reject_unknown({"base_height_mm", "link1_mm", "link2_mm", "tool_length_mm"})
+    d1 = geo.number("base_height_mm", positive=True) / 1000.0
+    l1 = geo.number("link1_mm", positive=True) / 1000.0
+    l2 = geo.number("link2_mm", positive=True) / 1000.0
+    d4 = geo.number("tool_length_mm", default=0.0, minimum=0.0) / 1000.0
+
+    links = top.sub("links")
+    links.reject_unknown({"link1", "link2", "quill", "tool"})
+    link1 = _link(links.sub("link1"), has_com=True)
+    link2 = _link(links.sub("link2"), has_com=True)
+    quill = _link(links.sub("quill"), has_com=False)
+    tool = _link(links.sub("tool"), has_com=False)
+    if link1.com > l1 * 1.5:
+        raise links.sub("link1").error("com_mm", "centre of mass lies far beyond the link's length")
+    if link2.com > l2 * 1.5:
+        raise links.sub("link2").error("com_mm", "centre of mass lies far beyond the link's length")
+    payload_fields = top.optional_sub("payload")
+    payload = _link(payload_fields, has_com=False, allow_zero=True) if payload_fields else LinkInertia(0.0, 0.0, 0.0)
+
+    gravity = top.number("gravity_m_s2", default=9.81, minimum=0.0)
+
+    joints_fields = top.sub("joints")
+    joints_fields.reject_unknown({"j1", "j2", "j3", "j4"})
+    joints = tuple(_joint(joints_fields.sub(f"j{i + 1}"), f"j{i + 1}", _EXPECTED_TYPES[i]) for i in range(4))
+
+    return Robot(name=name, base_height=d1, link1=l1, link2=l2, tool_length=d4,
+                 link1_inertia=link1, link2_inertia=link2, quill_inertia=quill,
+                 tool_inertia=tool, payload=payload, gravity=gravity, joints=joints,
+                 source=source)
+
+
+def _link(f: Fields, has_com: bool, allow_zero: bool = False) -> LinkInertia:
+    allowed = {"mass_kg", "izz_kgm2", "inertia_kgm2"} | ({"com_mm"} if has_com else set())
+    f.reject_unknown(allowed)
+    mass = f.number("mass_kg", minimum=0.0) if allow_zero else f.number("mass_kg", positive=True)
+    com = f.number("com_mm", minimum=0.0) / 1000.0 if has_com else 0.0
+    if f.has("inertia_kgm2"):
+        if f.has("izz_kgm2"):
+            raise f.error("izz_kgm2", "give either izz_kgm2 or inertia_kgm2, not both")
+        izz = _tensor_izz(f, "inertia_kgm2", allow_zero)
+    elif allow_zero:
+        izz = f.number("izz_kgm2", default=0.0, minimum=0.0)
+    else:
+        izz = f.number("izz_kgm2", minimum=0.0)
+    return LinkInertia(mass=mass, com=com, izz=izz)
+
+
+def _tensor_izz(f: Fields, name: str, allow_zero: bool) -> float:
+    """Validate a 3x3 inertia tensor (symmetric, positive definite, triangle inequality)."""
+    raw = f.data[name]
+    ok_shape = (isinstance(raw, list) and len(raw) == 3
+                and all(isinstance(row, list) and len(row) == 3 for row in raw))
+    if not ok_shape:
+        raise f.error(name, "expected a 3x3 list of numbers [[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]]")
+    for row in raw:
+        for value in row:
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise f.error(name, "every entry must be a finite number")
+    tensor = np.array(raw, dtype=float)
+    if not np.allclose(tensor, tensor.T, rtol=1e-9, atol=1e-12):
+        raise f.error(name, "inertia tensor must be symmetric")
+    eig = np.linalg.eigvalsh(tensor)
+    if allow_zero and np.allclose(tensor, 0.0):
+        return 0.0
+    if eig.min() <= 0.0:
+        raise f.error(name, "inertia tensor must be positive definite")
+    if eig[0] + eig[1] < eig[2] * (1 - 1e-9):
+        raise f.error(name, "principal moments violate the triangle inequality (not a physical body)")
+    return float(tensor[2, 2])
+
+
+def _joint(f: Fields, name: str, expected_type: str) -> Joint:
+    kind = f.text("type", choices=("revolute", "prismatic"))
+    if kind != expected_type:
+        raise f.error("type", f"{name} of a SCARA is {expected_type}, not {kind}")
+    keys = _JOINT_KEYS[kind]
+    f.reject_unknown({"type", *keys})
+    scale = math.pi / 180.0 if kind == "revolute" else 1e-3
+    lower = f.number(keys[0]) * scale
+    upper = f.number(keys[1]) * scale
+    if lower >= upper:
+        raise f.error(keys[0], f"minimum ({f.data[keys[0]]}) must be below maximum ({f.data[keys[1]]})")
+    if kind == "prismatic" and lower < 0:
+        raise f.error(keys[0], "the quill stroke is measured downward from its top position and cannot be negative")
+    velocity = f.number(keys[2], positive=True) * scale
+    acceleration = f.number(keys[3], positive=True) * scale
+    effort = f.number(keys[4], positive=True)
+    viscous = f.number(keys[5], default=0.0, minimum=0.0)
+    coulomb = f.number(keys[6], default=0.0, minimum=0.0)
+    return Joint(name=name, kind=kind, lower=lower, upper=upper, max_velocity=velocity,
+                 max_acceleration=acceleration, max_effort=effort, viscous=viscous, coulomb=coulomb)
