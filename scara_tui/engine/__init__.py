@@ -12,8 +12,10 @@ Quick use::
 from .errors import PlanningError, RobotFileError, ScaraError, SimulationError, UnreachableError
 from .robot import Joint, LinkInertia, Robot
 from .robot_file import load_robot
+from . import dynamics
 
 __all__ = [
     "Joint", "LinkInertia", "PlanningError", "Robot", "RobotFileError", "ScaraError",
     "SimulationError", "UnreachableError", "load_robot",
+    "dynamics",
 ]
