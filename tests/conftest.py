@@ -2,12 +2,7 @@
 
 from __future__ import annotations
 
-import os
-
 import pytest
-
-os.environ.setdefault("NO_COLOR", "")  # tests read plain text unless they set colour themselves
-os.environ.pop("NO_COLOR", None)
 
 
 @pytest.fixture(scope="session")

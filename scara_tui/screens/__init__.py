@@ -1,0 +1,1 @@
+"""Textual screens, one per file; styles in the ``.tcss`` beside each."""
