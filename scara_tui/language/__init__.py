@@ -1,0 +1,22 @@
+"""The robot programming language: lexer, parser, expressions, points file, interpreter.
+
+Free of Textual and Rich; the TUI, the command line and the headless commands all use it.
+
+Quick use::
+
+    from scara_tui.language import parse, ProgramError, load_points
+    program = parse(text, "demo.prg")          # raises ProgramError with every syntax error
+
+The interpreter (:class:`scara_tui.language.interpreter.Session`) compiles programs to
+motion plans with the engine's planners.
+"""
+
+from .diagnostics import Diagnostic, ProgramError, format_diagnostic, format_diagnostics
+from .parser import parse, parse_collecting
+from .points import Point, load_points, load_points_text, points_to_text, save_points
+
+__all__ = [
+    "Diagnostic", "Point", "ProgramError", "format_diagnostic", "format_diagnostics",
+    "load_points", "load_points_text", "parse", "parse_collecting", "points_to_text",
+    "save_points",
+]

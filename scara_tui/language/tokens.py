@@ -1,0 +1,68 @@
+"""Tokens of the robot language and its vocabulary (keywords, functions)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum
+
+
+class Kind(Enum):
+    """What a token is."""
+
+    NUMBER = "number"
+    STRING = "string"
+    NAME = "name"          # identifiers and keywords (keywords are told apart by the parser)
+    OP = "operator"        # + - * / ^ ( ) , = :
+    HAND = "hand"          # /L or /R written right after a point
+    NEWLINE = "end of line"
+    EOF = "end of file"
+    ERROR = "error"        # a character or literal the lexer could not read (already reported)
+
+
+@dataclass(frozen=True)
+class Token:
+    """One token: its kind, its text as written, its value and where it starts (1-based)."""
+
+    kind: Kind
+    text: str
+    line: int
+    column: int
+    value: object = None
+
+    @property
+    def upper(self) -> str:
+        """The text in upper case (keywords and names are case-insensitive)."""
+        return self.text.upper()
+
+    def describe(self) -> str:
+        """How a message names this token: ``'MOVE'``, ``end of line``..."""
+        if self.kind in (Kind.NEWLINE, Kind.EOF):
+            return self.kind.value
+        return f"'{self.text}'"
+
+
+#: Statement keywords: a line that starts with one of these is that statement.
+STATEMENTS = (
+    "MOVE", "GO", "JUMP", "HOME", "SPEED", "ACCEL", "SPEEDS", "ACCELS", "LIMZ", "DELAY",
+    "PRINT", "DISPLAY", "PAYLOAD", "CP", "FOR", "NEXT", "POINTS", "PALLET",
+)
+
+#: Other reserved words (cannot name a variable or a point).
+RESERVED = frozenset(STATEMENTS) | {"HERE", "TO", "STEP", "MOD", "ON", "OFF"}
+
+#: Functions: name -> (minimum, maximum) number of arguments. Recognised only before "(",
+#: so a variable may still be called X or MAX.
+FUNCTIONS: dict[str, tuple[int, int]] = {
+    "XY": (4, 4),
+    "X": (1, 1), "Y": (1, 1), "Z": (1, 1), "U": (1, 1),
+    "CX": (1, 1), "CY": (1, 1), "CZ": (1, 1), "CU": (1, 1),
+    "DIST": (2, 2),
+    "PALLET": (2, 3),
+    "SIN": (1, 1), "COS": (1, 1), "TAN": (1, 1),
+    "ASIN": (1, 1), "ACOS": (1, 1), "ATAN": (1, 1), "ATAN2": (2, 2),
+    "SQRT": (1, 1), "ABS": (1, 1), "INT": (1, 1), "ROUND": (1, 1),
+    "MIN": (2, 16), "MAX": (2, 16),
+}
+
+#: The coordinate axes of point offsets: X(..), Y(..), Z(..) in mm, U(..) roll in degrees.
+AXES = ("X", "Y", "Z", "U")

@@ -1,0 +1,99 @@
+"""Points file: round trips, stable diff-friendly text, located errors, SI conversion."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from scara_tui.engine.errors import RobotFileError
+from scara_tui.language.points import (Point, load_points, load_points_text, point_name_problem,
+                                       points_to_text, save_points)
+
+_coord = st.floats(-2000, 2000, allow_nan=False).map(lambda v: round(v, 3))
+_points = st.builds(Point, _coord, _coord, _coord, _coord,
+                    st.sampled_from(["right", "left", None]),
+                    st.text(max_size=12))
+_names = st.from_regex(r"[A-Za-z_][A-Za-z0-9_]{0,8}", fullmatch=True).filter(lambda n: point_name_problem(n) is None)
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.dictionaries(_names, _points, max_size=8).map(
+    lambda d: {k: v for k, v in {n.upper(): (n, p) for n, p in d.items()}.values()}))
+def test_text_round_trip_keeps_values_and_order(points):
+    back = load_points_text(points_to_text(points))
+    assert list(back) == list(points)
+    for name, point in points.items():
+        assert back[name] == point
+
+
+def test_save_and_load_file(tmp_path):
+    path = tmp_path / "points.yaml"
+    pts = {"P1": Point(350, 0, 200, 0, "right"), "pick": Point(300.5, -150, 150, 90, None, "feeder")}
+    save_points(path, pts)
+    assert load_points(path) == pts
+    assert not [p for p in tmp_path.iterdir() if p.name != "points.yaml"]
+
+
+def test_changing_one_point_changes_one_line():
+    pts = {f"P{i}": Point(300 + i, i, 200, 0, "right") for i in range(1, 8)}
+    before = points_to_text(pts).splitlines()
+    pts["P4"] = Point(999, 4, 200, 0, "right")
+    after = points_to_text(pts).splitlines()
+    changed = [i for i, (a, b) in enumerate(zip(before, after)) if a != b]
+    assert len(before) == len(after) and len(changed) == 1 and "P4" in after[changed[0]]
+
+
+def test_numbers_are_fixed_point_so_yaml_reads_them_back_as_numbers():
+    text = points_to_text({"big": Point(1e16, 1e-7, -0.0, 12.3456, None)})
+    entry = text.split("big:")[1]
+    assert "e" not in entry.lower()
+    assert load_points_text(text)["big"].x == 1e16
+
+
+def test_pose_si_conversion_once():
+    pose = Point(350.0, -20.0, 200.0, 90.0).pose_si()
+    assert np.allclose(pose, [0.35, -0.02, 0.2, math.pi / 2])
+    assert Point.from_pose_si(pose).coordinates() == pytest.approx((350.0, -20.0, 200.0, 90.0))
+
+
+@pytest.mark.parametrize("text, key", [
+    ("points:\n  P1: {x: 1, y: 2}\n", "points.P1.z"),
+    ("points:\n  P1: {x: 1, y: 2, z: a}\n", "points.P1.z"),
+    ("points:\n  P1: {x: 1, y: 2, z: 3, hand: up}\n", "points.P1.hand"),
+    ("points:\n  P1: {x: 1, y: 2, z: 3, hnd: left}\n", "points.P1.hnd"),
+    ("points:\n  MOVE: {x: 1, y: 2, z: 3}\n", "points.MOVE"),
+    ("points:\n  p1: {x: 1, y: 2, z: 3}\n  P1: {x: 1, y: 2, z: 3}\n", "points.P1"),
+    ("points:\n  3: {x: 1, y: 2, z: 3}\n", "points.3"),
+    ("format: scara-points/9\n", "format"),
+    ("points: [1, 2]\n", "points"),
+])
+def test_errors_name_the_key(text, key):
+    with pytest.raises(RobotFileError) as info:
+        load_points_text(text, "cell.yaml")
+    assert info.value.key == key and str(info.value).startswith("cell.yaml: ")
+
+
+def test_yaml_syntax_error_has_line_and_column():
+    with pytest.raises(RobotFileError) as info:
+        load_points_text("points:\n  P1: {x: 1, y: 2\n", "cell.yaml")
+    assert "line" in info.value.key and "column" in info.value.key
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(RobotFileError, match="file not found"):
+        load_points(tmp_path / "nope.yaml")
+
+
+def test_empty_file_has_no_points():
+    assert load_points_text("") == {} and load_points_text("points:\n") == {}
+
+
+def test_writer_refuses_bad_names():
+    with pytest.raises(ValueError):
+        points_to_text({"1bad": Point(0, 0, 0)})
+    with pytest.raises(ValueError):
+        points_to_text({"a": Point(0, 0, 0), "A": Point(0, 0, 0)})
