@@ -1,0 +1,30 @@
+"""Trajectory planning (seed §3): continuous paths in world coordinates, joint-space PTP
+moves, SCARA jump (arch) moves and dwells, as immutable sampled-on-demand values.
+
+Public API::
+
+    linear_path(robot, poses, *, hand="right", q_start=None, speed=0.25, accel=1.0, ...)
+    joint_move(robot, q_start, q_goal, *, speed_fraction=1.0, accel_fraction=1.0, label=None)
+    jump_move(robot, q_start, pose_goal, *, hand="right", clearance_z, ...)
+    dwell(q, duration, *, robot, label=None)
+    concatenate(trajectories) / Trajectory.then(other)
+    Trajectory.sample(t) -> Sample (t, q, qd, qdd, pose, pose_d, pose_dd, segment)
+
+All SI units (m, rad, s). Errors a user can cause raise
+:class:`~scara_tui.engine.errors.PlanningError` (bad arguments: its subclass
+:class:`MotionArgumentError`, also a ``ValueError``).
+"""
+
+from ..errors import PlanningError
+from .base import CONTINUITY_TOL, Sample, Segment, Trajectory, concatenate, dwell
+from .cartesian import linear_path
+from .checks import SINGULARITY_THRESHOLD
+from .errors import MotionArgumentError
+from .joint import joint_move, joint_move_time
+from .jump import DEFAULT_ARCH, jump_move
+
+__all__ = [
+    "CONTINUITY_TOL", "DEFAULT_ARCH", "MotionArgumentError", "PlanningError", "SINGULARITY_THRESHOLD", "Sample",
+    "Segment", "Trajectory", "concatenate", "dwell", "joint_move", "joint_move_time",
+    "jump_move", "linear_path",
+]

@@ -1,0 +1,169 @@
+"""Feasibility checks of planned motions: workspace, singularities, joint position and speed.
+
+Checks sample the motion densely (every :data:`CHECK_STEP` s plus every piece boundary) in one
+vectorised evaluation (one inverse-kinematics call over the whole path), and raise
+:class:`~scara_tui.engine.errors.PlanningError` for the earliest problem, with its time (s,
+since the start of the motion), the pose (mm, degrees) and the joint (``.joint``, 0-based).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import PlanningError
+from ..kinematics import wrap_angle
+
+if TYPE_CHECKING:
+    from ..robot import Robot
+    from .base import Trajectory
+
+#: A Cartesian path is refused where |sin θ2| (``Robot.singularity_measure``) drops below this:
+#: within about 2.9° of the stretched-out (θ2 = 0) or folded (θ2 = ±180°) arm, where J is
+#: singular and the joint rates of a straight line blow up.
+SINGULARITY_THRESHOLD = 0.05
+
+#: Sampling step (s) of the dense checks.
+CHECK_STEP = 1e-3
+#: Most samples one check uses (the step grows for very long motions).
+MAX_CHECK_SAMPLES = 40_001
+
+JOINT_NAMES = ("θ1", "θ2", "d3", "θ4")
+_WORKSPACE = {
+    1: "it leaves the workspace beyond the outer reach",
+    2: "it enters the inner dead zone of the workspace",
+    3: "the height is outside the quill's stroke",
+}
+_POSITION_TOL = 1e-9
+_SPEED_TOL = 1e-6
+
+
+def describe_pose(pose: NDArray[np.float64]) -> str:
+    """'pose (x=… mm, y=… mm, z=… mm, roll=…°)' of a pose in SI (roll wrapped for display)."""
+    return (f"pose (x={pose[0] * 1000:.1f} mm, y={pose[1] * 1000:.1f} mm, "
+            f"z={pose[2] * 1000:.1f} mm, roll={math.degrees(float(wrap_angle(pose[3]))):.1f}°)")
+
+
+def describe_joint_value(joint: int, value: float, rate: bool = False) -> str:
+    """A joint value (or rate) in mm or degrees with its unit."""
+    unit = ("mm" if joint == 2 else "°") + ("/s" if rate else "")
+    scale = 1000.0 if joint == 2 else math.degrees(1.0)
+    return f"{value * scale:.1f} {unit}" if joint == 2 else f"{value * scale:.1f}{unit}"
+
+
+def _joint(j: int) -> str:
+    return f"joint {j + 1} ({JOINT_NAMES[j]})"
+
+
+def _prefix(what: str, label: object) -> str:
+    return what if label is None else f"{what} ({label})"
+
+
+def check_within_limits(robot: "Robot", q: NDArray[np.float64], *, what: str, label: object = None,
+                        time: float = 0.0, name: str = "") -> None:
+    """Refuse a joint vector outside the position limits (``name`` says which point it is)."""
+    lower, upper = robot.q_lower, robot.q_upper
+    bad = np.flatnonzero((q < lower - _POSITION_TOL) | (q > upper + _POSITION_TOL))
+    if bad.size:
+        j = int(bad[0])
+        pose = robot.fk(q)
+        where = f" {name}" if name else ""
+        raise PlanningError(
+            f"{_prefix(what, label)}: at t = {time:.3f} s, {describe_pose(pose)}{where}: {_joint(j)} "
+            f"= {describe_joint_value(j, q[j])} is outside its limits "
+            f"{describe_joint_value(j, lower[j])} .. {describe_joint_value(j, upper[j])}",
+            time=time, joint=j)
+
+
+def check_times(duration: float, breaks: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Dense check times over [0, duration], shape (N,), including every piece boundary."""
+    n = int(min(max(math.ceil(duration / CHECK_STEP), 100), MAX_CHECK_SAMPLES - 1)) + 1
+    return np.union1d(np.linspace(0.0, duration, n), breaks)
+
+
+def check_trajectory(trajectory: "Trajectory", *, what: str, label: object = None,
+                     cartesian: bool = False) -> None:
+    """Refuse a planned motion that leaves the workspace or a joint's limits.
+
+    Parameters
+    ----------
+    trajectory : Trajectory
+        A single motion (times from its start).
+    what : str
+        Name of the motion for the message, e.g. ``"linear move"``.
+    label : object
+        The caller's tag, quoted in the message.
+    cartesian : bool
+        Also refuse singularities (|sin θ2| < :data:`SINGULARITY_THRESHOLD`), hand flips (θ2
+        changing sign) and θ1 wrapping through ±180° — for paths planned in world coordinates.
+
+    Raises
+    ------
+    PlanningError
+        For the earliest problem along the motion.
+    """
+    robot = trajectory.robot
+    times = check_times(trajectory.duration, trajectory.path.breaks)
+    sample, codes = trajectory._evaluate(times)
+    q, qd = sample.q, sample.qd
+    found: list[tuple[int, int | None, str]] = []
+
+    def first(mask: NDArray[np.bool_]) -> int | None:
+        hits = np.flatnonzero(mask)
+        return int(hits[0]) if hits.size else None
+
+    i = first(codes != 0)
+    if i is not None:
+        code = int(codes[i])
+        detail = _WORKSPACE.get(code, "it is unreachable")
+        if code == 1:
+            detail += f" (radius {math.hypot(*sample.pose[i, :2]) * 1000:.1f} mm > {robot.reach * 1000:.1f} mm)"
+        elif code == 2:
+            detail += f" (radius {math.hypot(*sample.pose[i, :2]) * 1000:.1f} mm)"
+        found.append((i, 2 if code == 3 else None, detail))
+        valid = np.arange(times.size) < i   # later joint values are clamped, meaningless
+    else:
+        valid = np.ones(times.size, bool)
+
+    lower, upper = robot.q_lower, robot.q_upper
+    outside = ((q < lower - _POSITION_TOL) | (q > upper + _POSITION_TOL)) & valid[:, None]
+    i = first(np.any(outside, axis=1))
+    if i is not None:
+        j = int(np.flatnonzero(outside[i])[0])
+        found.append((i, j, f"{_joint(j)} = {describe_joint_value(j, q[i, j])} is outside its limits "
+                            f"{describe_joint_value(j, lower[j])} .. {describe_joint_value(j, upper[j])}"))
+
+    if cartesian:
+        measure = np.asarray(robot.singularity_measure(q))
+        i = first((measure < SINGULARITY_THRESHOLD) & valid)
+        if i is not None:
+            shape = "stretched out" if abs(q[i, 1]) < math.pi / 2 else "folded"
+            found.append((i, 1, f"the path crosses a singularity: the arm is {shape} "
+                                f"(|sin θ2| = {measure[i]:.3f} < {SINGULARITY_THRESHOLD}, "
+                                f"θ2 = {math.degrees(q[i, 1]):.1f}°)"))
+        flips = np.flatnonzero((np.sign(q[1:, 1]) != np.sign(q[:-1, 1])) & valid[1:])
+        if flips.size:
+            i = int(flips[0]) + 1
+            found.append((i, 1, "θ2 changes sign: a straight line cannot change the hand "
+                                "(use a joint move)"))
+        wraps = np.flatnonzero((np.abs(np.diff(q[:, 0])) > math.pi) & valid[1:])
+        if wraps.size:
+            i = int(wraps[0]) + 1
+            found.append((i, 0, "θ1 would wrap through ±180°"))
+
+    qd_max = robot.qd_max
+    fast = (np.abs(qd) > qd_max * (1.0 + _SPEED_TOL) + 1e-12) & valid[:, None]
+    i = first(np.any(fast, axis=1))
+    if i is not None:
+        j = int(np.flatnonzero(fast[i])[0])
+        found.append((i, j, f"{_joint(j)} speed {describe_joint_value(j, abs(qd[i, j]), rate=True)} "
+                            f"exceeds its limit {describe_joint_value(j, qd_max[j], rate=True)}"))
+
+    if found:
+        i, j, detail = min(found, key=lambda f: f[0])
+        t = float(times[i])
+        raise PlanningError(f"{_prefix(what, label)}: at t = {t:.3f} s, "
+                            f"{describe_pose(sample.pose[i])}: {detail}", time=t, joint=j)

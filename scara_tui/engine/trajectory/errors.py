@@ -1,0 +1,13 @@
+"""The trajectory package's own error type for bad arguments."""
+
+from __future__ import annotations
+
+from ..errors import PlanningError
+
+
+class MotionArgumentError(PlanningError, ValueError):
+    """A motion was asked for with invalid arguments (non-positive speed, NaN, too few poses...).
+
+    A :class:`~scara_tui.engine.errors.PlanningError` (so front ends show its message) and a
+    :class:`ValueError` (it is a bad argument). ``time`` and ``joint`` are usually ``None``.
+    """

@@ -1,0 +1,132 @@
+"""Point-to-point motion in joint space: synchronised trapezoidal (LSPB) profiles."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .base import Segment, Trajectory
+from .checks import check_within_limits
+from .errors import MotionArgumentError
+from .lspb import Piecewise, fastest_trapezoid, merge, stretched_trapezoid
+
+if TYPE_CHECKING:
+    from ..robot import Robot
+
+
+def check_fraction(name: str, value: float) -> float:
+    """A speed/accel fraction in (0, 1] as float, or MotionArgumentError."""
+    try:
+        f = float(value)
+    except (TypeError, ValueError):
+        raise MotionArgumentError(f"{name} must be a number in (0, 1], got {value!r}") from None
+    if not (0.0 < f <= 1.0):
+        raise MotionArgumentError(f"{name} must be in (0, 1] (a fraction of the robot's limit), got {value!r}")
+    return f
+
+
+def check_joints(name: str, q: ArrayLike, size: int = 4) -> NDArray[np.float64]:
+    """``q`` as a finite float vector of ``size`` values, or MotionArgumentError."""
+    try:
+        arr = np.array(q, dtype=float)
+    except (TypeError, ValueError):
+        raise MotionArgumentError(f"{name} must be {size} numbers, got {q!r}") from None
+    if arr.shape != (size,):
+        raise MotionArgumentError(f"{name} must have {size} values, got shape {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise MotionArgumentError(f"{name} contains a non-finite value: {arr.tolist()}")
+    return arr
+
+
+def synchronised_profile(q_start: NDArray[np.float64], q_goal: NDArray[np.float64],
+                         v_max: NDArray[np.float64], a_max: NDArray[np.float64],
+                         min_duration: float = 0.0) -> Piecewise:
+    """Per-coordinate trapezoids that all start and arrive together.
+
+    The slowest coordinate (longest minimum-time profile) sets the duration — or
+    ``min_duration`` when that is longer. The others are stretched to it, each keeping the
+    slowest one's blend time where their limits allow (then the motion is a straight line in
+    joint space) and otherwise the nearest feasible blend.
+
+    Parameters
+    ----------
+    q_start, q_goal : ndarray (D,)
+    v_max, a_max : ndarray (D,)
+        Per-coordinate speed and acceleration limits (> 0).
+    min_duration : float
+        s.
+
+    Returns
+    -------
+    Piecewise
+        D coordinates over the common duration.
+    """
+    delta = q_goal - q_start
+    fastest = [fastest_trapezoid(float(d), float(v), float(a)) for d, v, a in zip(delta, v_max, a_max)]
+    durations = np.array([f.duration for f in fastest])
+    slowest = int(np.argmax(durations))
+    duration = max(float(durations[slowest]), float(min_duration))
+    if duration == 0.0:
+        return Piecewise.constant(q_start, 0.0)
+    lead = stretched_trapezoid(float(delta[slowest]), float(v_max[slowest]), float(a_max[slowest]), duration)
+    parts = []
+    for j, (d, v, a) in enumerate(zip(delta, v_max, a_max)):
+        profile = lead if j == slowest else stretched_trapezoid(float(d), float(v), float(a), duration,
+                                                                 preferred_blend=lead.blend)
+        parts.append((profile.piecewise(float(q_start[j])), 0.0, [j]))
+    return merge(parts, len(delta), duration)
+
+
+def joint_move(robot: "Robot", q_start: ArrayLike, q_goal: ArrayLike, *,
+               speed_fraction: float = 1.0, accel_fraction: float = 1.0,
+               label: object = None) -> Trajectory:
+    """Point-to-point motion in joint space (PTP).
+
+    Each joint follows a trapezoidal velocity profile (triangular when the distance is short)
+    within ``speed_fraction · qd_max`` and ``accel_fraction · qdd_max``; all joints start and
+    arrive together, in the time the slowest joint needs.
+
+    Parameters
+    ----------
+    robot : Robot
+    q_start, q_goal : array_like, shape (4,)
+        Joints (rad, rad, m, rad), both inside the joint limits.
+    speed_fraction, accel_fraction : float
+        Fractions in (0, 1] of the robot's joint speed and acceleration limits.
+    label : object, optional
+        Tag of the single ``"joint"`` segment.
+
+    Returns
+    -------
+    Trajectory
+
+    Raises
+    ------
+    PlanningError
+        If the start or the goal is outside a joint's limits (joint-space paths between two
+        such points stay inside: every joint moves monotonically).
+    MotionArgumentError
+        For bad arguments.
+    """
+    q0 = check_joints("q_start", q_start)
+    q1 = check_joints("q_goal", q_goal)
+    sf = check_fraction("speed_fraction", speed_fraction)
+    af = check_fraction("accel_fraction", accel_fraction)
+    check_within_limits(robot, q0, what="joint move", label=label, name="(start)")
+    check_within_limits(robot, q1, what="joint move", label=label, name="(goal)")
+    profile = synchronised_profile(q0, q1, robot.qd_max * sf, robot.qdd_max * af)
+    return Trajectory(robot, profile, [Segment(0.0, profile.duration, "joint", label)])
+
+
+def joint_move_time(robot: "Robot", q_start: ArrayLike, q_goal: ArrayLike, *,
+                    speed_fraction: float = 1.0, accel_fraction: float = 1.0) -> float:
+    """Duration (s) :func:`joint_move` would take, without building it."""
+    q0 = check_joints("q_start", q_start)
+    q1 = check_joints("q_goal", q_goal)
+    sf = check_fraction("speed_fraction", speed_fraction)
+    af = check_fraction("accel_fraction", accel_fraction)
+    v, a = robot.qd_max * sf, robot.qdd_max * af
+    return max(fastest_trapezoid(float(d), float(vj), float(aj)).duration
+               for d, vj, aj in zip(q1 - q0, v, a))
