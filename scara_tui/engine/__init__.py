@@ -13,9 +13,15 @@ from .errors import PlanningError, RobotFileError, ScaraError, SimulationError, 
 from .robot import Joint, LinkInertia, Robot
 from .robot_file import load_robot
 from . import dynamics
+from .batch import BatchResult, SimulationCancelled, simulate_batch
+from .control import ControllerConfig
+from .result import Event, SimulationResult
+from .simulate import simulate
 
 __all__ = [
     "Joint", "LinkInertia", "PlanningError", "Robot", "RobotFileError", "ScaraError",
     "SimulationError", "UnreachableError", "load_robot",
     "dynamics",
+    "BatchResult", "ControllerConfig", "Event", "SimulationCancelled", "SimulationResult",
+    "simulate", "simulate_batch",
 ]

@@ -42,6 +42,8 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .errors import SimulationError
+
 if TYPE_CHECKING:
     from .robot import Robot
 
@@ -176,12 +178,12 @@ def solve_mass_matrix(robot: "Robot", q: ArrayLike, rhs: ArrayLike) -> NDArray[n
 
     Raises
     ------
-    ValueError
+    SimulationError
         If the tool's rotary inertia or the quill's mass is zero (H is singular).
     """
     p = lumped_parameters(robot)
     if p.tool_izz <= 0.0 or p.quill_mass <= 0.0:
-        raise ValueError("forward dynamics needs a tool with rotary inertia and a quill with mass "
+        raise SimulationError("forward dynamics needs a tool with rotary inertia and a quill with mass "
                          f"(tool izz = {p.tool_izz} kg·m², quill mass = {p.quill_mass} kg)")
     q, rhs = np.broadcast_arrays(np.asarray(q, dtype=float), np.asarray(rhs, dtype=float))
     c2 = np.cos(q[..., 1])

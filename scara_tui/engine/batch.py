@@ -1,0 +1,286 @@
+"""Stepping N robots together along one reference (parameter sweeps) — and the shared driver
+that :func:`scara_tui.engine.simulate.simulate` uses with N = 1.
+
+The reference is sampled once, vectorised, at t_k = k·dt before the loop; the compiled kernel
+(:mod:`scara_tui.engine.integrate`) then advances all robots in chunks, between which the
+payload schedule is applied and ``progress`` / ``cancel`` are called.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Callable, Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .control import ControllerConfig, control_row, divergence_bounds, plant_row
+from .errors import SimulationError
+from .result import JOINT_NAMES, Event, SimulationResult, limit_events, saturation_events
+from .robot import Robot
+from .units import DEG_PER_RAD, MM_PER_M
+
+#: Largest number of recorded values (samples x robots x 4) one run may allocate per series.
+MAX_RECORDED_VALUES = 40_000_000
+#: Steps between progress / cancel checks (and chunk size of the kernel calls).
+CHUNK_STEPS = 250
+
+
+class SimulationCancelled(SimulationError):
+    """The ``cancel`` callback asked the run to stop; ``time`` says where it was."""
+
+
+@dataclass(frozen=True)
+class Reference:
+    """A trajectory sampled on the simulation grid: t (S+1,), q, qd, qdd (S+1, 4), segment."""
+
+    t: NDArray[np.float64]
+    q: NDArray[np.float64]
+    qd: NDArray[np.float64]
+    qdd: NDArray[np.float64]
+    segment: NDArray[np.int64]
+
+
+def sample_reference(trajectory: Any, dt: float) -> Reference:
+    """Sample ``trajectory`` (anything with ``.duration`` and ``.sample(t)``) every ``dt`` s.
+
+    The grid runs from 0 to the first multiple of dt at or after the duration.
+    """
+    if not (isinstance(dt, (int, float)) and math.isfinite(dt) and 0.0 < dt <= 0.1):
+        raise SimulationError(f"time step dt must be in (0, 0.1] s, got {dt!r}")
+    duration = float(trajectory.duration)
+    if not (math.isfinite(duration) and duration >= 0.0):
+        raise SimulationError(f"trajectory duration must be finite and non-negative, got {duration!r} s")
+    steps = max(1, math.ceil(duration / dt - 1e-9))
+    t = np.arange(steps + 1) * dt
+    sample = trajectory.sample(t)
+    arrays = [np.ascontiguousarray(np.asarray(getattr(sample, name), dtype=float)) for name in ("q", "qd", "qdd")]
+    for name, arr in zip(("q", "qd", "qdd"), arrays):
+        if arr.shape != (t.size, 4):
+            raise SimulationError(f"trajectory sample {name!r} has shape {arr.shape}, expected {(t.size, 4)}")
+        if not np.all(np.isfinite(arr)):
+            bad = int(np.argmax(~np.all(np.isfinite(arr), axis=1)))
+            raise SimulationError(f"trajectory sample {name!r} is not finite at t = {t[bad]:.3f} s", time=float(t[bad]))
+    segment = getattr(sample, "segment", None)
+    segment = np.zeros(t.size, dtype=np.int64) if segment is None else np.asarray(segment, dtype=np.int64)
+    return Reference(t, arrays[0], arrays[1], arrays[2], segment)
+
+
+def _as_rows(value: ArrayLike | None, default: NDArray[np.float64], n: int, name: str) -> NDArray[np.float64]:
+    arr = default if value is None else np.asarray(value, dtype=float)
+    if arr.shape not in ((4,), (n, 4)) or not np.all(np.isfinite(arr)):
+        raise SimulationError(f"{name} must be 4 finite numbers (or {n} rows of 4), got shape {arr.shape}")
+    return np.ascontiguousarray(np.broadcast_to(arr, (n, 4)), dtype=float)
+
+
+def _payload_steps(schedule: Sequence[tuple[float, float, float]], dt: float, steps: int) -> list[tuple[int, float, float, float]]:
+    out = []
+    for entry in schedule:
+        try:
+            time, mass, izz = (float(v) for v in entry)
+        except (TypeError, ValueError):
+            raise SimulationError(f"payload schedule entries are (time s, mass kg, izz kg·m²), got {entry!r}") from None
+        if not (math.isfinite(time) and time >= 0.0 and math.isfinite(mass) and mass >= 0.0
+                and math.isfinite(izz) and izz >= 0.0):
+            raise SimulationError(f"payload schedule entry {entry!r}: time, mass and izz must be finite and ≥ 0")
+        k = math.ceil(time / dt - 1e-9)
+        if k <= steps:
+            out.append((k, time, mass, izz))
+    return sorted(out, key=lambda e: e[0])
+
+
+@dataclass(frozen=True)
+class RawRun:
+    """Kernel output: arrays (S+1, N, 4), flags, divergence sample per robot (-1 = none)."""
+
+    ref: Reference
+    q: NDArray[np.float64]
+    qd: NDArray[np.float64]
+    tau: NDArray[np.float64]
+    over: NDArray[np.bool_]
+    diverged: NDArray[np.int64]
+    payload_events: tuple[Event, ...]
+
+
+def run(plants: Sequence[Robot], configs: Sequence[ControllerConfig], ref: Reference, dt: float,
+        q0: NDArray[np.float64], qd0: NDArray[np.float64],
+        payload_schedule: Sequence[tuple[float, float, float]] = (),
+        progress: Callable[[float], None] | None = None,
+        cancel: Callable[[], bool] | None = None) -> RawRun:
+    """Simulate N robots (plant ``plants[i]`` under ``configs[i]``) on one sampled reference."""
+    from . import integrate
+
+    n = len(plants)
+    steps = ref.t.size - 1
+    if ref.t.size * n * 4 > MAX_RECORDED_VALUES:
+        raise SimulationError(f"{n} robot(s) x {ref.t.size} samples is too much to record; "
+                              "use a larger dt, a shorter motion or fewer robots")
+    plant = np.stack([plant_row(r) for r in plants])
+    ctrl = np.stack([control_row(r, c) for r, c in zip(plants, configs)])
+    state = np.ascontiguousarray(np.concatenate([q0, qd0], axis=1))
+    out_q = np.empty((steps + 1, n, 4))
+    out_v = np.empty((steps + 1, n, 4))
+    out_tau = np.full((steps + 1, n, 4), np.nan)
+    flags = np.zeros((steps + 1, n, 4), dtype=np.int8)
+    diverged = np.full(n, -1, dtype=np.int64)
+    out_q[0], out_v[0] = q0, qd0
+
+    changes = _payload_steps(payload_schedule, dt, steps)
+    bounds = sorted({0, steps, *range(0, steps, CHUNK_STEPS), *(k for k, *_ in changes)})
+    pending = list(changes)
+    payload_events = []
+    for k0, k1 in zip(bounds[:-1], bounds[1:]):
+        while pending and pending[0][0] <= k0:
+            _, when, mass, izz = pending.pop(0)
+            plants = [r.with_payload(mass, izz) for r in plants]
+            plant = np.stack([plant_row(r) for r in plants])
+            ctrl = np.stack([control_row(r, c) for r, c in zip(plants, configs)])
+            seg = int(ref.segment[k0])
+            payload_events.append(Event(float(ref.t[k0]), "payload", None,
+                                        f"payload set to {mass:g} kg, {izz:g} kg·m² at t = {ref.t[k0]:.3f} s "
+                                        f"(scheduled {when:g} s, segment {seg})", seg))
+        if cancel is not None and cancel():
+            raise SimulationCancelled(f"simulation cancelled at t = {ref.t[k0]:.3f} s", time=float(ref.t[k0]))
+        integrate.run_steps(ref.q, ref.qd, ref.qdd, dt, plant, ctrl, state, k0, k1,
+                            out_q, out_v, out_tau, flags, diverged)
+        if progress is not None:
+            progress(k1 / steps)
+        if np.all(diverged >= 0):
+            break
+    integrate.final_effort(ref.q, ref.qd, ref.qdd, plant, ctrl, state, steps, out_tau, flags, diverged)
+    for i in np.flatnonzero(diverged >= 0):
+        out_q[diverged[i] + 1:, i] = np.nan
+        out_v[diverged[i] + 1:, i] = np.nan
+    return RawRun(ref, out_q, out_v, out_tau, flags.astype(bool), diverged, tuple(payload_events))
+
+
+def divergence_message(raw: RawRun, i: int, robot: Robot) -> tuple[float, str]:
+    """(time, message) of robot i's divergence: which joint and by how much."""
+    k = int(raw.diverged[i])
+    t = float(raw.ref.t[k])
+    q, qd = raw.q[k, i], raw.qd[k, i]
+    seg = int(raw.ref.segment[k])
+    if not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
+        return t, f"simulation diverged at t = {t:.3f} s (segment {seg}): the state is no longer finite"
+    pos_bound, vel_bound = divergence_bounds(robot)
+    pos_err = np.abs(raw.ref.q[k] - q) / pos_bound
+    vel_err = np.abs(raw.ref.qd[k] - qd) / vel_bound
+    j = int(np.argmax(np.maximum(pos_err, vel_err)))
+    scale, unit = (MM_PER_M, "mm") if j == 2 else (DEG_PER_RAD, "°")
+    if pos_err[j] >= vel_err[j]:
+        what = (f"position error {abs(raw.ref.q[k, j] - q[j]) * scale:.1f} {unit} exceeds the joint's whole "
+                f"travel {pos_bound[j] * scale:.1f} {unit}")
+    else:
+        what = (f"velocity error {abs(raw.ref.qd[k, j] - qd[j]) * scale:.1f} {unit}/s exceeds 10x the rated "
+                f"speed ({vel_bound[j] * scale:.1f} {unit}/s)")
+    return t, (f"simulation diverged at t = {t:.3f} s (segment {seg}): joint {j + 1} ({JOINT_NAMES[j]}) {what}; "
+               "lower the gains or the speed, or use a smaller dt")
+
+
+def row_result(raw: RawRun, i: int, robot: Robot, config: ControllerConfig, dt: float,
+               extra_events: Sequence[Event] = ()) -> SimulationResult:
+    """Robot i's run as a :class:`SimulationResult`, with its events."""
+    ref = raw.ref
+    q = raw.q[:, i].copy()
+    tau = raw.tau[:, i].copy()
+    finite = np.all(np.isfinite(q), axis=1)
+    events = list(raw.payload_events) + list(extra_events)
+    events += saturation_events(ref.t, raw.over[:, i], tau, robot.effort_max, ref.segment, config.saturate)
+    events += limit_events(ref.t[finite], q[finite], robot.q_lower, robot.q_upper, ref.segment[finite])
+    events.sort(key=lambda e: (e.time, e.kind, -1 if e.joint is None else e.joint))
+    return SimulationResult(
+        t=ref.t, q_d=ref.q, qd_d=ref.qd, qdd_d=ref.qdd, q=q, qd=raw.qd[:, i].copy(), tau=tau,
+        x_d=robot.fk(ref.q), x=robot.fk(q), segment=ref.segment, events=tuple(events),
+        robot=robot, controller=config, dt=dt)
+
+
+@dataclass(frozen=True, eq=False)
+class BatchResult:
+    """N runs on one reference.
+
+    Attributes
+    ----------
+    t : ndarray, shape (T,)
+    q_d, qd_d, qdd_d : ndarray, shape (T, 4)
+        The shared reference.
+    q, qd, tau : ndarray, shape (N, T, 4)
+        Per robot (NaN after a robot's divergence).
+    over_limit : ndarray of bool, shape (N, T, 4)
+        Commanded effort beyond the actuator limit.
+    diverged_at : ndarray, shape (N,)
+        Time (s) each robot's run diverged, NaN if it did not.
+    robots, controllers : tuple
+        The plant (at t = 0) and controller of each row.
+    dt : float
+    """
+
+    t: NDArray[np.float64]
+    q_d: NDArray[np.float64]
+    qd_d: NDArray[np.float64]
+    qdd_d: NDArray[np.float64]
+    q: NDArray[np.float64]
+    qd: NDArray[np.float64]
+    tau: NDArray[np.float64]
+    over_limit: NDArray[np.bool_]
+    diverged_at: NDArray[np.float64]
+    robots: tuple[Robot, ...]
+    controllers: tuple[ControllerConfig, ...]
+    dt: float
+    _raw: RawRun
+
+    def __len__(self) -> int:
+        return len(self.robots)
+
+    def result(self, i: int) -> SimulationResult:
+        """Row i as a :class:`SimulationResult` (with a "divergence" event if it diverged)."""
+        extra = []
+        if self._raw.diverged[i] >= 0:
+            time, message = divergence_message(self._raw, i, self.robots[i])
+            k = int(self._raw.diverged[i])
+            extra.append(Event(time, "divergence", None, message, int(self._raw.ref.segment[k])))
+        return row_result(self._raw, i, self.robots[i], self.controllers[i], self.dt, extra)
+
+
+def simulate_batch(robots: Robot | Sequence[Robot], trajectory: Any,
+                   controllers: ControllerConfig | Sequence[ControllerConfig] = ControllerConfig(), *,
+                   dt: float = 1e-3, q0: ArrayLike | None = None, qd0: ArrayLike | None = None,
+                   payload_schedule: Sequence[tuple[float, float, float]] = (),
+                   progress: Callable[[float], None] | None = None,
+                   cancel: Callable[[], bool] | None = None) -> BatchResult:
+    """Simulate N robots together on one trajectory (sweeps over payload, gains, model error).
+
+    Parameters
+    ----------
+    robots : Robot or sequence of N Robots
+        The plants (e.g. ``[robot.with_payload(m) for m in masses]``); one Robot is repeated.
+    trajectory : object with ``.duration`` and ``.sample(t)``
+    controllers : ControllerConfig or sequence of N
+        One config is repeated. N is the longer of the two sequences.
+    dt, q0, qd0, payload_schedule, progress, cancel
+        As for :func:`scara_tui.engine.simulate.simulate`; q0, qd0 may be (4,) or (N, 4). The
+        payload schedule applies to every robot.
+
+    Returns
+    -------
+    BatchResult
+        Row i equals ``simulate(robots[i], trajectory, controllers[i], ...)``. A diverging row
+        does not stop the others; see ``diverged_at``.
+    """
+    robot_list = [robots] if isinstance(robots, Robot) else list(robots)
+    config_list = [controllers] if isinstance(controllers, ControllerConfig) else list(controllers)
+    n = max(len(robot_list), len(config_list))
+    if n == 0 or len(robot_list) not in (1, n) or len(config_list) not in (1, n):
+        raise SimulationError(f"simulate_batch needs matching numbers of robots ({len(robot_list)}) "
+                              f"and controllers ({len(config_list)}), or one of either")
+    robot_list = robot_list * (n // len(robot_list))
+    config_list = config_list * (n // len(config_list))
+    ref = sample_reference(trajectory, dt)
+    start = _as_rows(q0, ref.q[0], n, "q0")
+    rate = _as_rows(qd0, ref.qd[0], n, "qd0")
+    raw = run(robot_list, config_list, ref, dt, start, rate, payload_schedule, progress, cancel)
+    diverged_at = np.where(raw.diverged >= 0, ref.t[np.maximum(raw.diverged, 0)], np.nan)
+    return BatchResult(
+        t=ref.t, q_d=ref.q, qd_d=ref.qd, qdd_d=ref.qdd, q=raw.q.transpose(1, 0, 2),
+        qd=raw.qd.transpose(1, 0, 2), tau=raw.tau.transpose(1, 0, 2), over_limit=raw.over.transpose(1, 0, 2),
+        diverged_at=diverged_at, robots=tuple(robot_list), controllers=tuple(config_list), dt=dt, _raw=raw)

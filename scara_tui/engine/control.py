@@ -1,0 +1,196 @@
+"""Computed-torque control (seed §5, eq. 6 and Fig. 8).
+
+The control law, evaluated once per integration step and held over it (zero-order hold)::
+
+    τ = Ĥ(q) (q̈_d + K_v (q̇_d − q̇) + K_p (q_d − q)) + ĥ(q, q̇) + Ĝ(q)
+
+(Ĥ, ĥ, Ĝ) are the controller's own model of the robot: the plant with the masses and inertias
+scaled by the configured errors and, unless ``payload_known``, without the payload. The three
+compensations of Fig. 8 can be switched off one by one:
+
+1. inertia — off: Ĥ is the constant diagonal matrix diag(Ĥ(q_home)), the model's inertia at
+   the home pose (a decoupled PD with a fixed per-joint inertia scaling);
+2. Coriolis/centrifugal — off: ĥ = 0;
+3. gravity — off: Ĝ = 0.
+
+With a perfect model and every compensation on, the error e = q_d − q obeys
+ë + K_v ė + K_p e = 0 (eq. 8) on every joint; the default gains K_p = ω², K_v = 2ω make it
+critically damped with bandwidth ω.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .dynamics import lumped_parameters
+from .errors import SimulationError
+from .robot import LinkInertia, Robot
+
+#: Default closed-loop bandwidth ω (rad/s): Kp = ω², Kv = 2ω.
+DEFAULT_BANDWIDTH = 25.0
+
+
+def _gain_tuple(name: str, value: ArrayLike | None) -> tuple[float, float, float, float] | None:
+    if value is None:
+        return None
+    arr = np.asarray(value, dtype=float)
+    if arr.shape == ():
+        arr = np.full(4, float(arr))
+    if arr.shape != (4,) or not np.all(np.isfinite(arr)) or np.any(arr < 0.0):
+        raise SimulationError(f"controller {name} must be 4 finite non-negative numbers, got {value!r}")
+    return tuple(float(v) for v in arr)  # type: ignore[return-value]
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    """Settings of the computed-torque controller.
+
+    Attributes
+    ----------
+    bandwidth : float
+        ω (rad/s) of the default gains Kp = ω² (1/s²), Kv = 2ω (1/s).
+    kp, kv : array_like of 4 floats or None
+        Per-joint overrides of Kp (1/s²) and Kv (1/s); stored as tuples of 4 floats.
+    compensate_inertia, compensate_bias, compensate_gravity : bool
+        Blocks 1, 2, 3 of the seed's Fig. 8.
+    mass_error_pct, inertia_error_pct : float
+        The model's masses / moments of inertia are the plant's times (1 + pct/100).
+    payload_known : bool
+        False: the controller's model never includes the payload.
+    saturate : bool
+        Clip the commanded effort at the actuators' limits (``robot.effort_max``).
+    """
+
+    bandwidth: float = DEFAULT_BANDWIDTH
+    kp: ArrayLike | None = None
+    kv: ArrayLike | None = None
+    compensate_inertia: bool = True
+    compensate_bias: bool = True
+    compensate_gravity: bool = True
+    mass_error_pct: float = 0.0
+    inertia_error_pct: float = 0.0
+    payload_known: bool = True
+    saturate: bool = True
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.bandwidth) and self.bandwidth > 0.0):
+            raise SimulationError(f"controller bandwidth must be a positive number of rad/s, got {self.bandwidth!r}")
+        for name in ("mass_error_pct", "inertia_error_pct"):
+            pct = getattr(self, name)
+            if not (math.isfinite(pct) and pct > -100.0):
+                raise SimulationError(f"controller {name} must be above -100 %, got {pct!r}")
+        object.__setattr__(self, "kp", _gain_tuple("kp", self.kp))
+        object.__setattr__(self, "kv", _gain_tuple("kv", self.kv))
+
+    def gains(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """(Kp, Kv), each shape (4,): the overrides where given, else ω² and 2ω."""
+        kp = np.array(self.kp) if self.kp is not None else np.full(4, self.bandwidth ** 2)
+        kv = np.array(self.kv) if self.kv is not None else np.full(4, 2.0 * self.bandwidth)
+        return kp, kv
+
+    def to_dict(self) -> dict[str, object]:
+        """JSON-ready settings (gains in 1/s² and 1/s)."""
+        kp, kv = self.gains()
+        return {
+            "bandwidth_rad_s": self.bandwidth, "kp_1_s2": kp.tolist(), "kv_1_s": kv.tolist(),
+            "compensate_inertia": self.compensate_inertia, "compensate_bias": self.compensate_bias,
+            "compensate_gravity": self.compensate_gravity, "mass_error_pct": self.mass_error_pct,
+            "inertia_error_pct": self.inertia_error_pct, "payload_known": self.payload_known,
+            "saturate": self.saturate,
+        }
+
+
+def _scaled(body: LinkInertia, mass_factor: float, inertia_factor: float) -> LinkInertia:
+    return LinkInertia(body.mass * mass_factor, body.com, body.izz * inertia_factor)
+
+
+def controller_model(robot: Robot, config: ControllerConfig) -> Robot:
+    """The controller's model of ``robot``: masses/inertias scaled by the configured errors.
+
+    The payload is dropped when ``config.payload_known`` is False.
+    """
+    mf = 1.0 + config.mass_error_pct / 100.0
+    jf = 1.0 + config.inertia_error_pct / 100.0
+    payload = robot.payload if config.payload_known else LinkInertia(0.0, 0.0, 0.0)
+    return replace(
+        robot,
+        link1_inertia=_scaled(robot.link1_inertia, mf, jf),
+        link2_inertia=_scaled(robot.link2_inertia, mf, jf),
+        quill_inertia=_scaled(robot.quill_inertia, mf, jf),
+        tool_inertia=_scaled(robot.tool_inertia, mf, jf),
+        payload=_scaled(payload, mf, jf),
+    )
+
+
+def constant_inertia_estimate(model: Robot) -> NDArray[np.float64]:
+    """diag(Ĥ(q_home)), shape (4,): the inertia used when inertia compensation is off."""
+    return np.diag(model.mass_matrix(model.home())).copy()
+
+
+def computed_torque(robot: Robot, config: ControllerConfig, q: ArrayLike, qd: ArrayLike,
+                    q_d: ArrayLike, qd_d: ArrayLike, qdd_d: ArrayLike) -> NDArray[np.float64]:
+    """Eq. (6) for the plant ``robot`` under ``config``, before saturation, shape (..., 4).
+
+    A vectorised reference implementation (the simulator's fast kernel computes the same law;
+    the tests compare the two).
+    """
+    model = controller_model(robot, config)
+    kp, kv = config.gains()
+    q, qd = np.asarray(q, dtype=float), np.asarray(qd, dtype=float)
+    u = np.asarray(qdd_d, dtype=float) + kv * (np.asarray(qd_d, dtype=float) - qd) + kp * (np.asarray(q_d, dtype=float) - q)
+    if config.compensate_inertia:
+        tau = np.einsum("...ij,...j->...i", model.mass_matrix(q), u)
+    else:
+        tau = constant_inertia_estimate(model) * u
+    if config.compensate_bias:
+        tau = tau + model.bias(q, qd)
+    if config.compensate_gravity:
+        tau = tau + model.gravity_torque(q)
+    return tau
+
+
+# ----------------------------------------------------------------------- kernel parameter rows
+# Layout of the rows handed to the integration kernel (scara_tui.engine.integrate).
+PLANT_WIDTH = 22   # α−T, β, δ−T, 1/T, 1/M, g·M, viscous(4), coulomb(4), 1/ε(4), effort max(4)
+CONTROL_WIDTH = 33  # α, β, δ, T, M, g·M, Kp(4), Kv(4), flags(3), diag Ĥ(4), clip(4), bounds(8)
+
+
+def plant_row(robot: Robot) -> NDArray[np.float64]:
+    """The plant's parameters packed for the kernel, shape (PLANT_WIDTH,)."""
+    from .dynamics import COULOMB_SMOOTHING, friction_coefficients
+    p = lumped_parameters(robot)
+    if p.tool_izz <= 0.0 or p.quill_mass <= 0.0:
+        raise SimulationError(
+            f"robot {robot.name!r} cannot be simulated: the tool's rotary inertia "
+            f"({p.tool_izz} kg·m²) and the quill's mass ({p.quill_mass} kg) must be positive")
+    viscous, coulomb = friction_coefficients(robot)
+    return np.concatenate([
+        [p.alpha - p.tool_izz, p.beta, p.delta - p.tool_izz, 1.0 / p.tool_izz, 1.0 / p.quill_mass, p.weight],
+        viscous, coulomb, 1.0 / COULOMB_SMOOTHING, robot.effort_max,
+    ])
+
+
+def divergence_bounds(robot: Robot) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Tracking-error bounds beyond which a run counts as diverged, each shape (4,).
+
+    Position: the joint's whole travel (upper − lower limit). Velocity: 10x its rated speed.
+    """
+    return robot.q_upper - robot.q_lower, 10.0 * robot.qd_max
+
+
+def control_row(robot: Robot, config: ControllerConfig) -> NDArray[np.float64]:
+    """The controller's model, gains and switches packed for the kernel, shape (CONTROL_WIDTH,)."""
+    model = controller_model(robot, config)
+    p = lumped_parameters(model)
+    kp, kv = config.gains()
+    flags = [float(config.compensate_inertia), float(config.compensate_bias), float(config.compensate_gravity)]
+    clip = robot.effort_max if config.saturate else np.full(4, np.inf)
+    pos_bound, vel_bound = divergence_bounds(robot)
+    return np.concatenate([
+        [p.alpha, p.beta, p.delta, p.tool_izz, p.quill_mass, p.weight], kp, kv, flags,
+        constant_inertia_estimate(model), clip, pos_bound, vel_bound,
+    ])

@@ -1,0 +1,199 @@
+"""The compiled simulation kernel: computed-torque control held over each step, plant by RK4.
+
+One code path serves the single-robot run (N = 1) and the batch (N robots on one reference).
+It is compiled with numba (``cache=True``: the machine code is stored beside this file, or in
+the user's cache folder, and reused by later processes); :func:`warm_up` compiles or loads it
+ahead of the first simulation. Measured figures: benchmarks/bench_simulation.py.
+
+The kernel works on packed parameter rows, see :func:`scara_tui.engine.control.plant_row` and
+:func:`scara_tui.engine.control.control_row` for their layout. Per step k (time t_k = k·dt):
+
+1. the controller computes τ_k from the state at t_k and the reference sampled at t_k;
+2. τ_k is clipped at the actuator limits (when the row says so) and flagged when over them;
+3. the plant H q̈ + h + G + friction = τ_k is integrated from t_k to t_k+1 by classic RK4
+   with τ_k held constant (zero-order hold);
+4. the run of that robot stops (``diverged[n] = k + 1``) if the state is not finite or the
+   tracking error leaves the bounds in the control row.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True)
+def _accel(q2, v1, v2, v3, v4, t1, t2, t3, t4, p):  # pragma: no cover - compiled
+    """Plant accelerations (4 floats) at joint-2 angle q2 and rates v under efforts t."""
+    beta = p[1]
+    c2 = math.cos(q2)
+    bs = beta * math.sin(q2)
+    r4 = t4 - p[9] * v4 - p[13] * math.tanh(v4 * p[17])
+    r1 = t1 + bs * (2.0 * v1 + v2) * v2 - p[6] * v1 - p[10] * math.tanh(v1 * p[14]) + r4
+    r2 = t2 - bs * v1 * v1 - p[7] * v2 - p[11] * math.tanh(v2 * p[15]) + r4
+    a = p[0] + 2.0 * beta * c2
+    b = p[2] + beta * c2
+    d = p[2]
+    det = a * d - b * b
+    x1 = (d * r1 - b * r2) / det
+    x2 = (a * r2 - b * r1) / det
+    x3 = (t3 + p[5] - p[8] * v3 - p[12] * math.tanh(v3 * p[16])) * p[4]
+    return x1, x2, x3, x1 + x2 + r4 * p[3]
+
+
+@njit(cache=True)
+def _effort(q1, q2, q3, q4, v1, v2, v3, v4, rq, rv, ra, c):  # pragma: no cover - compiled
+    """Computed-torque law, eq. (6), before clipping (4 floats)."""
+    u1 = ra[0] + c[10] * (rv[0] - v1) + c[6] * (rq[0] - q1)
+    u2 = ra[1] + c[11] * (rv[1] - v2) + c[7] * (rq[1] - q2)
+    u3 = ra[2] + c[12] * (rv[2] - v3) + c[8] * (rq[2] - q3)
+    u4 = ra[3] + c[13] * (rv[3] - v4) + c[9] * (rq[3] - q4)
+    alpha, beta, delta, tool, mass = c[0], c[1], c[2], c[3], c[4]
+    if c[14] != 0.0:
+        c2 = math.cos(q2)
+        h11 = alpha + 2.0 * beta * c2
+        h12 = delta + beta * c2
+        t1 = h11 * u1 + h12 * u2 - tool * u4
+        t2 = h12 * u1 + delta * u2 - tool * u4
+        t3 = mass * u3
+        t4 = tool * (u4 - u1 - u2)
+    else:
+        t1 = c[17] * u1
+        t2 = c[18] * u2
+        t3 = c[19] * u3
+        t4 = c[20] * u4
+    if c[15] != 0.0:
+        bs = beta * math.sin(q2)
+        t1 -= bs * (2.0 * v1 + v2) * v2
+        t2 += bs * v1 * v1
+    if c[16] != 0.0:
+        t3 -= c[5]
+    return t1, t2, t3, t4
+
+
+@njit(cache=True)
+def _limit(t, j, p, c, flags, k, n):  # pragma: no cover - compiled
+    """Flag an effort over the actuator's limit and clip it when the control row says so."""
+    if abs(t) > p[18 + j]:
+        flags[k, n, j] = 1
+    clip = c[21 + j]
+    if t > clip:
+        return clip
+    if t < -clip:
+        return -clip
+    return t
+
+
+@njit(cache=True)
+def final_effort(ref_q, ref_v, ref_a, plant, ctrl, state, k, out_tau, out_flag, diverged):  # pragma: no cover
+    """Controller output at sample k (the last one), without integrating."""
+    for n in range(plant.shape[0]):
+        if diverged[n] >= 0:
+            continue
+        p = plant[n]
+        c = ctrl[n]
+        s = state[n]
+        t1, t2, t3, t4 = _effort(s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7],
+                                 ref_q[k], ref_v[k], ref_a[k], c)
+        out_tau[k, n, 0] = _limit(t1, 0, p, c, out_flag, k, n)
+        out_tau[k, n, 1] = _limit(t2, 1, p, c, out_flag, k, n)
+        out_tau[k, n, 2] = _limit(t3, 2, p, c, out_flag, k, n)
+        out_tau[k, n, 3] = _limit(t4, 3, p, c, out_flag, k, n)
+
+
+@njit(cache=True)
+def run_steps(ref_q, ref_v, ref_a, dt, plant, ctrl, state, k0, k1,
+              out_q, out_v, out_tau, out_flag, diverged):  # pragma: no cover - compiled
+    """Advance every live robot from sample k0 to sample k1.
+
+    Parameters
+    ----------
+    ref_q, ref_v, ref_a : ndarray, shape (S+1, 4)
+        Reference joints, rates, accelerations at t_k = k·dt.
+    dt : float
+        Step (s).
+    plant : ndarray, shape (N, PLANT_WIDTH)
+    ctrl : ndarray, shape (N, CONTROL_WIDTH)
+    state : ndarray, shape (N, 8)
+        (q, q̇) at sample k0 on entry, at k1 (or at divergence) on return.
+    k0, k1 : int
+        Sample range; steps k0..k1-1 are taken.
+    out_q, out_v : ndarray, shape (S+1, N, 4)
+        Written at samples k0+1..k1.
+    out_tau : ndarray, shape (S+1, N, 4)
+        Applied (clipped) effort, written at samples k0..k1-1.
+    out_flag : ndarray of int8, shape (S+1, N, 4)
+        Set to 1 where the commanded effort exceeded the actuator limit.
+    diverged : ndarray of int64, shape (N,)
+        -1 while a robot runs; set to the sample index where its run diverged.
+    """
+    half = 0.5 * dt
+    sixth = dt / 6.0
+    for k in range(k0, k1):
+        for n in range(plant.shape[0]):
+            if diverged[n] >= 0:
+                continue
+            p = plant[n]
+            c = ctrl[n]
+            s = state[n]
+            q1, q2, q3, q4 = s[0], s[1], s[2], s[3]
+            v1, v2, v3, v4 = s[4], s[5], s[6], s[7]
+            t1, t2, t3, t4 = _effort(q1, q2, q3, q4, v1, v2, v3, v4, ref_q[k], ref_v[k], ref_a[k], c)
+            t1 = _limit(t1, 0, p, c, out_flag, k, n)
+            t2 = _limit(t2, 1, p, c, out_flag, k, n)
+            t3 = _limit(t3, 2, p, c, out_flag, k, n)
+            t4 = _limit(t4, 3, p, c, out_flag, k, n)
+            out_tau[k, n, 0] = t1
+            out_tau[k, n, 1] = t2
+            out_tau[k, n, 2] = t3
+            out_tau[k, n, 3] = t4
+            # RK4 stages; only q2 enters the accelerations, the other positions follow the rates.
+            a1, a2, a3, a4 = _accel(q2, v1, v2, v3, v4, t1, t2, t3, t4, p)
+            w1, w2, w3, w4 = v1 + half * a1, v2 + half * a2, v3 + half * a3, v4 + half * a4
+            b1, b2, b3, b4 = _accel(q2 + half * v2, w1, w2, w3, w4, t1, t2, t3, t4, p)
+            x1, x2, x3, x4 = v1 + half * b1, v2 + half * b2, v3 + half * b3, v4 + half * b4
+            e1, e2, e3, e4 = _accel(q2 + half * w2, x1, x2, x3, x4, t1, t2, t3, t4, p)
+            y1, y2, y3, y4 = v1 + dt * e1, v2 + dt * e2, v3 + dt * e3, v4 + dt * e4
+            d1, d2, d3, d4 = _accel(q2 + dt * x2, y1, y2, y3, y4, t1, t2, t3, t4, p)
+            q1 += sixth * (v1 + 2.0 * (w1 + x1) + y1)
+            q2 += sixth * (v2 + 2.0 * (w2 + x2) + y2)
+            q3 += sixth * (v3 + 2.0 * (w3 + x3) + y3)
+            q4 += sixth * (v4 + 2.0 * (w4 + x4) + y4)
+            v1 += sixth * (a1 + 2.0 * (b1 + e1) + d1)
+            v2 += sixth * (a2 + 2.0 * (b2 + e2) + d2)
+            v3 += sixth * (a3 + 2.0 * (b3 + e3) + d3)
+            v4 += sixth * (a4 + 2.0 * (b4 + e4) + d4)
+            s[0], s[1], s[2], s[3] = q1, q2, q3, q4
+            s[4], s[5], s[6], s[7] = v1, v2, v3, v4
+            j = k + 1
+            out_q[j, n, 0], out_q[j, n, 1], out_q[j, n, 2], out_q[j, n, 3] = q1, q2, q3, q4
+            out_v[j, n, 0], out_v[j, n, 1], out_v[j, n, 2], out_v[j, n, 3] = v1, v2, v3, v4
+            rq = ref_q[j]
+            rv = ref_v[j]
+            ok = True
+            for i in range(4):
+                # "not (a <= b)" is also true for NaN
+                if not (abs(rq[i] - s[i]) <= c[25 + i] and abs(rv[i] - s[4 + i]) <= c[29 + i]):
+                    ok = False
+            if not ok:
+                diverged[n] = j
+
+
+def warm_up() -> float:
+    """Compile the kernel (or load it from numba's cache) with a tiny run; returns seconds taken."""
+    from .control import CONTROL_WIDTH, PLANT_WIDTH
+    start = time.perf_counter()
+    ref = np.zeros((3, 4))
+    plant = np.ones((1, PLANT_WIDTH))
+    ctrl = np.ones((1, CONTROL_WIDTH))
+    ctrl[0, 21:] = np.inf
+    out = np.zeros((3, 1, 4))
+    flags = np.zeros((3, 1, 4), dtype=np.int8)
+    diverged = np.full(1, -1, dtype=np.int64)
+    state = np.zeros((1, 8))
+    run_steps(ref, ref, ref, 1e-3, plant, ctrl, state, 0, 2, out, out.copy(), out.copy(), flags, diverged)
+    final_effort(ref, ref, ref, plant, ctrl, state, 2, out, flags, diverged)
+    return time.perf_counter() - start

@@ -1,0 +1,155 @@
+"""What a simulation returns: the time series and the events found in them."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .units import DEG_PER_RAD, MM_PER_M
+
+if TYPE_CHECKING:
+    from .control import ControllerConfig
+    from .robot import Robot
+
+JOINT_NAMES = ("θ1", "θ2", "d3", "θ4")
+EFFORT_UNITS = ("N·m", "N·m", "N", "N·m")
+
+
+@dataclass(frozen=True)
+class Event:
+    """Something notable during a run.
+
+    Attributes
+    ----------
+    time : float
+        When it started (s).
+    kind : str
+        ``"saturation"`` (commanded effort beyond the actuator limit), ``"limit"`` (joint
+        outside its position limits), ``"divergence"``, ``"payload"`` (payload changed).
+    joint : int or None
+        Joint index 0-3, or None.
+    message : str
+        Human-readable, in mm / degrees / N·m.
+    segment : int
+        Trajectory segment active at ``time`` (-1 if unknown).
+    end : float or None
+        When the episode ended (s); None for instantaneous events.
+    """
+
+    time: float
+    kind: str
+    joint: int | None
+    message: str
+    segment: int = -1
+    end: float | None = None
+
+    def to_dict(self) -> dict[str, object]:
+        """JSON-ready form (times in s)."""
+        return {"time_s": self.time, "end_s": self.end, "kind": self.kind, "joint": self.joint,
+                "segment": self.segment, "message": self.message}
+
+
+@dataclass(frozen=True, eq=False)
+class SimulationResult:
+    """Time series of one run, sampled every ``dt`` from t = 0 (SI units).
+
+    Attributes
+    ----------
+    t : ndarray, shape (N,)
+        s.
+    q_d, qd_d, qdd_d : ndarray, shape (N, 4)
+        Reference joints, rates, accelerations.
+    q, qd : ndarray, shape (N, 4)
+        Simulated joints and rates.
+    tau : ndarray, shape (N, 4)
+        Effort applied from t[k] to t[k+1] (after clipping) (N·m, N·m, N, N·m).
+    x_d, x : ndarray, shape (N, 4)
+        Desired and actual tool pose (x, y, z, roll) (m, m, m, rad), by forward kinematics.
+    segment : ndarray of int, shape (N,)
+        Reference segment index of each sample (0 when the reference has none).
+    events : tuple of Event
+        Saturations, limit hits, payload changes, in time order.
+    robot : Robot
+        The plant at t = 0.
+    controller : ControllerConfig
+    dt : float
+        Integration step (s).
+    """
+
+    t: NDArray[np.float64]
+    q_d: NDArray[np.float64]
+    qd_d: NDArray[np.float64]
+    qdd_d: NDArray[np.float64]
+    q: NDArray[np.float64]
+    qd: NDArray[np.float64]
+    tau: NDArray[np.float64]
+    x_d: NDArray[np.float64]
+    x: NDArray[np.float64]
+    segment: NDArray[np.int64]
+    events: tuple[Event, ...]
+    robot: "Robot"
+    controller: "ControllerConfig"
+    dt: float
+
+    @property
+    def error(self) -> NDArray[np.float64]:
+        """Tracking error e = q_d − q, shape (N, 4)."""
+        return self.q_d - self.q
+
+    @property
+    def duration(self) -> float:
+        """Time of the last sample (s)."""
+        return float(self.t[-1])
+
+
+def _joint_value(joint: int, value: float) -> str:
+    if joint == 2:
+        return f"{value * MM_PER_M:.1f} mm"
+    return f"{value * DEG_PER_RAD:.1f}°"
+
+
+def episodes(active: NDArray[np.bool_]) -> list[tuple[int, int, int]]:
+    """Runs of True along axis 0 of an (N, J) mask: (start, stop (exclusive), column), by time."""
+    padded = np.zeros((active.shape[0] + 2, active.shape[1]), dtype=np.int8)
+    padded[1:-1] = active
+    change = np.diff(padded, axis=0)
+    starts = np.argwhere(change == 1)
+    stops = np.argwhere(change == -1)
+    out = []
+    for j in range(active.shape[1]):
+        s = starts[starts[:, 1] == j, 0]
+        e = stops[stops[:, 1] == j, 0]
+        out.extend((int(a), int(b), j) for a, b in zip(s, e))
+    return sorted(out)
+
+
+def saturation_events(t: NDArray[np.float64], over: NDArray[np.bool_], tau: NDArray[np.float64],
+                      limits: NDArray[np.float64], segment: NDArray[np.int64], clipped: bool) -> list[Event]:
+    """One event per episode of commanded effort beyond the limit, per joint."""
+    events = []
+    for start, stop, j in episodes(over):
+        what = "clipped at" if clipped else "over (not clipped)"
+        peak = float(np.max(np.abs(tau[start:stop, j])))
+        msg = (f"joint {j + 1} ({JOINT_NAMES[j]}) effort {what} its limit "
+               f"{limits[j]:g} {EFFORT_UNITS[j]} from t = {t[start]:.3f} s to {t[stop - 1]:.3f} s"
+               f" (segment {int(segment[start])}, peak applied {peak:.3g} {EFFORT_UNITS[j]})")
+        events.append(Event(float(t[start]), "saturation", j, msg, int(segment[start]), float(t[stop - 1])))
+    return events
+
+
+def limit_events(t: NDArray[np.float64], q: NDArray[np.float64], lower: NDArray[np.float64],
+                 upper: NDArray[np.float64], segment: NDArray[np.int64]) -> list[Event]:
+    """One event per episode of a joint outside its position limits."""
+    outside = (q < lower) | (q > upper)
+    events = []
+    for start, stop, j in episodes(outside):
+        values = q[start:stop, j]
+        worst = float(values.max()) if values.max() > upper[j] else float(values.min())
+        msg = (f"joint {j + 1} ({JOINT_NAMES[j]}) outside its limits "
+               f"[{_joint_value(j, lower[j])}, {_joint_value(j, upper[j])}] from t = {t[start]:.3f} s"
+               f" to {t[stop - 1]:.3f} s (segment {int(segment[start])}, worst {_joint_value(j, worst)})")
+        events.append(Event(float(t[start]), "limit", j, msg, int(segment[start]), float(t[stop - 1])))
+    return events

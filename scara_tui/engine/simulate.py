@@ -1,0 +1,72 @@
+"""Dynamic control simulation of one robot along a trajectory (seed §5).
+
+Computed-torque control (:mod:`scara_tui.engine.control`) evaluated every ``dt`` and held
+over the step; the plant, with friction, integrated by fixed-step RK4
+(:mod:`scara_tui.engine.integrate`). The same compiled kernel runs batches
+(:func:`scara_tui.engine.batch.simulate_batch`).
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable, Sequence
+
+from numpy.typing import ArrayLike
+
+from .batch import SimulationCancelled, divergence_message, row_result, run, sample_reference, _as_rows
+from .control import ControllerConfig
+from .errors import SimulationError
+from .result import SimulationResult
+from .robot import Robot
+
+__all__ = ["SimulationCancelled", "simulate"]
+
+
+def simulate(robot: Robot, trajectory: Any, controller: ControllerConfig = ControllerConfig(), *,
+             dt: float = 1e-3, q0: ArrayLike | None = None, qd0: ArrayLike | None = None,
+             payload_schedule: Sequence[tuple[float, float, float]] = (),
+             progress: Callable[[float], None] | None = None,
+             cancel: Callable[[], bool] | None = None) -> SimulationResult:
+    """Simulate ``robot`` tracking ``trajectory`` under computed-torque control.
+
+    Parameters
+    ----------
+    robot : Robot
+        The plant (its payload is the payload at t = 0).
+    trajectory : object
+        Anything with ``.duration`` (s) and ``.sample(t)`` returning an object with ``q``,
+        ``qd``, ``qdd`` of shape (len(t), 4) (and optionally ``segment``), e.g. a
+        :class:`scara_tui.engine.trajectory.Trajectory`. It is sampled once at t_k = k·dt,
+        k = 0..ceil(duration/dt).
+    controller : ControllerConfig
+    dt : float
+        Integration and control step (s), default 1 ms.
+    q0, qd0 : array_like, shape (4,), optional
+        Initial joints / rates; default the reference's at t = 0.
+    payload_schedule : sequence of (time s, mass kg, izz kg·m²)
+        Payload changes of the plant (and of the controller's model when it knows the payload),
+        taking effect at the first sample at or after ``time``.
+    progress : callable(fraction), optional
+        Called every few hundred steps with the fraction done (0..1].
+    cancel : callable() -> bool, optional
+        Polled as often; returning True raises :class:`SimulationCancelled`.
+
+    Returns
+    -------
+    SimulationResult
+
+    Raises
+    ------
+    SimulationError
+        Invalid inputs, or a diverging run (state not finite, or tracking error beyond the
+        joint's whole travel or 10x its rated speed): the message gives time, segment and joint.
+    SimulationCancelled
+        When ``cancel`` returned True.
+    """
+    ref = sample_reference(trajectory, dt)
+    start = _as_rows(q0, ref.q[0], 1, "q0")
+    rate = _as_rows(qd0, ref.qd[0], 1, "qd0")
+    raw = run([robot], [controller], ref, dt, start, rate, payload_schedule, progress, cancel)
+    if raw.diverged[0] >= 0:
+        time, message = divergence_message(raw, 0, robot)
+        raise SimulationError(message, time=time)
+    return row_result(raw, 0, robot, controller, dt)
