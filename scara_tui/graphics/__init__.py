@@ -1,0 +1,29 @@
+"""3-D wire-frame graphics for terminals (numpy only; no Textual or Rich in this package).
+
+The seed's §2 pipeline: world → eye coordinates (eq. 1-2, :mod:`.projection`), perspective
+or orthographic projection, clipping (:mod:`.clipping`), and rasterizing into Braille or
+ASCII cells (:mod:`.raster`), each cell tagged with a layer (:mod:`.layers`) for colour.
+
+Quick use::
+
+    from scara_tui.engine import load_robot
+    from scara_tui.graphics import Camera, Scene, load_workcell, render_frame
+    robot = load_robot()
+    scene = Scene(robot, load_workcell())
+    print(render_frame(scene, Camera(), 80, 24).text())
+"""
+
+from .camera import PRESETS, Camera, CameraError, preset
+from .layers import Layer
+from .projection import Viewport, seed_matrix, view_matrix
+from .raster import Frame
+from .render import Renderer, project_geometry, render_frame
+from .scene import ROBOT_PARTS, Overlays, RobotDrawing, Scene, default_scene
+from .shapes import Geometry
+from .workcell import Workcell, WorkcellObject, load_workcell
+
+__all__ = [
+    "Camera", "CameraError", "Frame", "Geometry", "Layer", "Overlays", "PRESETS", "ROBOT_PARTS",
+    "Renderer", "RobotDrawing", "Scene", "Viewport", "Workcell", "WorkcellObject", "default_scene",
+    "load_workcell", "preset", "project_geometry", "render_frame", "seed_matrix", "view_matrix",
+]

@@ -1,0 +1,317 @@
+"""Turning clipped screen segments into terminal cells: Braille (2 x 4 dots a cell) or ASCII.
+
+Everything is vectorised: the segments' dots are generated in one go by a DDA whose step is at
+most one dot along either axis, so every line is 8-connected at any slope. Each cell gets a
+character (a Unicode code point) and a layer id (see :mod:`scara_tui.graphics.layers` for the
+priority rule).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+from numpy.typing import NDArray
+
+#: Braille dot bits by (row 0-3, column 0-1) inside a cell (Unicode U+2800 block).
+BRAILLE_BITS = np.array([[0x01, 0x08], [0x02, 0x10], [0x04, 0x20], [0x40, 0x80]], dtype=np.uint8)
+BRAILLE_BASE = 0x2800
+SPACE = 0x20
+
+
+def _braille_from_packed() -> NDArray[np.uint32]:
+    """Code point for each byte whose bit ``4·column + row`` is a cell's dot (row 0-3, column 0-1)."""
+    table = np.empty(256, dtype=np.uint32)
+    for byte in range(256):
+        bits = 0
+        for column in range(2):
+            for row in range(4):
+                if byte >> (4 * column + row) & 1:
+                    bits |= int(BRAILLE_BITS[row, column])
+        table[byte] = BRAILLE_BASE + bits if bits else SPACE
+    return table
+
+
+BRAILLE_FROM_PACKED = _braille_from_packed()
+
+# ASCII: direction bits of a segment on the screen, and the character for each combination.
+_H, _V, _SLASH, _BACK, _POINT = 1, 2, 4, 8, 16
+_TAN_22_5 = math.tan(math.radians(22.5))
+_TAN_67_5 = math.tan(math.radians(67.5))
+
+
+def _ascii_table() -> NDArray[np.uint32]:
+    table = np.full(32, ord("+"), dtype=np.uint32)
+    table[0] = SPACE
+    for mask, char in ((_H, "-"), (_V, "|"), (_SLASH, "/"), (_BACK, "\\"), (_POINT, "."),
+                       (_SLASH | _BACK, "X"), (_H | _POINT, "-"), (_V | _POINT, "|"),
+                       (_SLASH | _POINT, "/"), (_BACK | _POINT, "\\")):
+        table[mask] = ord(char)
+    return table
+
+
+ASCII_TABLE = _ascii_table()
+
+
+@dataclass(frozen=True)
+class Label:
+    """Text placed on the frame at a dot position (``x``, ``y`` in dots), ``offset`` cells right."""
+
+    x: float
+    y: float
+    text: str
+    layer: int
+    offset: int = 1
+
+
+@dataclass
+class Frame:
+    """One rendered picture.
+
+    Attributes
+    ----------
+    codes : ndarray of uint32, shape (rows, cols)
+        The Unicode code point of each cell (a space where nothing is drawn).
+    layers : ndarray of uint8, shape (rows, cols)
+        The winning layer id of each cell (0 where nothing is drawn).
+    """
+
+    codes: NDArray[np.uint32]
+    layers: NDArray[np.uint8]
+    _lines: list[str] | None = field(default=None, repr=False, compare=False)
+
+    @property
+    def cols(self) -> int:
+        return int(self.codes.shape[1])
+
+    @property
+    def rows(self) -> int:
+        return int(self.codes.shape[0])
+
+    def lines(self) -> list[str]:
+        """The frame as ``rows`` strings of ``cols`` characters each."""
+        if self._lines is None:
+            if self.cols == 0:
+                self._lines = [""] * self.rows
+            else:
+                packed = np.ascontiguousarray(self.codes, dtype="<u4").view(f"<U{self.cols}")
+                self._lines = [str(s) for s in packed[:, 0]]
+        return self._lines
+
+    def text(self) -> str:
+        """The frame as text, rows joined by newlines (no trailing newline)."""
+        return "\n".join(self.lines())
+
+    def runs(self, row: int) -> list[tuple[int, int, int]]:
+        """(start, end, layer) spans of equal layer along ``row``; end exclusive."""
+        lay = self.layers[row]
+        if lay.size == 0:
+            return []
+        cuts = np.flatnonzero(lay[1:] != lay[:-1]) + 1
+        starts = np.concatenate(([0], cuts))
+        ends = np.concatenate((cuts, [lay.size]))
+        return [(int(a), int(b), int(lay[a])) for a, b in zip(starts, ends)]
+
+
+def empty_frame(cols: int, rows: int) -> Frame:
+    """A blank frame of ``cols`` x ``rows`` cells."""
+    return Frame(np.full((rows, cols), SPACE, dtype=np.uint32), np.zeros((rows, cols), dtype=np.uint8))
+
+
+class Workspace:
+    """Reusable scratch arrays, so a frame allocates (almost) nothing.
+
+    Large temporary arrays are slow to allocate in some environments (each one is fresh
+    memory from the kernel); the rasterizers write into these instead. Arrays returned by a
+    function taking a workspace are views into it, valid until its next use.
+    """
+
+    def __init__(self) -> None:
+        self._arrays: dict[str, np.ndarray] = {}
+        self._arange = np.arange(0, dtype=float)
+
+    def get(self, name: str, size: int, dtype: type) -> np.ndarray:
+        """A scratch array of ``size`` elements (contents undefined)."""
+        arr = self._arrays.get(name)
+        if arr is None or arr.size < size or arr.dtype != dtype:
+            arr = np.empty(max(size, int(1.5 * (arr.size if arr is not None else 0)), 1024), dtype=dtype)
+            self._arrays[name] = arr
+        return arr[:size]
+
+    def arange(self, size: int) -> NDArray[np.float64]:
+        """0, 1, ..., size-1 as floats."""
+        if self._arange.size < size:
+            self._arange = np.arange(max(size, int(1.5 * self._arange.size), 1024), dtype=float)
+        return self._arange[:size]
+
+
+def line_dots(screen: NDArray[np.float64], work: Workspace | None = None
+              ) -> tuple[NDArray[np.int32], NDArray[np.int32], NDArray[np.int32]]:
+    """The dots of each segment, by a DDA with steps of less than one dot along each axis.
+
+    Parameters
+    ----------
+    screen : ndarray, shape (M, 4)
+        (x0, y0, x1, y1) in dots, all ≥ 0 (clipped).
+    work : Workspace, optional
+        Scratch space to reuse (the results are views into it).
+
+    Returns
+    -------
+    ix, iy : ndarray of int32, shape (T,)
+        Dot column and row (``floor`` of the continuous position).
+    segment : ndarray of int32, shape (T,)
+        Which segment each dot belongs to (non-decreasing).
+    """
+    work = work or Workspace()
+    screen = np.asarray(screen, dtype=float).reshape(-1, 4)
+    x0, y0 = screen[:, 0], screen[:, 1]
+    dx, dy = screen[:, 2] - x0, screen[:, 3] - y0
+    # floor + 1 steps keep every step strictly below one dot, so no dot is skipped.
+    steps = np.floor(np.maximum(np.abs(dx), np.abs(dy))) + 1.0
+    count = steps.astype(np.int64) + 1
+    sx, sy = dx / steps, dy / steps
+    first = np.cumsum(count) - count
+    total = int(first[-1] + count[-1]) if len(count) else 0
+    segment = work.get("segment", total, np.int32)
+    segment[:] = 0
+    segment[first[1:]] = 1
+    np.cumsum(segment, out=segment)
+    index = work.arange(total)
+    out = []
+    for name, start, step in (("ix", x0, sx), ("iy", y0, sy)):
+        # start + k·step with k = i - first[segment], as one multiply-add over the dots.
+        base = work.get("base", total, np.float64)
+        inc = work.get("inc", total, np.float64)
+        np.take(start - first * step, segment, out=base, mode="clip")
+        np.take(step, segment, out=inc, mode="clip")
+        np.multiply(inc, index, out=inc)
+        np.add(base, inc, out=base)
+        dots = work.get(name, total, np.int32)
+        np.copyto(dots, base, casting="unsafe")  # truncation = floor, the values are ≥ 0
+        out.append(dots)
+    return out[0], out[1], segment
+
+
+def _layer_slices(layer_sorted: NDArray[np.uint8], segment: NDArray[np.int32], count: int) -> list[tuple[int, int, int]]:
+    """(layer, start, stop) slices of the dot arrays, layers ascending."""
+    if count == 0:
+        return []
+    seg_starts = np.concatenate(([0], np.flatnonzero(layer_sorted[1:] != layer_sorted[:-1]) + 1))
+    dot_starts = np.searchsorted(segment, seg_starts)
+    bounds = list(dot_starts) + [count]
+    return [(int(layer_sorted[s]), int(bounds[i]), int(bounds[i + 1])) for i, s in enumerate(seg_starts)]
+
+
+def rasterize_braille(screen: NDArray[np.float64], layer: NDArray[np.uint8], cols: int, rows: int,
+                      labels: Sequence[Label] = (), work: Workspace | None = None) -> Frame:
+    """Braille frame of ``cols`` x ``rows`` cells from segments in dots (a 2·cols x 4·rows grid).
+
+    Parameters
+    ----------
+    screen : ndarray, shape (M, 4)
+        Clipped segments (x0, y0, x1, y1) in dots.
+    layer : ndarray of uint8, shape (M,)
+        Layer id of each segment.
+    labels : sequence of Label
+        Text drawn over the lines.
+    """
+    frame = empty_frame(cols, rows)
+    if cols <= 0 or rows <= 0:
+        return frame
+    work = work or Workspace()
+    screen, layer = _sorted_by_layer(screen, layer)
+    ix, iy, segment = line_dots(screen, work)
+    if ix.size:
+        ncell = rows * cols
+        flat = work.get("flat", ix.size, np.int32)
+        np.multiply(iy, 2 * cols, out=flat)
+        np.add(flat, ix, out=flat)
+        dots = np.zeros(ncell * 8, dtype=bool)
+        dots[flat] = True
+        # (rows, 4, cols, 2) -> (rows, cols, 2, 4): each cell's 8 dots become one byte.
+        packed = np.packbits(dots.reshape(rows, 4, cols, 2).transpose(0, 2, 3, 1).reshape(-1),
+                             bitorder="little")
+        frame.codes.reshape(ncell)[:] = BRAILLE_FROM_PACKED[packed]
+        cell = _cell_index(iy >> 2, ix >> 1, cols, work)
+        flat_layers = frame.layers.reshape(ncell)
+        for value, start, stop in _layer_slices(layer, segment, ix.size):
+            flat_layers[cell[start:stop]] = value
+    _place_labels(frame, labels, 2.0, 4.0)
+    return frame
+
+
+def ascii_directions(screen: NDArray[np.float64], dot_width: float, dot_height: float) -> NDArray[np.uint8]:
+    """Direction bit of each segment on the screen: ``-``, ``|``, ``/``, ``\\`` or a point."""
+    dx = (screen[:, 2] - screen[:, 0]) * dot_width
+    dy = (screen[:, 3] - screen[:, 1]) * dot_height
+    adx, ady = np.abs(dx), np.abs(dy)
+    out = np.where(ady <= adx * _TAN_22_5, _H, np.where(ady >= adx * _TAN_67_5, _V,
+                   np.where(dx * dy < 0, _SLASH, _BACK))).astype(np.uint8)
+    out[(adx < 0.5 * dot_width) & (ady < 0.5 * dot_height)] = _POINT
+    return out
+
+
+def rasterize_ascii(screen: NDArray[np.float64], layer: NDArray[np.uint8], cols: int, rows: int,
+                    labels: Sequence[Label] = (), dot_width: float = 1.0, dot_height: float = 2.0,
+                    work: Workspace | None = None) -> Frame:
+    """ASCII frame (one dot per cell) whose characters follow each line's direction.
+
+    Each cell shows only the segments of its winning layer; crossing directions give ``+``
+    (or ``X`` for ``/`` over ``\\``).
+    """
+    frame = empty_frame(cols, rows)
+    if cols <= 0 or rows <= 0:
+        return frame
+    work = work or Workspace()
+    screen, layer = _sorted_by_layer(screen, layer)
+    ix, iy, segment = line_dots(screen, work)
+    if ix.size:
+        ncell = rows * cols
+        cell = _cell_index(iy, ix, cols, work)
+        flat_layers = frame.layers.reshape(ncell)
+        for value, start, stop in _layer_slices(layer, segment, ix.size):
+            flat_layers[cell[start:stop]] = value
+        direction = ascii_directions(screen, dot_width, dot_height)[segment]
+        winner = flat_layers[cell] == layer[segment]
+        mask = np.zeros(ncell, dtype=np.uint8)
+        for bit in (_H, _V, _SLASH, _BACK, _POINT):
+            present = np.zeros(ncell, dtype=bool)
+            present[cell[winner & (direction == bit)]] = True
+            mask |= present.astype(np.uint8) * np.uint8(bit)
+        frame.codes.reshape(ncell)[:] = ASCII_TABLE[mask]
+    _place_labels(frame, labels, 1.0, 1.0)
+    return frame
+
+
+def _cell_index(row: NDArray[np.int32], col: NDArray[np.int32], cols: int, work: Workspace) -> NDArray[np.int32]:
+    cell = work.get("cell", row.size, np.int32)
+    np.multiply(row, cols, out=cell)
+    np.add(cell, col, out=cell)
+    return cell
+
+
+def _sorted_by_layer(screen: NDArray[np.float64], layer: NDArray[np.uint8]) -> tuple[NDArray[np.float64], NDArray[np.uint8]]:
+    screen = np.asarray(screen, dtype=float).reshape(-1, 4)
+    layer = np.asarray(layer, dtype=np.uint8).reshape(-1)
+    if layer.size > 1 and np.any(layer[1:] < layer[:-1]):
+        order = np.argsort(layer, kind="stable")
+        return screen[order], layer[order]
+    return screen, layer
+
+
+def _place_labels(frame: Frame, labels: Sequence[Label], dots_x: float, dots_y: float) -> None:
+    for label in labels:
+        if not (math.isfinite(label.x) and math.isfinite(label.y)):
+            continue
+        row = int(math.floor(label.y / dots_y))
+        col = int(math.floor(label.x / dots_x)) + label.offset
+        if not 0 <= row < frame.rows:
+            continue
+        for i, char in enumerate(label.text):
+            c = col + i
+            if 0 <= c < frame.cols:
+                frame.codes[row, c] = ord(char)
+                frame.layers[row, c] = label.layer
