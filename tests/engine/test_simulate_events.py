@@ -1,0 +1,173 @@
+"""Simulation bookkeeping: saturation and limit episodes, divergence, payload schedule, callbacks."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+import pytest
+
+from scara_tui.engine import (ControllerConfig, SimulationCancelled, SimulationError, load_robot,
+                              simulate)
+from scara_tui.engine.control import computed_torque
+from scara_tui.engine.result import episodes
+
+ROBOT = load_robot()
+
+
+@dataclass(frozen=True)
+class RefSample:
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+    segment: np.ndarray
+
+
+@dataclass(frozen=True)
+class SineReference:
+    """centre + amplitude·sin(w t); segment = number of half periods completed."""
+
+    centre: np.ndarray
+    amplitude: np.ndarray
+    w: float
+    duration: float
+
+    def sample(self, t):
+        t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
+        s, c = np.sin(self.w * t[:, None]), np.cos(self.w * t[:, None])
+        segment = np.floor(self.w * t / np.pi).astype(int) if self.w else np.zeros(t.size, int)
+        return RefSample(self.centre + self.amplitude * s, self.amplitude * self.w * c,
+                         -self.amplitude * self.w ** 2 * s, segment)
+
+
+CENTRE = np.array([0.0, 1.2, 0.1, 0.0])
+GENTLE = SineReference(CENTRE, np.array([0.3, 0.3, 0.03, 0.5]), 2.0, 2.0)
+
+
+def test_result_shapes_and_forward_kinematics():
+    res = simulate(ROBOT, GENTLE, dt=2e-3)
+    n = 1001
+    assert res.t.shape == (n,) and res.t[-1] == pytest.approx(2.0)
+    for name in ("q_d", "qd_d", "qdd_d", "q", "qd", "tau", "x_d", "x"):
+        assert getattr(res, name).shape == (n, 4), name
+    np.testing.assert_allclose(res.x, ROBOT.fk(res.q))
+    np.testing.assert_allclose(res.x_d, ROBOT.fk(res.q_d))
+    np.testing.assert_array_equal(res.segment, GENTLE.sample(res.t).segment)
+    np.testing.assert_array_equal(res.q[0], GENTLE.sample(0.0).q[0])
+    assert res.dt == 2e-3 and res.robot is ROBOT and res.controller == ControllerConfig()
+
+
+@pytest.mark.parametrize("flags", [(True, True, True), (False, True, True), (True, False, True), (True, True, False),
+                                   (False, False, False)])
+def test_kernel_applies_the_reference_control_law(flags):
+    """The recorded effort is eq. (6) evaluated on the recorded state (vectorised reference code)."""
+    inertia, bias, gravity = flags
+    config = ControllerConfig(compensate_inertia=inertia, compensate_bias=bias, compensate_gravity=gravity,
+                              mass_error_pct=15.0, inertia_error_pct=-10.0, saturate=False)
+    plant = ROBOT.with_payload(1.0, 0.003)
+    res = simulate(plant, GENTLE, config)
+    expected = computed_torque(plant, config, res.q, res.qd, res.q_d, res.qd_d, res.qdd_d)
+    np.testing.assert_allclose(res.tau, expected, rtol=1e-12, atol=1e-10)
+
+
+def weak_robot(limit_nm: float):
+    joints = list(ROBOT.joints)
+    joints[0] = replace(joints[0], max_effort=limit_nm)
+    return replace(ROBOT, joints=tuple(joints))
+
+
+FAST = SineReference(CENTRE, np.array([0.8, 0.0, 0.0, 0.0]), 6.0, 2.0)
+
+
+def test_saturation_clips_and_reports_one_event_per_episode():
+    robot = weak_robot(40.0)   # the motion needs up to ~48 N·m on joint 1
+    res = simulate(robot, FAST)
+    assert np.abs(res.tau[:, 0]).max() <= 40.0
+    at_limit = np.isclose(np.abs(res.tau[:, 0]), 40.0, rtol=0, atol=1e-12)
+    runs = episodes(at_limit[:, None])
+    sat = [e for e in res.events if e.kind == "saturation" and e.joint == 0]
+    assert len(runs) >= 4 and len(sat) == len(runs)
+    for (start, stop, _), event in zip(runs, sat):
+        assert event.joint == 0
+        assert event.time == pytest.approx(res.t[start]) and event.end == pytest.approx(res.t[stop - 1])
+        assert event.segment == res.segment[start]
+        assert "40 N·m" in event.message and f"{res.t[start]:.3f} s" in event.message
+    assert [e.time for e in res.events] == sorted(e.time for e in res.events)
+    # the clipping costs tracking accuracy
+    free = simulate(robot, FAST, ControllerConfig(saturate=False))
+    assert np.abs(free.tau[:, 0]).max() > 40.0
+    assert np.abs(res.error[:, 0]).max() > 2 * np.abs(free.error[:, 0]).max()
+    over = [e for e in free.events if e.kind == "saturation"]
+    assert over and all("not clipped" in e.message for e in over)
+
+
+def test_limit_hits_are_reported_per_episode():
+    # the reference pushes the quill 20 mm past its lowest point twice
+    upper = ROBOT.q_upper[2]
+    reference = SineReference(np.array([0.0, 1.2, upper - 0.03, 0.0]), np.array([0, 0, 0.05, 0]), np.pi, 4.0)
+    res = simulate(ROBOT, reference)
+    hits = [e for e in res.events if e.kind == "limit"]
+    outside = res.q[:, 2] > upper
+    runs = episodes(outside[:, None])
+    assert len(runs) == 2 and len(hits) == 2
+    for (start, _, _), event in zip(runs, hits):
+        assert event.joint == 2 and event.time == pytest.approx(res.t[start])
+        assert "d3" in event.message and "250.0 mm" in event.message
+
+
+def test_diverging_run_stops_with_time():
+    # Kp·dt² far beyond the sampled loop's stability bound
+    with pytest.raises(SimulationError) as info:
+        simulate(ROBOT, GENTLE, ControllerConfig(bandwidth=3000.0, saturate=False))
+    assert info.value.time is not None and 0.0 < info.value.time < GENTLE.duration
+    assert f"t = {info.value.time:.3f} s" in str(info.value)
+    assert "diverged" in str(info.value)
+
+
+def test_payload_schedule_changes_plant_and_known_model():
+    """Picking up 3 kg at t = 0.5 s: a known payload is compensated, an unknown one is not."""
+    still = SineReference(CENTRE, np.zeros(4), 0.0, 1.5)
+    schedule = [(0.5, 3.0, 0.01)]
+    known = simulate(ROBOT, still, ControllerConfig(payload_known=True), payload_schedule=schedule)
+    unknown = simulate(ROBOT, still, ControllerConfig(payload_known=False), payload_schedule=schedule)
+    before = known.t < 0.5
+    np.testing.assert_allclose(known.error[before], unknown.error[before], atol=1e-15)
+    assert np.abs(known.error).max() < 1e-9
+    # unknown payload: the quill sinks under the extra 3 kg (gravity term misses 3·g)
+    assert unknown.error[-1, 2] < -1e-3
+    events = [e for e in known.events if e.kind == "payload"]
+    assert len(events) == 1 and events[0].time == pytest.approx(0.5) and "3 kg" in events[0].message
+    # the plant's holding force includes the payload after the change
+    weight = ROBOT.gravity * (ROBOT.quill_inertia.mass + ROBOT.tool_inertia.mass)
+    assert known.tau[0, 2] == pytest.approx(-weight)
+    assert known.tau[-1, 2] == pytest.approx(-weight - 3.0 * ROBOT.gravity)
+
+
+def test_progress_and_cancel():
+    seen = []
+    simulate(ROBOT, GENTLE, progress=seen.append)
+    assert seen == sorted(seen) and seen[-1] == 1.0 and len(seen) >= 5
+    calls = []
+
+    def cancel():
+        calls.append(1)
+        return len(calls) > 3
+
+    with pytest.raises(SimulationCancelled) as info:
+        simulate(ROBOT, GENTLE, cancel=cancel)
+    assert 0.0 < info.value.time < GENTLE.duration
+
+
+@pytest.mark.parametrize("kwargs", [{"dt": 0.0}, {"dt": -1e-3}, {"dt": float("nan")}, {"q0": [0, 0, 0]},
+                                    {"qd0": [0, 0, np.inf, 0]}, {"payload_schedule": [(0.1, -1.0, 0.0)]},
+                                    {"payload_schedule": [(0.1, 1.0)]}])
+def test_invalid_requests_are_user_errors(kwargs):
+    with pytest.raises(SimulationError):
+        simulate(ROBOT, GENTLE, **kwargs)
+
+
+def test_massless_tool_cannot_be_simulated():
+    from scara_tui.engine import LinkInertia
+    robot = replace(ROBOT, tool_inertia=LinkInertia(0.5, 0.0, 0.0), quill_inertia=LinkInertia(1.0, 0.0, 0.0))
+    with pytest.raises(SimulationError, match="rotary inertia"):
+        simulate(robot, GENTLE)
