@@ -15,6 +15,7 @@ from .robot_file import load_robot
 from . import dynamics
 from .batch import BatchResult, SimulationCancelled, simulate_batch
 from .control import ControllerConfig
+from .evaluate import Evaluation, evaluate
 from .result import Event, SimulationResult
 from .simulate import simulate
 
@@ -23,5 +24,5 @@ __all__ = [
     "SimulationError", "UnreachableError", "load_robot",
     "dynamics",
     "BatchResult", "ControllerConfig", "Event", "SimulationCancelled", "SimulationResult",
-    "simulate", "simulate_batch",
+    "simulate", "simulate_batch", "Evaluation", "evaluate",
 ]

@@ -1,0 +1,164 @@
+"""Evaluation of a simulated run (seed §6.3): joint-space tracking, world-space path deviation,
+effort against the actuator limits, and every violation with its time.
+
+Arrays on :class:`Evaluation` are SI (rad, m, rad/s, m/s, N·m, N); path deviation is in mm as
+its name says. :meth:`Evaluation.to_dict` converts to human units and names them in the keys.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .fileio import atomic_write_text
+from .kinematics import wrap_angle
+from .result import Event, SimulationResult
+from .units import DEG_PER_RAD, MM_PER_M
+
+SCHEMA = "scara-tui/evaluation/1"
+#: Which event kinds count as violations.
+VIOLATION_KINDS = ("saturation", "limit", "divergence")
+_ASCII_NAMES = ("theta1", "theta2", "d3", "theta4")
+_POS_UNITS = ("deg", "deg", "mm", "deg")
+_SCALE = np.array([DEG_PER_RAD, DEG_PER_RAD, MM_PER_M, DEG_PER_RAD])
+_EFFORT = (("torque", "nm"), ("torque", "nm"), ("force", "n"), ("torque", "nm"))
+
+
+def _rms(values: NDArray[np.float64], axis: int = 0) -> NDArray[np.float64]:
+    return np.sqrt(np.mean(values ** 2, axis=axis))
+
+
+@dataclass(frozen=True, eq=False)
+class Evaluation:
+    """Figures of merit of one run.
+
+    Attributes
+    ----------
+    position_error_max, position_error_rms : ndarray, shape (4,)
+        |q_d − q| (rad, rad, m, rad).
+    velocity_error_max, velocity_error_rms : ndarray, shape (4,)
+        |q̇_d − q̇| (rad/s, rad/s, m/s, rad/s).
+    path_deviation_max_mm, path_deviation_rms_mm : float
+        Distance between the actual and desired tool centre point (mm).
+    roll_deviation_max : float
+        Largest tool-angle deviation (rad).
+    cycle_time : float
+        Duration of the run (s).
+    peak_effort, effort_limit, peak_effort_pct : ndarray, shape (4,)
+        Largest applied |τ| (N·m, N·m, N, N·m), the actuator limits, and their ratio in %.
+    violations : tuple of Event
+        Saturations, limit hits and divergence, in time order.
+    result : SimulationResult
+        The run evaluated (for the time-series export).
+    """
+
+    position_error_max: NDArray[np.float64]
+    position_error_rms: NDArray[np.float64]
+    velocity_error_max: NDArray[np.float64]
+    velocity_error_rms: NDArray[np.float64]
+    path_deviation_max_mm: float
+    path_deviation_rms_mm: float
+    roll_deviation_max: float
+    cycle_time: float
+    peak_effort: NDArray[np.float64]
+    effort_limit: NDArray[np.float64]
+    peak_effort_pct: NDArray[np.float64]
+    violations: tuple[Event, ...]
+    result: SimulationResult
+
+    def to_dict(self) -> dict[str, object]:
+        """JSON-ready summary in mm, degrees, N·m, N and % (units in the key names)."""
+        joints = {}
+        for j in range(4):
+            unit, (effort, eunit) = _POS_UNITS[j], _EFFORT[j]
+            joints[f"j{j + 1}"] = {
+                "name": _ASCII_NAMES[j],
+                f"max_position_error_{unit}": float(self.position_error_max[j] * _SCALE[j]),
+                f"rms_position_error_{unit}": float(self.position_error_rms[j] * _SCALE[j]),
+                f"max_velocity_error_{unit}_s": float(self.velocity_error_max[j] * _SCALE[j]),
+                f"rms_velocity_error_{unit}_s": float(self.velocity_error_rms[j] * _SCALE[j]),
+                f"peak_{effort}_{eunit}": float(self.peak_effort[j]),
+                f"{effort}_limit_{eunit}": float(self.effort_limit[j]),
+                f"peak_{effort}_pct_of_limit": float(self.peak_effort_pct[j]),
+            }
+        res = self.result
+        return {
+            "schema": SCHEMA,
+            "robot": res.robot.name,
+            "payload_kg": res.robot.payload.mass,
+            "dt_s": res.dt,
+            "samples": int(res.t.size),
+            "cycle_time_s": self.cycle_time,
+            "max_path_deviation_mm": self.path_deviation_max_mm,
+            "rms_path_deviation_mm": self.path_deviation_rms_mm,
+            "max_roll_deviation_deg": self.roll_deviation_max * DEG_PER_RAD,
+            "joints": joints,
+            "violation_count": len(self.violations),
+            "violations": [e.to_dict() for e in self.violations],
+            "events": [e.to_dict() for e in res.events],
+            "controller": res.controller.to_dict(),
+        }
+
+    def to_json(self) -> str:
+        """:meth:`to_dict` as indented JSON text."""
+        return json.dumps(self.to_dict(), indent=2, ensure_ascii=False) + "\n"
+
+    def write_json(self, path: str | os.PathLike[str]) -> None:
+        """Write :meth:`to_json` atomically."""
+        atomic_write_text(path, self.to_json())
+
+    def csv_text(self) -> str:
+        """The run's time series as CSV, one row per sample, units in the header."""
+        res = self.result
+        columns: list[tuple[str, NDArray[np.float64]]] = [("t_s", res.t), ("segment", res.segment.astype(float))]
+        for j in range(4):
+            name, unit, scale = _ASCII_NAMES[j], _POS_UNITS[j], _SCALE[j]
+            effort, eunit = _EFFORT[j]
+            columns += [
+                (f"{name}_desired_{unit}", res.q_d[:, j] * scale), (f"{name}_{unit}", res.q[:, j] * scale),
+                (f"{name}_error_{unit}", res.error[:, j] * scale),
+                (f"{name}_rate_desired_{unit}_s", res.qd_d[:, j] * scale), (f"{name}_rate_{unit}_s", res.qd[:, j] * scale),
+                (f"{name}_{effort}_{eunit}", res.tau[:, j]),
+            ]
+        for prefix, pose in (("desired_", res.x_d), ("", res.x)):
+            columns += [(f"{prefix}{axis}_mm", pose[:, i] * MM_PER_M) for i, axis in enumerate("xyz")]
+            columns.append((f"{prefix}roll_deg", pose[:, 3] * DEG_PER_RAD))
+        columns.append(("path_deviation_mm", path_deviation(res) * MM_PER_M))
+        table = np.column_stack([values for _, values in columns])
+        buffer = io.StringIO()
+        np.savetxt(buffer, table, fmt="%.9g", delimiter=",", header=",".join(n for n, _ in columns), comments="")
+        return buffer.getvalue()
+
+    def write_csv(self, path: str | os.PathLike[str]) -> None:
+        """Write :meth:`csv_text` atomically."""
+        atomic_write_text(path, self.csv_text())
+
+
+def path_deviation(result: SimulationResult) -> NDArray[np.float64]:
+    """Distance (m) between the actual and desired tool centre point per sample, shape (N,)."""
+    return np.linalg.norm(result.x[:, :3] - result.x_d[:, :3], axis=1)
+
+
+def evaluate(result: SimulationResult) -> Evaluation:
+    """Compute the figures of merit of ``result`` (see :class:`Evaluation`)."""
+    error = np.abs(result.q_d - result.q)
+    rate_error = np.abs(result.qd_d - result.qd)
+    deviation = path_deviation(result)
+    roll = np.abs(wrap_angle(result.x_d[:, 3] - result.x[:, 3]))
+    limit = result.robot.effort_max
+    peak = np.max(np.abs(result.tau), axis=0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        pct = np.where(limit > 0, 100.0 * peak / limit, np.inf)
+    return Evaluation(
+        position_error_max=error.max(axis=0), position_error_rms=_rms(error),
+        velocity_error_max=rate_error.max(axis=0), velocity_error_rms=_rms(rate_error),
+        path_deviation_max_mm=float(deviation.max() * MM_PER_M),
+        path_deviation_rms_mm=float(_rms(deviation) * MM_PER_M),
+        roll_deviation_max=float(roll.max()), cycle_time=float(result.t[-1] - result.t[0]),
+        peak_effort=peak, effort_limit=limit, peak_effort_pct=pct,
+        violations=tuple(e for e in result.events if e.kind in VIOLATION_KINDS), result=result)
