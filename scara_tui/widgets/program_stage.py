@@ -1,0 +1,126 @@
+"""The PROGRAM screen's 3D stage: the wireframe view of a run at the playback cursor, with the
+desired and actual tool traces, and the tool position in the frame's subtitle.
+
+Wraps the graphics helper's :class:`~scara_tui.widgets.view3d.WireframeView`; while that widget
+is not available, shows the joints and tool pose as text so the screen still works.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from rich.text import Text
+from textual.app import ComposeResult
+from textual.containers import Container
+from textual.widgets import Static
+
+from ..engine.robot import Robot
+from ..engine.units import joints_to_human, pose_to_human
+
+try:  # the graphics helper's widget
+    from .view3d import WireframeView
+except ImportError:  # pragma: no cover - only while the widget is being written
+    WireframeView = None  # type: ignore[assignment,misc]
+
+
+def describe_pose(pose: ArrayLike) -> str:
+    """``X 350.0 Y 0.0 Z 200.0 U 0.0`` (mm, degrees) of an SI pose."""
+    x, y, z, u = pose_to_human(pose)
+    return f"X {x:.1f} Y {y:.1f} Z {z:.1f} U {u:.1f}"
+
+
+class ProgramStage(Container):
+    """The view of the robot along a run.
+
+    Parameters
+    ----------
+    robot : Robot
+    ascii_mode : bool
+    """
+
+    DEFAULT_CSS = """
+    ProgramStage { border: round $primary 60%; border-title-align: left;
+                   border-subtitle-align: right; height: 1fr; }
+    ProgramStage > #stage-text { padding: 1 1; }
+    """
+
+    def __init__(self, robot: Robot, *, ascii_mode: bool = False, id: str | None = None,
+                 classes: str | None = None) -> None:
+        super().__init__(id=id, classes=classes)
+        self.robot = robot
+        self.ascii_mode = ascii_mode
+        self.result: Any = None
+        self.q: NDArray[np.float64] = robot.home()
+        self.trace_desired: NDArray[np.float64] = np.zeros((0, 3))
+        self.trace_actual: NDArray[np.float64] = np.zeros((0, 3))
+
+    def compose(self) -> ComposeResult:
+        if WireframeView is not None:
+            yield WireframeView(self.robot, id="stage-view")
+        else:
+            yield Static(id="stage-text")
+
+    def on_mount(self) -> None:
+        self.border_title = "3D"
+        self._draw()
+
+    # ------------------------------------------------------------ commands
+    def set_ascii(self, flag: bool) -> None:
+        self.ascii_mode = flag
+        self._draw()
+
+    def set_run(self, result: Any) -> None:
+        """The run whose samples :meth:`show_index` shows."""
+        self.result = result
+
+    def show_q(self, q: ArrayLike) -> None:
+        """The robot at joints ``q`` (SI), without traces."""
+        self.q = np.asarray(q, dtype=float).copy()
+        self.trace_desired = np.zeros((0, 3))
+        self.trace_actual = np.zeros((0, 3))
+        self._draw()
+
+    def show_index(self, index: int, trace: ArrayLike) -> None:
+        """The run's sample ``index``: actual joints, desired and actual tool traces up to it.
+
+        Parameters
+        ----------
+        index : int
+            Sample of ``result``.
+        trace : array_like of int
+            Samples the traces pass through (thinned, ending at ``index``).
+        """
+        result = self.result
+        if result is None:
+            return
+        idx = np.asarray(trace, dtype=int)
+        self.q = np.asarray(result.q[index], dtype=float)
+        self.trace_desired = np.asarray(result.x_d[idx, :3], dtype=float)
+        self.trace_actual = np.asarray(result.x[idx, :3], dtype=float)
+        self._draw()
+
+    # -------------------------------------------------------------- drawing
+    def _draw(self) -> None:
+        if not self.is_mounted:
+            return
+        self.border_subtitle = describe_pose(self.robot.fk(self.q))
+        if WireframeView is None:
+            self._draw_text()
+            return
+        self._draw_view()
+
+    def _draw_text(self) -> None:
+        j1, j2, d3, j4 = joints_to_human(self.q)
+        text = Text()
+        text.append("3D view not available in this build\n\n", style="dim")
+        text.append(f"θ1 {j1:8.2f}°\nθ2 {j2:8.2f}°\nd3 {d3:8.2f} mm\nθ4 {j4:8.2f}°\n")
+        if len(self.trace_actual):
+            gap = np.linalg.norm(self.trace_desired[-1] - self.trace_actual[-1]) * 1000.0
+            text.append(f"\ntool error {gap:.3f} mm\n")
+        self.query_one("#stage-text", Static).update(text)
+
+    def _draw_view(self) -> None:  # pragma: no cover - filled in when the widget lands
+        view = self.query_one("#stage-view")
+        view.q = self.q

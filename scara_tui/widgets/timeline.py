@@ -1,0 +1,118 @@
+"""A one-line scrub bar: the run's duration, the playback cursor and marks (DISPLAY, events).
+
+Click or drag on the bar to scrub: :class:`Timeline.Scrubbed` is posted with the fraction 0..1.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from rich.text import Text
+from textual import events
+from textual.message import Message
+from textual.reactive import reactive
+from textual.widget import Widget
+
+
+def bar_cells(width: int, fraction: float, marks: Sequence[float] = (), ascii_mode: bool = False) -> str:
+    """The bar as ``width`` characters: played part, cursor, rest, marks at their fractions.
+
+    Parameters
+    ----------
+    width : int
+        Cells (>= 1).
+    fraction : float
+        Cursor position 0..1 (clipped).
+    marks : sequence of float
+        Fractions 0..1 of marked times.
+    """
+    width = max(1, width)
+    fraction = min(max(fraction, 0.0), 1.0)
+    played, rest, knob, mark = ("=", "-", "O", "|") if ascii_mode else ("━", "─", "●", "┃")
+    cursor = cell_of(fraction, width)
+    cells = [played if i < cursor else rest for i in range(width)]
+    for m in marks:
+        cells[cell_of(m, width)] = mark
+    cells[cursor] = knob
+    return "".join(cells)
+
+
+def cell_of(fraction: float, width: int) -> int:
+    """The cell (0..width-1) that shows ``fraction`` of the bar."""
+    return min(width - 1, max(0, int(round(min(max(fraction, 0.0), 1.0) * (width - 1)))))
+
+
+def fraction_of(cell: int, width: int) -> float:
+    """The fraction a click on ``cell`` asks for (inverse of :func:`cell_of`)."""
+    return 0.0 if width <= 1 else min(max(cell / (width - 1), 0.0), 1.0)
+
+
+class Timeline(Widget):
+    """The scrub bar.
+
+    Attributes
+    ----------
+    fraction : float
+        Cursor 0..1.
+    marks : tuple of float
+        Marked fractions.
+    """
+
+    DEFAULT_CSS = """
+    Timeline { height: 1; width: 1fr; }
+    Timeline > .timeline--played { color: $accent; }
+    Timeline > .timeline--rest { color: $text-muted; }
+    Timeline > .timeline--knob { color: $text; text-style: bold; }
+    Timeline > .timeline--mark { color: $warning; }
+    """
+    COMPONENT_CLASSES = {"timeline--played", "timeline--rest", "timeline--knob", "timeline--mark"}
+
+    fraction: reactive[float] = reactive(0.0)
+    marks: reactive[tuple[float, ...]] = reactive(())
+    ascii_mode: reactive[bool] = reactive(False)
+
+    class Scrubbed(Message):
+        """The user clicked or dragged to ``fraction`` (0..1)."""
+
+        def __init__(self, fraction: float) -> None:
+            super().__init__()
+            self.fraction = fraction
+
+    def __init__(self, *, name: str | None = None, id: str | None = None,
+                 classes: str | None = None) -> None:
+        super().__init__(name=name, id=id, classes=classes)
+        self._dragging = False
+
+    def render(self) -> Text:
+        width = self.size.width
+        text = bar_cells(width, self.fraction, self.marks, self.ascii_mode)
+        knob = cell_of(self.fraction, width)
+        mark_cells = {cell_of(m, width) for m in self.marks}
+        styles = {
+            "played": self.get_component_rich_style("timeline--played", partial=True),
+            "rest": self.get_component_rich_style("timeline--rest", partial=True),
+            "knob": self.get_component_rich_style("timeline--knob", partial=True),
+            "mark": self.get_component_rich_style("timeline--mark", partial=True),
+        }
+        out = Text(no_wrap=True, overflow="crop")
+        for i, ch in enumerate(text):
+            kind = "knob" if i == knob else "mark" if i in mark_cells else "played" if i < knob else "rest"
+            out.append(ch, styles[kind])
+        return out
+
+    def _scrub(self, x: int) -> None:
+        self.post_message(self.Scrubbed(fraction_of(x, self.size.width)))
+
+    def on_mouse_down(self, event: events.MouseDown) -> None:
+        self._dragging = True
+        self.capture_mouse()
+        self._scrub(event.x)
+
+    def on_mouse_move(self, event: events.MouseMove) -> None:
+        if self._dragging:
+            self._scrub(event.x)
+
+    def on_mouse_up(self, event: events.MouseUp) -> None:
+        if self._dragging:
+            self._dragging = False
+            self.release_mouse()
