@@ -124,20 +124,20 @@ class ScaraApp(App):
     def action_toggle_ascii(self) -> None:
         self.session.ascii_mode = not self.session.ascii_mode
         self.notify("ASCII drawing" if self.session.ascii_mode else "Braille drawing")
-        for screen in self._installed_screens():
+        for screen in self._mode_stack_screens():
             hook = getattr(screen, "on_ascii_changed", None)
             if hook is not None:
                 hook(self.session.ascii_mode)
 
     # ------------------------------------------------------------------- quit
-    def _installed_screens(self) -> Iterable[Screen]:
+    def _mode_stack_screens(self) -> Iterable[Screen]:
         for stack in self._screen_stacks.values():
             yield from stack
 
     def unsaved_changes(self) -> list[str]:
         """Descriptions of unsaved work on any screen (screens expose ``unsaved_changes()``)."""
         found: list[str] = []
-        for screen in self._installed_screens():
+        for screen in self._mode_stack_screens():
             hook = getattr(screen, "unsaved_changes", None)
             if hook is not None:
                 found.extend(hook())
