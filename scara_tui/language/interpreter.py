@@ -169,6 +169,7 @@ class _State:
     values: dict[str, tuple[str, Value]] = field(default_factory=dict)   # KEY -> (name, value)
     file_points: set[str] = field(default_factory=set)                   # keys from points files
     points_source: str | None = None
+    points_error: str | None = None
     speed_pct: float = DEFAULT_SPEED_PCT
     accel_pct: float = DEFAULT_ACCEL_PCT
     speeds_mm_s: float = DEFAULT_SPEEDS_MM_S
@@ -251,10 +252,10 @@ class Interpreter:
         elif self.folder is not None and (self.folder / DEFAULT_POINTS_FILE).is_file():
             try:
                 loaded = load_points(self.folder / DEFAULT_POINTS_FILE)
-            except ScaraError:
-                # Reported when the program uses a point (see _undefined); the file stays
-                # named in the message.
-                state.points_source = f"{DEFAULT_POINTS_FILE} (unreadable)"
+            except ScaraError as exc:
+                # Reported at the first statement that needs a point (see _undefined).
+                state.points_source = DEFAULT_POINTS_FILE
+                state.points_error = str(exc)
             else:
                 self._define_points(state, loaded, DEFAULT_POINTS_FILE)
         return state
@@ -422,6 +423,9 @@ class _Compilation:
         names = [name for name, _ in self.state.values.values()]
         guess = closest(node.name, names)
         source = self.state.points_source
+        if self.state.points_error is not None:
+            return EvaluationError(node, f"'{node.name}' is not defined: the points file could not be read: "
+                                         f"{self.state.points_error}", "fix the points file")
         if guess:
             hint = f"did you mean {guess}?"
         elif source is None:
@@ -676,6 +680,7 @@ class _Compilation:
         for key in self.state.file_points:
             self.state.values.pop(key, None)
         self.state.file_points = set()
+        self.state.points_error = None
         self.interp._define_points(self.state, loaded, st.path)
 
     def do_PalletDef(self, st: ast.PalletDef) -> None:

@@ -94,9 +94,9 @@ class Point:
 
 def format_number(value: float) -> str:
     """A number as a person reads it: ``3``, ``2.5``, ``0.333333``."""
-    if value == 0:
+    if abs(value) < 5e-7:
         return "0"
-    if abs(value) >= 1e15 or abs(value) < 1e-6:
+    if abs(value) >= 1e15:
         return f"{value:.6g}"
     text = f"{value:.6f}".rstrip("0").rstrip(".")
     return "0" if text in ("-0", "") else text
