@@ -21,20 +21,9 @@ BRAILLE_BASE = 0x2800
 SPACE = 0x20
 
 
-def _braille_from_packed() -> NDArray[np.uint32]:
-    """Code point for each byte whose bit ``4·column + row`` is a cell's dot (row 0-3, column 0-1)."""
-    table = np.empty(256, dtype=np.uint32)
-    for byte in range(256):
-        bits = 0
-        for column in range(2):
-            for row in range(4):
-                if byte >> (4 * column + row) & 1:
-                    bits |= int(BRAILLE_BITS[row, column])
-        table[byte] = BRAILLE_BASE + bits if bits else SPACE
-    return table
-
-
-BRAILLE_FROM_PACKED = _braille_from_packed()
+_BITS_FLAT = BRAILLE_BITS.reshape(-1)  # index (row % 4) * 2 + (column % 2)
+#: Code point of each dot pattern (a space for no dots).
+BRAILLE_CODES = np.where(np.arange(256) > 0, BRAILLE_BASE + np.arange(256), SPACE).astype(np.uint32)
 
 # ASCII: direction bits of a segment on the screen, and the character for each combination.
 _H, _V, _SLASH, _BACK, _POINT = 1, 2, 4, 8, 16
@@ -195,16 +184,6 @@ def line_dots(screen: NDArray[np.float64], work: Workspace | None = None
     return out[0], out[1], segment
 
 
-def _layer_slices(layer_sorted: NDArray[np.uint8], segment: NDArray[np.int32], count: int) -> list[tuple[int, int, int]]:
-    """(layer, start, stop) slices of the dot arrays, layers ascending."""
-    if count == 0:
-        return []
-    seg_starts = np.concatenate(([0], np.flatnonzero(layer_sorted[1:] != layer_sorted[:-1]) + 1))
-    dot_starts = np.searchsorted(segment, seg_starts)
-    bounds = list(dot_starts) + [count]
-    return [(int(layer_sorted[s]), int(bounds[i]), int(bounds[i + 1])) for i, s in enumerate(seg_starts)]
-
-
 def rasterize_braille(screen: NDArray[np.float64], layer: NDArray[np.uint8], cols: int, rows: int,
                       labels: Sequence[Label] = (), work: Workspace | None = None) -> Frame:
     """Braille frame of ``cols`` x ``rows`` cells from segments in dots (a 2·cols x 4·rows grid).
@@ -222,23 +201,23 @@ def rasterize_braille(screen: NDArray[np.float64], layer: NDArray[np.uint8], col
     if cols <= 0 or rows <= 0:
         return frame
     work = work or Workspace()
-    screen, layer = _sorted_by_layer(screen, layer)
+    screen = np.asarray(screen, dtype=float).reshape(-1, 4)
+    layer = np.asarray(layer, dtype=np.uint8).reshape(-1)
     ix, iy, segment = line_dots(screen, work)
     if ix.size:
         ncell = rows * cols
-        flat = work.get("flat", ix.size, np.int32)
-        np.multiply(iy, 2 * cols, out=flat)
-        np.add(flat, ix, out=flat)
-        dots = np.zeros(ncell * 8, dtype=bool)
-        dots[flat] = True
-        # (rows, 4, cols, 2) -> (rows, cols, 2, 4): each cell's 8 dots become one byte.
-        packed = np.packbits(dots.reshape(rows, 4, cols, 2).transpose(0, 2, 3, 1).reshape(-1),
-                             bitorder="little")
-        frame.codes.reshape(ncell)[:] = BRAILLE_FROM_PACKED[packed]
         cell = _cell_index(iy >> 2, ix >> 1, cols, work)
-        flat_layers = frame.layers.reshape(ncell)
-        for value, start, stop in _layer_slices(layer, segment, ix.size):
-            flat_layers[cell[start:stop]] = value
+        # The dot's bit inside its cell: BRAILLE_BITS[row % 4, column % 2].
+        which = work.get("which", ix.size, np.int32)
+        np.bitwise_and(iy, 3, out=which)
+        which <<= 1
+        which |= ix & 1
+        bit = work.get("bit", ix.size, np.uint8)
+        np.take(_BITS_FLAT, which, out=bit, mode="clip")
+        bits = np.zeros(ncell, dtype=np.uint8)
+        np.bitwise_or.at(bits, cell, bit)
+        frame.codes.reshape(ncell)[:] = BRAILLE_CODES[bits]
+        np.maximum.at(frame.layers.reshape(ncell), cell, _dot_layers(layer, segment, work))
     _place_labels(frame, labels, 2.0, 4.0)
     return frame
 
@@ -250,7 +229,7 @@ def ascii_directions(screen: NDArray[np.float64], dot_width: float, dot_height: 
     adx, ady = np.abs(dx), np.abs(dy)
     out = np.where(ady <= adx * _TAN_22_5, _H, np.where(ady >= adx * _TAN_67_5, _V,
                    np.where(dx * dy < 0, _SLASH, _BACK))).astype(np.uint8)
-    out[(adx < 0.5 * dot_width) & (ady < 0.5 * dot_height)] = _POINT
+    out[(adx == 0) & (ady == 0)] = _POINT
     return out
 
 
@@ -266,16 +245,17 @@ def rasterize_ascii(screen: NDArray[np.float64], layer: NDArray[np.uint8], cols:
     if cols <= 0 or rows <= 0:
         return frame
     work = work or Workspace()
-    screen, layer = _sorted_by_layer(screen, layer)
+    screen = np.asarray(screen, dtype=float).reshape(-1, 4)
+    layer = np.asarray(layer, dtype=np.uint8).reshape(-1)
     ix, iy, segment = line_dots(screen, work)
     if ix.size:
         ncell = rows * cols
         cell = _cell_index(iy, ix, cols, work)
         flat_layers = frame.layers.reshape(ncell)
-        for value, start, stop in _layer_slices(layer, segment, ix.size):
-            flat_layers[cell[start:stop]] = value
+        dot_layers = _dot_layers(layer, segment, work)
+        np.maximum.at(flat_layers, cell, dot_layers)
         direction = ascii_directions(screen, dot_width, dot_height)[segment]
-        winner = flat_layers[cell] == layer[segment]
+        winner = flat_layers[cell] == dot_layers
         mask = np.zeros(ncell, dtype=np.uint8)
         for bit in (_H, _V, _SLASH, _BACK, _POINT):
             present = np.zeros(ncell, dtype=bool)
@@ -293,13 +273,10 @@ def _cell_index(row: NDArray[np.int32], col: NDArray[np.int32], cols: int, work:
     return cell
 
 
-def _sorted_by_layer(screen: NDArray[np.float64], layer: NDArray[np.uint8]) -> tuple[NDArray[np.float64], NDArray[np.uint8]]:
-    screen = np.asarray(screen, dtype=float).reshape(-1, 4)
-    layer = np.asarray(layer, dtype=np.uint8).reshape(-1)
-    if layer.size > 1 and np.any(layer[1:] < layer[:-1]):
-        order = np.argsort(layer, kind="stable")
-        return screen[order], layer[order]
-    return screen, layer
+def _dot_layers(layer: NDArray[np.uint8], segment: NDArray[np.int32], work: Workspace) -> NDArray[np.uint8]:
+    out = work.get("dot_layers", segment.size, np.uint8)
+    np.take(layer, segment, out=out, mode="clip")
+    return out
 
 
 def _place_labels(frame: Frame, labels: Sequence[Label], dots_x: float, dots_y: float) -> None:

@@ -150,7 +150,7 @@ class Overlays:
 
 
 class Scene:
-    """Everything drawn in the 3-D view, as one :class:`Geometry` per state.
+    """Everything drawn in the 3-D view: one :class:`Geometry` per state, plus the traces.
 
     Static parts (grid, axes, workcell) are built once; the robot and the workspace rings are
     rebuilt when the configuration changes; traces when they are set. :meth:`geometry` caches
@@ -188,12 +188,11 @@ class Scene:
         ])
         self._extent = extent
         self._workcell_parts = {o.name: o.geometry() for o in workcell.objects} if workcell else {}
-        self._trace_desired = Geometry.empty()
-        self._trace_actual = Geometry.empty()
+        self._traces = Geometry.empty()
         self._vias: tuple[tuple[str, tuple[float, float, float]], ...] = ()
         self._highlight: frozenset[str] = frozenset()
         self._robot_parts = self.drawing.parts(self.q)
-        self._cache: Geometry | None = None
+        self._cache: list[Geometry] | None = None
         self.version = 0
 
     # ------------------------------------------------------------ state
@@ -217,8 +216,14 @@ class Scene:
 
         NaN rows break a path into pieces.
         """
-        self._trace_desired = Geometry.empty() if desired is None else Geometry.polyline(desired, Layer.TRACE_DESIRED)
-        self._trace_actual = Geometry.empty() if actual is None else Geometry.polyline(actual, Layer.TRACE_ACTUAL)
+        chains = []
+        for layer, points in ((Layer.TRACE_DESIRED, desired), (Layer.TRACE_ACTUAL, actual)):
+            if points is not None:
+                p = np.asarray(points, dtype=float)
+                if p.ndim != 2 or p.shape[1] < 3:
+                    raise ValueError(f"a trace must have shape (K, 3), got {p.shape}")
+                chains.append(Geometry.chain(p[:, :3], layer))
+        self._traces = shapes.merge(chains)
         self._changed()
 
     def set_vias(self, vias: Iterable[tuple[str, ArrayLike]]) -> None:
@@ -265,33 +270,42 @@ class Scene:
             shapes.circle(self.robot.inner_reach, Layer.WORKSPACE, n=36, z=z),
         ])
 
-    def geometry(self) -> Geometry:
-        """All drawn edges, merged in ascending layer order (highlighted parts last)."""
+    def parts(self) -> list[Geometry]:
+        """The drawing in a few pieces (static, robot, overlays, traces), highlighted parts last.
+
+        The renderer projects the pieces without merging them, so a moving robot does not copy
+        a long trace every frame.
+        """
         if self._cache is not None:
             return self._cache
         ov = self.overlays
-        parts: list[Geometry] = []
+        static: list[Geometry] = []
         high: list[Geometry] = []
         if ov.grid:
-            parts.append(self._grid)
-        if ov.workspace:
-            parts.append(self.workspace_rings())
+            static.append(self._grid)
         if ov.axes:
-            parts.append(self._axes)
-        if ov.joint_axes:
-            parts.append(self.drawing.joint_axes(self.q))
+            static.append(self._axes)
         if ov.workcell:
             for name, g in self._workcell_parts.items():
-                (high if name in self._highlight else parts).append(g)
+                (high if name in self._highlight else static).append(g)
+        moving: list[Geometry] = []
+        if ov.workspace:
+            moving.append(self.workspace_rings())
+        if ov.joint_axes:
+            moving.append(self.drawing.joint_axes(self.q))
         for name in ROBOT_PARTS:
-            (high if name in self._highlight else parts).append(self._robot_parts[name])
-        if ov.trace:
-            parts += [self._trace_desired, self._trace_actual]
+            (high if name in self._highlight else moving).append(self._robot_parts[name])
         if ov.vias:
-            parts += [shapes.cross(p, 0.02, Layer.VIA) for _, p in self._vias]
-        parts += [g.with_layer(Layer.HIGHLIGHT) for g in high]
-        self._cache = shapes.merge(parts)
+            moving += [shapes.cross(p, 0.02, Layer.VIA) for _, p in self._vias]
+        moving += [g.with_layer(Layer.HIGHLIGHT) for g in high]
+        self._cache = [shapes.merge(static), shapes.merge(moving)]
+        if ov.trace:
+            self._cache.append(self._traces)
         return self._cache
+
+    def geometry(self) -> Geometry:
+        """Everything drawn, as one geometry (the traces as chains)."""
+        return shapes.merge(self.parts())
 
     def labels(self) -> list[SceneLabel]:
         """Text to draw: via point names."""

@@ -15,13 +15,20 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 
+Chain = tuple[int, int, int]  #: (start, stop, layer): vertices[start:stop] joined in order
+
+
 @dataclass(frozen=True)
 class Geometry:
-    """Vertices (V, 3) in m, edges (E, 2) int32 into them, layer ids (E,) uint8."""
+    """Vertices (V, 3) in m, explicit edges (E, 2) int32 into them with a layer each (E,) uint8,
+    and chains: runs of vertices joined in order (long polylines such as traces, which the
+    renderer thins to the screen's resolution). An edge touching a non-finite vertex is not drawn.
+    """
 
     vertices: NDArray[np.float64]
     edges: NDArray[np.int32]
     layers: NDArray[np.uint8]
+    chains: tuple[Chain, ...] = ()
 
     @classmethod
     def empty(cls) -> "Geometry":
@@ -35,7 +42,7 @@ class Geometry:
 
     @classmethod
     def polyline(cls, points: ArrayLike, layer: int, closed: bool = False) -> "Geometry":
-        """A chain through ``points`` (K, 3); an edge touching a NaN point is left out."""
+        """Explicit edges through ``points`` (K, 3) (for small shapes; see :meth:`chain`)."""
         p = np.asarray(points, dtype=float).reshape(-1, 3)
         k = len(p)
         if k < 2:
@@ -44,35 +51,63 @@ class Geometry:
         edges = np.column_stack([idx[:-1], idx[1:]])
         if closed:
             edges = np.vstack([edges, [[k - 1, 0]]]).astype(np.int32)
-        good = np.all(np.isfinite(p), axis=1)
-        if not good.all():
-            edges = edges[good[edges[:, 0]] & good[edges[:, 1]]]
         return cls(p, edges, np.full(len(edges), layer, dtype=np.uint8))
+
+    @classmethod
+    def chain(cls, points: ArrayLike, layer: int) -> "Geometry":
+        """A long polyline through ``points`` (K, 3); NaN rows break it."""
+        p = np.array(points, dtype=float).reshape(-1, 3)
+        chains = ((0, len(p), int(layer)),) if len(p) >= 2 else ()
+        return cls(p, np.empty((0, 2), dtype=np.int32), np.empty(0, dtype=np.uint8), chains)
+
+    def explicit(self) -> "Geometry":
+        """The same drawing with every chain turned into explicit edges and no chains."""
+        if not self.chains:
+            return self
+        edges, layers = [self.edges], [self.layers]
+        for start, stop, layer in self.chains:
+            idx = np.arange(start, stop, dtype=np.int32)
+            edges.append(np.column_stack([idx[:-1], idx[1:]]))
+            layers.append(np.full(stop - start - 1, layer, dtype=np.uint8))
+        return Geometry(self.vertices, np.concatenate(edges).astype(np.int32), np.concatenate(layers))
 
     @property
     def segments(self) -> NDArray[np.float64]:
-        """The edges as end points, shape (E, 2, 3)."""
-        return self.vertices[self.edges]
+        """Every edge (chains included) whose ends are finite, as end points, shape (E, 2, 3)."""
+        g = self.explicit()
+        seg = g.vertices[g.edges]
+        return seg[np.all(np.isfinite(seg), axis=(1, 2))]
+
+    @property
+    def edge_layers(self) -> NDArray[np.uint8]:
+        """The layer of each row of :attr:`segments`."""
+        g = self.explicit()
+        seg = g.vertices[g.edges]
+        return g.layers[np.all(np.isfinite(seg), axis=(1, 2))]
 
     def transformed(self, matrix: ArrayLike) -> "Geometry":
         """This geometry moved by a 4x4 homogeneous transform."""
         m = np.asarray(matrix, dtype=float)
-        return Geometry(self.vertices @ m[:3, :3].T + m[:3, 3], self.edges, self.layers)
+        return Geometry(self.vertices @ m[:3, :3].T + m[:3, 3], self.edges, self.layers, self.chains)
 
     def with_layer(self, layer: int) -> "Geometry":
-        return Geometry(self.vertices, self.edges, np.full(len(self.edges), layer, dtype=np.uint8))
+        chains = tuple((a, b, int(layer)) for a, b, _ in self.chains)
+        return Geometry(self.vertices, self.edges, np.full(len(self.edges), layer, dtype=np.uint8), chains)
 
 
 def merge(parts: Iterable[Geometry]) -> Geometry:
-    """One geometry holding all of ``parts`` (edge indices renumbered)."""
-    parts = [p for p in parts if len(p.edges)]
+    """One geometry holding all of ``parts`` (edge and chain indices renumbered)."""
+    parts = [p for p in parts if len(p.edges) or p.chains]
     if not parts:
         return Geometry.empty()
+    if len(parts) == 1:
+        return parts[0]
     offsets = np.cumsum([0] + [len(p.vertices) for p in parts[:-1]])
     vertices = np.concatenate([p.vertices for p in parts])
     edges = np.concatenate([p.edges + np.int32(o) for p, o in zip(parts, offsets)])
     layers = np.concatenate([p.layers for p in parts])
-    return Geometry(vertices, edges.astype(np.int32, copy=False), layers)
+    chains = tuple((a + int(o), b + int(o), layer) for p, o in zip(parts, offsets) for a, b, layer in p.chains)
+    return Geometry(vertices, edges.astype(np.int32, copy=False), layers, chains)
 
 
 # ------------------------------------------------------------------ transforms

@@ -1,0 +1,90 @@
+"""Time one frame of the default scene with both rasterizers, and drawille on the same segments.
+
+Run by hand: ``/work/venv/bin/python benchmarks/bench_render.py [--repeat N]``.
+
+The default scene: the robot, the floor grid and axes, the bundled workcell and a trace of
+3000 desired + 3000 actual points. Figures are the best of several runs (ms per frame):
+
+* ``camera``: the camera moved, scene geometry cached (projection + clipping + raster);
+* ``config``: the robot moved too (robot bodies rebuilt, geometry merged, then the frame);
+* ``drawille``: the same clipped screen segments drawn with ``drawille.line`` into a
+  ``drawille.Canvas`` and turned into text with ``Canvas.frame()`` (projection not included,
+  which favours drawille).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import statistics
+import time
+
+import drawille
+import numpy as np
+
+from scara_tui.engine import load_robot
+from scara_tui.graphics import Camera, Renderer, default_scene, load_workcell, project_geometry
+
+
+def best_time(fn, repeat: int, number: int) -> float:  # type: ignore[no-untyped-def]
+    """Best of ``repeat`` runs of ``number`` calls, in ms per call."""
+    fn()
+    runs = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        for _ in range(number):
+            fn()
+        runs.append((time.perf_counter() - t0) / number * 1e3)
+    return min(runs)
+
+
+def drawille_frame(screen: np.ndarray) -> str:
+    canvas = drawille.Canvas()
+    for x0, y0, x1, y1 in screen.tolist():
+        for x, y in drawille.line(x0, y0, x1, y1):
+            canvas.set(x, y)
+    return canvas.frame()
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=7)
+    args = parser.parse_args()
+    robot = load_robot()
+    scene = default_scene(robot, load_workcell(), trace_points=3000)
+    renderer = Renderer()
+    geometry = scene.geometry()
+    print(f"scene: {len(geometry.vertices)} vertices, {len(geometry.edges)} edges")
+    print(f"{'size':>8} {'mode':>8} {'camera ms':>10} {'config ms':>10} {'drawille ms':>12} {'ratio':>7} {'segments':>9}")
+    for cols, rows in ((80, 24), (200, 60)):
+        for mode in ("braille", "ascii"):
+            angle = [0.0]
+
+            def camera_frame() -> None:
+                angle[0] += 0.01
+                renderer.render_scene(scene, Camera(theta=-0.9 + math.sin(angle[0])), cols, rows, mode)
+
+            q = robot.home()
+            step = [0]
+
+            def config_frame() -> None:
+                step[0] += 1
+                scene.set_configuration(q + np.array([0.01 * (step[0] % 50), 0.0, 0.001 * (step[0] % 50), 0.0]))
+                renderer.render_scene(scene, Camera(), cols, rows, mode)
+
+            t_cam = best_time(camera_frame, args.repeat, 50)
+            t_cfg = best_time(config_frame, args.repeat, 50)
+            scene.set_configuration(robot.home())
+            line = f"{cols}x{rows:<5} {mode:>8} {t_cam:10.3f} {t_cfg:10.3f}"
+            if mode == "braille":
+                vp = renderer.viewport(cols, rows, "braille")
+                screen, _ = project_geometry(scene.geometry(), Camera(), vp)
+                t_dw = best_time(lambda: drawille_frame(screen), max(3, args.repeat // 2), 3)
+                line += f" {t_dw:12.2f} {t_dw / t_cam:6.0f}x {len(screen):9d}"
+            print(line)
+    times = [best_time(lambda: renderer.render_scene(scene, Camera(), 200, 60), 1, 20) for _ in range(5)]
+    print(f"200x60 braille spread over 5 runs: median {statistics.median(times):.3f} ms, max {max(times):.3f} ms")
+
+
+if __name__ == "__main__":
+    main()
