@@ -229,10 +229,9 @@ class Trajectory:
                 qw[:, 0] += self._t1_offset[idx[sel]]
                 qw[:, 3] = qw[:, 0] + qw[:, 1] - x[:, 3]
                 jac = robot.jacobian(qw)
-                qdw = np.linalg.solve(jac, xd[:, :, None])[:, :, 0]
+                qdw = _solve(jac, xd)
                 jdot = robot.jacobian_dot(qw, qdw)
-                rhs = xdd - np.einsum("nij,nj->ni", jdot, qdw)
-                qddw = np.linalg.solve(jac, rhs[:, :, None])[:, :, 0]
+                qddw = _solve(jac, xdd - np.einsum("nij,nj->ni", jdot, qdw))
                 q[sel], qd[sel], qdd[sel] = qw, qdw, qddw
                 pose[sel], pose_d[sel], pose_dd[sel] = x, xd, xdd
                 codes[sel] = code
@@ -252,6 +251,20 @@ class Trajectory:
             :data:`CONTINUITY_TOL`) or is for a different robot.
         """
         return concatenate([self, other])
+
+
+def _solve(jac: NDArray[np.float64], rhs: NDArray[np.float64]) -> NDArray[np.float64]:
+    """J⁻¹·rhs per sample; least squares where J is singular (the checks refuse such paths,
+    but sampling must not fail on them)."""
+    det = np.linalg.det(jac)
+    singular = np.abs(det) < 1e-12
+    if not np.any(singular):
+        return np.linalg.solve(jac, rhs[:, :, None])[:, :, 0]
+    out = np.empty_like(rhs)
+    ok = ~singular
+    out[ok] = np.linalg.solve(jac[ok], rhs[ok][:, :, None])[:, :, 0]
+    out[singular] = np.einsum("nij,nj->ni", np.linalg.pinv(jac[singular]), rhs[singular])
+    return out
 
 
 def _fk_unwrapped(robot: "Robot", q: NDArray[np.float64]) -> NDArray[np.float64]:

@@ -29,6 +29,9 @@ if TYPE_CHECKING:
 _TRANSLATION, _ROLL = (0, 1, 2), (3,)
 #: How close (m, rad) q_start's pose must be to the first pose.
 START_TOL = 1e-6
+#: Default roll limits as a share of joint 4's speed and acceleration limits: θ4 = θ1 + θ2 − roll,
+#: so the arm's own turning adds to the roll rate and the rest of joint 4's range is kept for it.
+ROLL_LIMIT_SHARE = 0.5
 
 
 def _positive(name: str, value: object, unit: str) -> float:
@@ -77,7 +80,8 @@ def linear_path(robot: "Robot", poses: ArrayLike, *, hand: str = "right",
     accel : float
         Tool acceleration limit (m/s²): the magnitude of (ẍ, ÿ, z̈) never exceeds it.
     roll_speed, roll_accel : float, optional
-        Roll limits (rad/s, rad/s²); default joint 4's speed and acceleration limits.
+        Roll limits (rad/s, rad/s²); default :data:`ROLL_LIMIT_SHARE` of joint 4's speed
+        and acceleration limits.
     durations : array_like (K - 1,), optional
         Via-to-via times (s) instead of the speed limits (Craig's t_djk); the blends still
         respect ``accel`` and ``roll_accel``.
@@ -118,8 +122,12 @@ def linear_path(robot: "Robot", poses: ArrayLike, *, hand: str = "right",
         raise MotionArgumentError(f"hand must be 'right' or 'left', not {hand!r}")
     speed = _positive("speed", speed, "m/s")
     accel = _positive("accel", accel, "m/s²")
-    roll_speed = _positive("roll_speed", robot.qd_max[3] if roll_speed is None else roll_speed, "rad/s")
-    roll_accel = _positive("roll_accel", robot.qdd_max[3] if roll_accel is None else roll_accel, "rad/s²")
+    if roll_speed is None:
+        roll_speed = ROLL_LIMIT_SHARE * robot.qd_max[3]
+    if roll_accel is None:
+        roll_accel = ROLL_LIMIT_SHARE * robot.qdd_max[3]
+    roll_speed = _positive("roll_speed", roll_speed, "rad/s")
+    roll_accel = _positive("roll_accel", roll_accel, "rad/s²")
     if blend_time is not None:
         blend_time = float(blend_time)
         if not (math.isfinite(blend_time) and blend_time >= 0.0):

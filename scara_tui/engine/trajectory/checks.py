@@ -115,16 +115,18 @@ def check_trajectory(trajectory: "Trajectory", *, what: str, label: object = Non
         hits = np.flatnonzero(mask)
         return int(hits[0]) if hits.size else None
 
-    i = first(codes != 0)
+    # codes 1-3: outside the workspace (the joints there are clamped, meaningless); code 4
+    # (a joint limit) is left to the position check below, which sees the θ4 actually used
+    i = first((codes != 0) & (codes != 4))
     if i is not None:
         code = int(codes[i])
-        detail = _WORKSPACE.get(code, "it is unreachable")
+        detail = _WORKSPACE[code]
         if code == 1:
             detail += f" (radius {math.hypot(*sample.pose[i, :2]) * 1000:.1f} mm > {robot.reach * 1000:.1f} mm)"
         elif code == 2:
             detail += f" (radius {math.hypot(*sample.pose[i, :2]) * 1000:.1f} mm)"
         found.append((i, 2 if code == 3 else None, detail))
-        valid = np.arange(times.size) < i   # later joint values are clamped, meaningless
+        valid = np.arange(times.size) < i
     else:
         valid = np.ones(times.size, bool)
 
@@ -154,13 +156,18 @@ def check_trajectory(trajectory: "Trajectory", *, what: str, label: object = Non
             i = int(wraps[0]) + 1
             found.append((i, 0, "θ1 would wrap through ±180°"))
 
+    structural = min(found, key=lambda f: f[0]) if found else None
     qd_max = robot.qd_max
     fast = (np.abs(qd) > qd_max * (1.0 + _SPEED_TOL) + 1e-12) & valid[:, None]
     i = first(np.any(fast, axis=1))
     if i is not None:
         j = int(np.flatnonzero(fast[i])[0])
-        found.append((i, j, f"{_joint(j)} speed {describe_joint_value(j, abs(qd[i, j]), rate=True)} "
-                            f"exceeds its limit {describe_joint_value(j, qd_max[j], rate=True)}"))
+        detail = (f"{_joint(j)} speed {describe_joint_value(j, abs(qd[i, j]), rate=True)} "
+                  f"exceeds its limit {describe_joint_value(j, qd_max[j], rate=True)}")
+        if structural is not None and structural[0] > i:
+            # near a singularity the rates blow up before it is reached: name the cause too
+            detail += f"; later, at t = {times[structural[0]]:.3f} s, {structural[2]}"
+        found.append((i, j, detail))
 
     if found:
         i, j, detail = min(found, key=lambda f: f[0])

@@ -100,16 +100,21 @@ class Piecewise:
         """Value at 0, shape (D,)."""
         return self.coef[0, 0].copy()
 
-    def recentred(self, start: float) -> NDArray[np.float64]:
-        """Coefficients (3, D) of the polynomial that is valid at time ``start``, re-expressed in
-        local time ``τ' = t - start`` (held constant outside [0, duration])."""
-        if start >= self.duration:
+    def recentred(self, start: float, probe: float | None = None) -> NDArray[np.float64]:
+        """Coefficients (3, D) of the piece valid at time ``probe`` (default ``start``),
+        re-expressed in local time ``τ' = t - start`` (held constant outside [0, duration]).
+
+        Pass a ``probe`` inside the interval of interest (e.g. its midpoint) so that rounding
+        of ``start`` near a break cannot pick the neighbouring piece.
+        """
+        probe = start if probe is None else probe
+        if probe >= self.duration:
             return np.stack([self.end_value(), np.zeros(self.dims), np.zeros(self.dims)])
-        if start < 0.0:
+        if probe < 0.0:
             return np.stack([self.start_value(), np.zeros(self.dims), np.zeros(self.dims)])
-        idx, tau = self.locate(np.array([start]))
-        c0, c1, c2 = self.coef[idx[0]]
-        d = float(tau[0])
+        idx = int(self.locate(np.array([probe]))[0][0])
+        c0, c1, c2 = self.coef[idx]
+        d = start - float(self.breaks[idx])
         return np.stack([c0 + (c1 + c2 * d) * d, c1 + 2.0 * c2 * d, c2])
 
 
@@ -148,8 +153,9 @@ def merge(parts: Sequence[tuple[Piecewise, float, Sequence[int]]], dims: int,
     cuts[-1] = duration
     coef = np.zeros((cuts.size - 1, 3, dims))
     for i, start in enumerate(cuts[:-1]):
+        middle = 0.5 * (start + cuts[i + 1])
         for pw, off, cols in parts:
-            coef[i, :, list(cols)] = pw.recentred(float(start) - off).T
+            coef[i, :, list(cols)] = pw.recentred(float(start) - off, float(middle) - off).T
     return Piecewise(cuts, coef)
 
 
@@ -403,18 +409,46 @@ def _blend_times(vel: NDArray[np.float64], groups: Sequence[Sequence[int]], acce
 
 
 def _time_free(steps, lengths, legs, groups, accel, min_blend):
-    """Speed-limited timing: stretch legs until no two blends overlap."""
+    """Speed-limited timing: lengthen legs (minimally) wherever two blends would overlap.
+
+    A leg whose blends overlap is given the shortest duration at which its straight portion
+    is just non-negative, its neighbours' speeds held (bisection); repeated until no overlap
+    is left (durations only grow, so this ends).
+    """
     legs = legs.copy()
-    for _ in range(200):
+    zero = np.zeros((1, steps.shape[1]))
+
+    def slack(idx, d, vel):
+        v = steps[idx] / d[:, None]
+        padded = np.concatenate([zero, vel, zero])
+        before = np.max(_groups_norm(v - padded[idx], groups) / accel, axis=1)
+        after = np.max(_groups_norm(padded[idx + 2] - v, groups) / accel, axis=1)
+        return d - 0.5 * (np.maximum(before, min_blend) + np.maximum(after, min_blend))
+
+    for _ in range(100):
         vel = steps / legs[:, None]
         blends = _blend_times(vel, groups, accel, min_blend)
-        needed = 0.5 * (blends[:-1] + blends[1:])
-        short = needed > legs * (1.0 + 1e-12)
-        if not np.any(short):
+        linear = legs - 0.5 * (blends[:-1] + blends[1:])
+        idx = np.flatnonzero(linear < -1e-12 * legs)
+        if idx.size == 0:
             break
-        legs = np.where(short, needed * 1.0005, legs)
+        lo = legs[idx].copy()
+        hi = lo * 2.0
+        for _ in range(200):
+            low_slack = slack(idx, hi, vel) < 0
+            if not np.any(low_slack):
+                break
+            hi = np.where(low_slack, hi * 2.0, hi)
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            ok = slack(idx, mid, vel) >= 0
+            hi = np.where(ok, mid, hi)
+            lo = np.where(ok, lo, mid)
+        legs[idx] = hi
     else:  # pragma: no cover - the iteration is monotone and bounded
         raise MotionArgumentError("could not time the via points (blends keep overlapping)")
+    vel = steps / legs[:, None]
+    blends = _blend_times(vel, groups, accel, min_blend)
     centres = np.concatenate([[0.5 * blends[0]], 0.5 * blends[0] + np.cumsum(legs)])
     return centres, blends, vel
 
