@@ -44,6 +44,9 @@ DEFAULT_ACCELS_MM_S2 = 1000.0
 MAX_SPEEDS_MM_S = 5000.0
 MAX_ACCELS_MM_S2 = 100_000.0
 MAX_PAYLOAD_KG = 1000.0
+#: Coordinates beyond these are refused before any kinematics (mm, degrees).
+MAX_COORDINATE_MM = 100_000.0
+MAX_ROLL_DEG = 100_000.0
 
 _REASON_HINTS = {
     "outer_reach": "move the point closer to the base axis",
@@ -313,8 +316,9 @@ class Interpreter:
     def _compile(self, program: ast.Program, state: _State) -> tuple[Plan, _State]:
         run = _Compilation(self, program, state)
         try:
-            run.block(program.statements)
-            run.flush(None)
+            with np.errstate(all="ignore"):
+                run.block(program.statements)
+                run.flush(None)
         except _Fail as failure:
             raise ProgramError([failure.diag], program.source) from None
         return run.plan(), run.state
@@ -445,7 +449,11 @@ class _Compilation:
         return self.evaluating(lambda: number(expr, self, what))  # type: ignore[return-value]
 
     def pt(self, expr: ast.Expr, what: str) -> Point:
-        return self.evaluating(lambda: point(expr, self, what))  # type: ignore[return-value]
+        value: Point = self.evaluating(lambda: point(expr, self, what))  # type: ignore[assignment]
+        if max(abs(value.x), abs(value.y), abs(value.z)) > MAX_COORDINATE_MM or abs(value.roll) > MAX_ROLL_DEG:
+            raise self.fail(expr, f"{what} {value.describe()} is far outside any robot's workspace",
+                            f"coordinates are in mm (at most {format_number(MAX_COORDINATE_MM)}) and degrees")
+        return value
 
     def count_statement(self, node: ast.Node) -> None:
         self.statements += 1
