@@ -11,6 +11,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Iterable
 
+import numpy as np
+from textual import work
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
@@ -61,6 +63,7 @@ class EditorScreen(Screen):
         self._autosave_warned = False
         self._store: RecoveryStore | None = None
         self._autosaver: Autosaver | None = None
+        self.checking = False
         self._area = ProgramTextArea("", id="edit-text", read_only=True)
 
     # ---------------------------------------------------------------- layout
@@ -334,12 +337,36 @@ class EditorScreen(Screen):
                         severity="warning", timeout=8)
 
     # ----------------------------------------------------------------- check
-    def action_check(self) -> bool:
-        """Compile the buffer without running; True when there are no errors."""
+    def action_check(self) -> None:
+        """Compile the buffer without running (in a worker); marks and lists the problems."""
+        self._start_check(then_run=False)
+
+    def _start_check(self, then_run: bool) -> None:
         if self.path is None:
-            return False
-        text = self.text_area.text
-        diagnostics = check_text(text, self.relative or self.path.name, self._deep_check())
+            return
+        self.checking = True
+        self.query_one("#edit-status", Static).update(f"checking {self.relative} …")
+        self._check_worker(self.text_area.text, self.relative or self.path.name,
+                           np.array(self.session.q), then_run)
+
+    @work(thread=True, exclusive=True, group="edit-check")
+    def _check_worker(self, text: str, name: str, q0: np.ndarray, then_run: bool) -> None:
+        workspace = self.session.workspace
+
+        def deep_check(source: str, file_name: str) -> list[Diagnostic]:
+            from ..language.interpreter import Interpreter
+
+            plan = Interpreter(workspace.robot, folder=workspace.folder, q=q0).check_program(source, file_name)
+            return list(plan.warnings)
+
+        try:
+            diagnostics = check_text(text, name, deep_check)
+        except Exception as exc:  # noqa: BLE001 - a bug in a checker must not kill the editor
+            diagnostics = [Diagnostic(name, 0, 0, f"internal error while checking: {exc}")]
+        self.app.call_from_thread(self._check_done, text, diagnostics, then_run)
+
+    def _check_done(self, text: str, diagnostics: list[Diagnostic], then_run: bool) -> None:
+        self.checking = False
         self.diagnostics = tuple(diagnostics)
         self.checked_text = text
         self._problem_index = -1
@@ -348,25 +375,18 @@ class EditorScreen(Screen):
         errors = sum(d.severity == "error" for d in diagnostics)
         warnings = len(diagnostics) - errors
         if not diagnostics:
-            self.notify(f"{self.relative}: no problems found.")
+            if not then_run:
+                self.notify(f"{self.relative}: no problems found.")
         else:
             self.notify(f"{self.relative}: {errors} error(s), {warnings} warning(s). "
                         "Ctrl+N goes to the next one.", severity="error" if errors else "warning")
             self.action_next_problem()
         self._update_status()
-        return errors == 0
-
-    def _deep_check(self):
-        """The language package's static program check, when it has one."""
-        try:
-            from ..language import check as language_check  # type: ignore[attr-defined]
-        except ImportError:
-            return None
-        function = getattr(language_check, "check_source", None)
-        if function is None:
-            return None
-        workspace = self.session.workspace
-        return lambda text, name: list(function(text, name, workspace=workspace))
+        if then_run:
+            if errors:
+                self.notify("Fix the errors before running.", severity="error")
+            else:
+                self._run_checked()
 
     def _show_problems(self, diagnostics) -> None:
         problems = self.query_one("#edit-problems", DiagnosticsList)
@@ -400,8 +420,9 @@ class EditorScreen(Screen):
         if not (self.relative or "").endswith(".prg"):
             self.notify("Only programs (.prg) can be run.", severity="warning")
             return
-        if not self.action_check():
-            return
+        self._start_check(then_run=True)
+
+    def _run_checked(self) -> None:
         if self.dirty and not self._write(self.text_area.text):
             return
         self.session.program = self.path

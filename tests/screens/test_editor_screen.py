@@ -21,6 +21,13 @@ def workspace(tmp_path):
     return make_workspace(tmp_path / "ws")
 
 
+async def settle(pilot):
+    """Let the check worker finish and its result reach the screen."""
+    await pilot.app.workers.wait_for_complete()
+    await pilot.pause()
+    await pilot.pause()
+
+
 async def open_editor(pilot):
     await pilot.pause()
     await pilot.press("f7")
@@ -81,7 +88,7 @@ async def test_check_marks_errors_lists_them_and_jumps(workspace):
     async with app.run_test(size=(80, 24)) as pilot:
         editor = await open_editor(pilot)
         await pilot.press("f8")
-        await pilot.pause()
+        await settle(pilot)
         lines = sorted({d.line for d in editor.diagnostics})
         assert lines == [2, 4]
         problems = app.screen.query_one(DiagnosticsList)
@@ -110,7 +117,7 @@ async def test_check_of_a_clean_program_hides_the_list(workspace):
     async with app.run_test(size=(80, 24)) as pilot:
         editor = await open_editor(pilot)
         await pilot.press("f8")
-        await pilot.pause()
+        await settle(pilot)
         assert editor.diagnostics == ()
         assert not app.screen.query_one(DiagnosticsList).display
         assert "no problems" in screen_text(app)
@@ -307,6 +314,46 @@ async def test_yaml_files_are_checked_by_their_loader(workspace):
         await pilot.pause()
         assert editor.relative == "points.yaml"
         await pilot.press("f8")
-        await pilot.pause()
+        await settle(pilot)
         assert len(editor.diagnostics) == 1
         assert editor.diagnostics[0].line == 3
+
+
+async def test_check_also_plans_the_program_undefined_points_are_errors(workspace):
+    (workspace / "demo.prg").write_text("SPEED 50\nMOVE P1\nMOVE NOWHERE\n")
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        editor = await open_editor(pilot)
+        await pilot.press("f8")
+        await settle(pilot)
+        assert [d.line for d in editor.diagnostics] == [3]
+        assert "NOWHERE" in editor.diagnostics[0].message
+
+
+async def test_run_refuses_a_program_with_errors(workspace):
+    (workspace / "demo.prg").write_text("MOVEE P1\n")
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        editor = await open_editor(pilot)
+        await pilot.press("f9")
+        await settle(pilot)
+        assert app.current_mode == "edit"
+        assert [d.line for d in editor.diagnostics] == [1]
+
+
+async def test_run_saves_and_runs_on_the_program_screen(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        editor = await open_editor(pilot)
+        if not app.mode_available("program"):
+            pytest.skip("the PROGRAM screen is not in this build")
+        await pilot.press("ctrl+end", *"DELAY 0.1", "enter")
+        await pilot.press("f9")
+        await settle(pilot)
+        assert (workspace / "demo.prg").read_text().endswith("DELAY 0.1\n")
+        assert app.current_mode == "program"
+        for _ in range(200):
+            if app.session.runs:
+                break
+            await pilot.pause(0.1)
+        assert app.session.runs and app.session.runs[-1].program == workspace / "demo.prg"
