@@ -613,13 +613,19 @@ class PointsFile:
     ----------
     path : Path
         The points file (``session.workspace.points_path``). A missing file is an empty book.
+    load : bool
+        Read the file now (default). With False the book starts empty and the file's current
+        state counts as seen (for a file that could not be read: only later changes count).
     """
 
-    def __init__(self, path: str | os.PathLike[str]) -> None:
+    def __init__(self, path: str | os.PathLike[str], load: bool = True) -> None:
         self.path = Path(path)
         self.book = PointBook()
         self.stamp = FileStamp(False)
-        self.load()
+        if load:
+            self.load()
+        else:
+            self.stamp = file_stamp(self.path)
 
     @property
     def name(self) -> str:

@@ -1,0 +1,49 @@
+"""The list of taught points: one line per point (name, x, y, z, roll, hand)."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from rich.text import Text
+from textual.widgets import OptionList
+from textual.widgets.option_list import Option
+
+from ..language.points import Point
+
+_HAND_MARK = {"right": "R", "left": "L", None: " "}
+
+
+def point_line(name: str, point: Point, name_width: int = 6) -> Text:
+    """``P1      325.0  275.0 360.0    0.0 R`` (mm, mm, mm, degrees, hand)."""
+    shown = name if len(name) <= name_width else name[: name_width - 1] + "…"
+    text = Text(no_wrap=True, overflow="ellipsis")
+    text.append(f"{shown:<{name_width}}", style="bold")
+    text.append(f"{point.x:7.1f}{point.y:7.1f}{point.z:6.1f}{point.roll:7.1f} ")
+    text.append(_HAND_MARK[point.hand], style="dim")
+    return text
+
+
+class PointList(OptionList):
+    """Taught points; the highlighted one is the target of go-to, overwrite, rename, delete."""
+
+    DEFAULT_CSS = """
+    PointList { height: 1fr; }
+    """
+
+    def show(self, points: Iterable[tuple[str, Point]], select: str | None = None) -> None:
+        """Replace the lines, keeping (or moving to) the highlighted point ``select``."""
+        items = list(points)
+        keep = select if select is not None else self.selected_name
+        name_width = max([4] + [min(len(n), 8) for n, _ in items])
+        self.set_options([Option(point_line(n, p, name_width), id=n) for n, p in items])
+        names = [n for n, _ in items]
+        if keep is not None and keep in names:
+            self.highlighted = names.index(keep)
+        elif names:
+            self.highlighted = min(self.highlighted or 0, len(names) - 1)
+
+    @property
+    def selected_name(self) -> str | None:
+        """The name of the highlighted point, or None when the list is empty."""
+        option = self.highlighted_option
+        return option.id if option is not None else None

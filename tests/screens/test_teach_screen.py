@@ -1,0 +1,380 @@
+"""TEACH: jogging in both modes, limits, hand switch, taught points, saving, concurrent edits."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from scara_tui.app import ScaraApp
+from scara_tui.language.points import Point, load_points, save_points
+from scara_tui.screens.dialogs import ConfirmScreen, PromptScreen
+from scara_tui.screens.teach import MergeChoiceScreen, TeachScreen
+from scara_tui.session import Session
+from scara_tui.widgets.point_list import PointList
+from scara_tui.widgets.readout import PoseReadout
+from scara_tui.workspace import Workspace
+
+JOG_PLUS = "qwer"
+JOG_MINUS = "asdf"
+
+
+@pytest.fixture
+def workspace(tmp_path):
+    folder = tmp_path / "ws"
+    folder.mkdir()
+    (folder / "demo.prg").write_text("HOME\n")
+    return folder
+
+
+def make_app(folder) -> ScaraApp:
+    return ScaraApp(Session(Workspace(folder)))
+
+
+async def open_teach(app, pilot) -> TeachScreen:
+    await pilot.pause()
+    await pilot.press("f3")
+    await pilot.pause()
+    assert isinstance(app.screen, TeachScreen)
+    return app.screen
+
+
+def readout_text(screen: TeachScreen) -> str:
+    return screen.query_one(PoseReadout).render().plain
+
+
+def message(screen: TeachScreen) -> str:
+    return str(screen.query_one("#teach-message").render())
+
+
+async def wait_still(pilot, screen: TeachScreen) -> None:
+    for _ in range(400):
+        if not screen.moving:
+            return
+        await pilot.pause(0.05)
+    raise AssertionError("the move did not finish")
+
+
+async def type_name(pilot, name: str) -> None:
+    await pilot.press("home", "ctrl+k", *name, "enter")
+    await pilot.pause()
+
+
+# ------------------------------------------------------------------ jogging
+async def test_joint_jog_moves_each_joint_by_the_step(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        session = app.session
+        for axis in range(4):
+            before = session.q.copy()
+            await pilot.press(JOG_PLUS[axis])
+            expected = before.copy()
+            expected[axis] += 0.001 if axis == 2 else math.radians(1.0)
+            np.testing.assert_allclose(session.q, expected, atol=1e-12)
+        text = readout_text(screen)
+        assert "1.0°" in text and "91.0°" in text and "1.0mm" in text
+        await pilot.press("3")                       # step 5 mm/°
+        before = session.q.copy()
+        await pilot.press(JOG_MINUS[1])
+        assert session.q[1] == pytest.approx(before[1] - math.radians(5.0))
+        assert "86.0°" in readout_text(screen)
+
+
+async def test_world_jog_moves_one_coordinate_and_keeps_the_others(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        session, robot = app.session, app.session.robot
+        await pilot.press("m", "4")                  # world mode, 10 mm/°
+        assert screen.mode == "world"
+        for key, axis, sign in (("q", 0, 1), ("w", 1, 1), ("d", 2, -1), ("r", 3, 1),
+                                ("a", 0, -1), ("s", 1, -1), ("e", 2, 1), ("f", 3, -1)):
+            before = robot.fk(session.q)
+            await pilot.press(key)
+            change = robot.fk(session.q) - before
+            change[3] = math.remainder(change[3], 2 * math.pi)
+            expected = np.zeros(4)
+            expected[axis] = sign * (0.010 if axis < 3 else math.radians(10.0))
+            np.testing.assert_allclose(change, expected, atol=1e-9)
+        pose = robot.fk(session.q)
+        assert f"{pose[0] * 1000:.1f}" in readout_text(screen)
+
+
+async def test_joint_jog_stops_at_the_limit_and_says_so(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        session = app.session
+        q = session.q.copy()
+        q[0] = session.robot.q_upper[0] - math.radians(2.0)
+        session.set_q(q)
+        await pilot.press("5", "q")                  # 50° step from 130°
+        assert session.q[0] == session.robot.q_upper[0]
+        assert "upper limit" in message(screen) and "132.0°" in message(screen)
+        await pilot.press("q")
+        assert session.q[0] == session.robot.q_upper[0]
+        assert "cannot jog further" in message(screen)
+        await pilot.press("d")                       # d3 is at its top: 0 mm
+        assert session.q[2] == 0.0 and "lower limit 0.0 mm" in message(screen)
+
+
+async def test_world_jog_out_of_the_workspace_gives_the_reason(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        before = app.session.q.copy()
+        await pilot.press("m", "e")                  # Z+ with the quill at the top
+        np.testing.assert_array_equal(app.session.q, before)
+        assert "quill's stroke" in message(screen)
+
+
+async def test_hand_switch_keeps_the_pose(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        session = app.session
+        pose = session.robot.fk(session.q)
+        screen.move_duration = 2.0                   # long enough to watch it move
+        await pilot.press("h")
+        assert screen.moving and session.hand == "right"   # animated, not a jump
+        await wait_still(pilot, screen)
+        assert session.hand == "left"
+        np.testing.assert_allclose(session.robot.fk(session.q), pose, atol=1e-9)
+        assert "left hand" in readout_text(screen)
+
+
+# ------------------------------------------------------------------ points
+async def test_record_save_rename_delete(workspace):
+    app = make_app(workspace)
+    path = workspace / "points.yaml"
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        points = screen.query_one(PointList)
+        await pilot.press("p")
+        assert isinstance(app.screen, PromptScreen)
+        await pilot.press("enter")                   # accept the default name P1
+        await pilot.pause()
+        assert screen.points.book.names() == ["P1"]
+        assert points.border_title == "points.yaml *"
+        assert app.unsaved_changes()
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        assert points.border_title == "points.yaml"
+        on_disk = load_points(path)
+        pose = app.session.robot.fk(app.session.q)
+        assert on_disk["P1"].x == pytest.approx(pose[0] * 1000, abs=1e-3)
+        assert on_disk["P1"].hand == "right"
+        assert "format: scara-points/1" in path.read_text()
+        assert not app.unsaved_changes()
+
+        await pilot.press("q", "p")
+        await type_name(pilot, "pick")
+        assert screen.points.book.names() == ["P1", "pick"]
+        await pilot.press("n")
+        await type_name(pilot, "place")
+        assert screen.points.book.names() == ["P1", "place"]
+        await pilot.press("x")
+        assert isinstance(app.screen, ConfirmScreen)
+        await pilot.press("y")
+        await pilot.pause()
+        assert screen.points.book.names() == ["P1"]
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        assert list(load_points(path)) == ["P1"]
+
+
+async def test_overwrite_asks_first(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        await pilot.press("p", "enter")
+        await pilot.pause()
+        first = screen.points.book["P1"]
+        await pilot.press("5", "q", "o")
+        assert isinstance(app.screen, ConfirmScreen)
+        await pilot.press("n")
+        await pilot.pause()
+        assert screen.points.book["P1"] == first
+        await pilot.press("o", "y")
+        await pilot.pause()
+        moved = screen.points.book["P1"]
+        assert moved != first
+        # recording under an existing name asks too
+        await pilot.press("q", "p")
+        await type_name(pilot, "p1")
+        assert isinstance(app.screen, ConfirmScreen)
+        await pilot.press("y")
+        await pilot.pause()
+        assert screen.points.book.names() == ["P1"] and screen.points.book["P1"] != moved
+
+
+async def test_go_to_a_point_is_animated(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        session = app.session
+        await pilot.press("p", "enter")
+        await pilot.pause()
+        taught = session.q.copy()
+        await pilot.press("5", "q", "w", "e")
+        away = session.q.copy()
+        screen.move_duration = 2.0
+        await pilot.press("g")
+        await pilot.pause(0.1)
+        assert screen.moving
+        between = session.q.copy()
+        assert not np.allclose(between, away) and not np.allclose(between, taught)
+        await wait_still(pilot, screen)
+        np.testing.assert_allclose(session.q, taught, atol=1e-5)
+        screen.move_duration = 0.5
+        assert "At P1" in message(screen)
+        # Enter on the list goes too; Esc stops a move
+        screen.move_duration = 10.0
+        await pilot.press("a", "enter")
+        await pilot.pause(0.1)
+        assert screen.moving
+        await pilot.press("escape")
+        assert not screen.moving and "Stopped" in message(screen)
+
+
+async def test_unsaved_points_guard_quitting(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await open_teach(app, pilot)
+        await pilot.press("p", "enter")
+        await pilot.pause()
+        assert any("points.yaml" in item for item in app.unsaved_changes())
+        await pilot.press("f10")
+        await pilot.pause()
+        assert isinstance(app.screen, ConfirmScreen)
+        assert "points.yaml" in app.screen.question
+        await pilot.press("n")
+        await pilot.pause()
+        assert isinstance(app.screen, TeachScreen)
+
+
+# ------------------------------------------------------------------ concurrent edits
+def other_session_adds(path, name: str, x: float) -> None:
+    """Another session (or editor) adds a point and saves, with the same library calls."""
+    points = load_points(path) if path.exists() else {}
+    points[name] = Point(x, 0.0, 300.0, 0.0, "right")
+    save_points(path, points)
+
+
+async def test_save_after_someone_else_saved_offers_merge(workspace):
+    path = workspace / "points.yaml"
+    save_points(path, {"P1": Point(350.0, 0.0, 300.0, 0.0, "right")})
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        assert screen.points.book.names() == ["P1"]
+        await pilot.press("p", "enter")              # P2 here
+        await pilot.pause()
+        other_session_adds(path, "B1", 400.0)        # B1 there
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        assert isinstance(app.screen, MergeChoiceScreen)
+        assert set(load_points(path)) == {"P1", "B1"}   # nothing written yet
+        await pilot.press("m")
+        await pilot.pause()
+        assert set(load_points(path)) == {"P1", "P2", "B1"}
+        assert set(screen.points.book.names()) == {"P1", "P2", "B1"}
+        assert not screen.points.book.modified
+
+
+async def test_conflicting_edits_keep_both_versions(workspace):
+    path = workspace / "points.yaml"
+    save_points(path, {"P1": Point(350.0, 0.0, 300.0, 0.0, "right")})
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        await pilot.press("o", "y")                  # overwrite P1 with the current pose here
+        await pilot.pause()
+        mine = screen.points.book["P1"]
+        other_session_adds(path, "P1", 410.0)        # and differently there
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        await pilot.press("m")
+        await pilot.pause()
+        on_disk = load_points(path)
+        assert on_disk["P1"] == mine
+        assert on_disk["P1_theirs"].x == 410.0
+        assert "conflict" in message(screen)
+
+
+async def test_reload_instead_of_merge_and_overwrite(workspace):
+    path = workspace / "points.yaml"
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        await pilot.press("p", "enter")
+        await pilot.pause()
+        other_session_adds(path, "B1", 400.0)
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        await pilot.press("r")                       # reload theirs, drop mine
+        await pilot.pause()
+        assert screen.points.book.names() == ["B1"] and not screen.points.book.modified
+        await pilot.press("p", "enter")
+        await pilot.pause()
+        other_session_adds(path, "B2", 410.0)
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        await pilot.press("o")                       # explicit overwrite
+        await pilot.pause()
+        assert set(load_points(path)) == {"B1", "P1"}
+
+
+async def test_resume_notices_changes_on_disk(workspace):
+    path = workspace / "points.yaml"
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        await pilot.press("f1")
+        await pilot.pause()
+        other_session_adds(path, "B1", 400.0)
+        await pilot.press("f3")                      # no local changes: reloaded quietly
+        await pilot.pause()
+        assert screen.points.book.names() == ["B1"]
+        assert "reloaded" in message(screen)
+        await pilot.press("p", "enter")              # now with a local change
+        await pilot.pause()
+        await pilot.press("f1")
+        await pilot.pause()
+        other_session_adds(path, "B2", 420.0)
+        await pilot.press("f3")
+        await pilot.pause()
+        assert isinstance(app.screen, MergeChoiceScreen)
+        await pilot.press("m")
+        await pilot.pause()
+        assert set(screen.points.book.names()) == {"B1", "P1", "B2"}
+        assert screen.points.book.modified           # merged, not yet saved
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        assert set(load_points(path)) == {"B1", "P1", "B2"}
+
+
+async def test_unreadable_points_file_is_reported_and_not_silently_replaced(workspace):
+    path = workspace / "points.yaml"
+    path.write_text("points: [oops\n")
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        assert "points.yaml" in message(screen) and "line" in message(screen)
+        await pilot.press("p", "enter")
+        await pilot.pause()
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        assert isinstance(app.screen, ConfirmScreen)
+        await pilot.press("n")
+        await pilot.pause()
+        assert path.read_text() == "points: [oops\n"
+
+
+# ------------------------------------------------------------------ snapshot
+def test_teach_snapshot_80x24(workspace, snap_compare):
+    save_points(workspace / "points.yaml", {"P1": Point(350.0, 0.0, 300.0, 0.0, "right"),
+                                            "pick": Point(300.0, -150.0, 150.0, 90.0, "left")})
+    assert snap_compare(make_app(workspace), press=["f3", "_", "q", "m", "3", "a"], terminal_size=(80, 24))
