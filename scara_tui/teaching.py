@@ -89,6 +89,12 @@ def step_increment(mode: JogMode, axis: int, step: StepSize) -> float:
     return step.linear if linear else step.angular
 
 
+def step_text(mode: JogMode, axis: int, step: StepSize) -> str:
+    """The step on one axis with its unit: ``50 mm`` or ``50°``."""
+    linear = axis == _PRISMATIC_JOINT if mode == "joint" else _LINEAR_WORLD[axis]
+    return f"{step.value:g} mm" if linear else f"{step.value:g}°"
+
+
 # ----------------------------------------------------------------------------- formatting
 def joint_text(axis: int, value: float) -> str:
     """A joint value as people read it: ``12.3°`` or ``100.0 mm``."""
@@ -699,5 +705,5 @@ __all__ = [
     "PointsChangedOnDisk", "PointsFile", "STEPS", "STEP_LEVELS", "StepSize", "TeachError",
     "WORLD_AXES", "axis_names", "ease", "file_stamp", "interpolate_joints", "jog", "jog_joint",
     "jog_world", "joint_text", "limit_fractions", "merge_points", "other_hand", "point_from_q",
-    "q_for_point", "same_point", "step_increment", "switch_hand", "world_text",
+    "q_for_point", "same_point", "step_increment", "step_text", "switch_hand", "world_text",
 ]

@@ -20,7 +20,7 @@ from textual.widgets import Button, Footer, Header, Label, OptionList, Static
 
 from ..engine import ScaraError
 from ..teaching import (
-    STEPS, JogMode, MergeResult, PointsChangedOnDisk, PointsFile, TeachError, interpolate_joints,
+    STEPS, JogMode, MergeResult, axis_names, step_text, PointsChangedOnDisk, PointsFile, TeachError, interpolate_joints,
     jog, point_from_q, q_for_point, switch_hand,
 )
 from ..widgets.jog_panel import JOG_KEYS, JogPanel
@@ -220,12 +220,8 @@ class TeachScreen(Screen):
         if result.message:
             self.say(result.message, "warning")
         else:
-            self.say(f"{self._axis_name(axis)}{'+' if direction > 0 else '−'} {self.step.label}")
-
-    def _axis_name(self, axis: int) -> str:
-        from ..teaching import axis_names
-
-        return axis_names(self.mode)[axis]
+            name = axis_names(self.mode)[axis]
+            self.say(f"{name}{'+' if direction > 0 else '−'} {step_text(self.mode, axis, self.step)}")
 
     def action_toggle_mode(self) -> None:
         self.mode = "world" if self.mode == "joint" else "joint"
@@ -301,7 +297,7 @@ class TeachScreen(Screen):
         if isinstance(event.option_list, PointList) and event.option.id and self.points is not None:
             name = event.option.id
             if name in self.points.book:
-                event.option_list.border_subtitle = self.points.book[name].describe()
+                event.option_list.border_subtitle = f"{name}: {self.points.book[name].describe()}"
 
     def action_record(self) -> None:
         assert self.points is not None
