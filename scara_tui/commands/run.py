@@ -24,10 +24,11 @@ import numpy as np
 
 from .. import __version__, exitcodes
 from ..engine import ControllerConfig, evaluate
-from ..engine.errors import ScaraError
+from ..engine.errors import ScaraError, SimulationError
 from ..engine.evaluate import Evaluation
 from ..engine.fileio import atomic_write_text
 from ..engine.result import JOINT_NAMES, SimulationResult
+from ..language.diagnostics import Diagnostic, ProgramError
 from ..language.interpreter import Plan, simulate_plan
 from ..language.points import Point
 from .headless import (ArgumentProblem, LoadedProgram, Output, Progress, add_input_options, limits_from,
@@ -144,6 +145,10 @@ def _run(args: argparse.Namespace, out: Output, err: Output) -> int:
     started = clock.perf_counter()
     try:
         result = simulate_plan(plan, controller, dt=args.dt, limits=limits, progress=progress)
+    except SimulationError as exc:
+        line = plan.line_at(exc.time) if exc.time is not None else None
+        raise ProgramError([Diagnostic(loaded.name, line or 0, 0, f"the simulation failed: {exc}")],
+                           plan.source) from None
     finally:
         progress.close()
     elapsed = clock.perf_counter() - started
