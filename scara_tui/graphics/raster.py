@@ -158,8 +158,9 @@ def line_dots(screen: NDArray[np.float64], work: Workspace | None = None
     screen = np.asarray(screen, dtype=float).reshape(-1, 4)
     x0, y0 = screen[:, 0], screen[:, 1]
     dx, dy = screen[:, 2] - x0, screen[:, 3] - y0
-    # floor + 1 steps keep every step strictly below one dot, so no dot is skipped.
-    steps = np.floor(np.maximum(np.abs(dx), np.abs(dy))) + 1.0
+    # More steps than dots along the longer axis, by at least half a step, so that every step
+    # is shorter than one dot by a margin far above rounding errors: no dot is ever skipped.
+    steps = np.floor(np.maximum(np.abs(dx), np.abs(dy)) + 0.5) + 1.0
     count = steps.astype(np.int64) + 1
     sx, sy = dx / steps, dy / steps
     first = np.cumsum(count) - count
@@ -169,8 +170,9 @@ def line_dots(screen: NDArray[np.float64], work: Workspace | None = None
     segment[first[1:]] = 1
     np.cumsum(segment, out=segment)
     index = work.arange(total)
+    last = first + count - 1
     out = []
-    for name, start, step in (("ix", x0, sx), ("iy", y0, sy)):
+    for name, start, step, end in (("ix", x0, sx, screen[:, 2]), ("iy", y0, sy, screen[:, 3])):
         # start + k·step with k = i - first[segment], as one multiply-add over the dots.
         base = work.get("base", total, np.float64)
         inc = work.get("inc", total, np.float64)
@@ -180,6 +182,8 @@ def line_dots(screen: NDArray[np.float64], work: Workspace | None = None
         np.add(base, inc, out=base)
         dots = work.get(name, total, np.int32)
         np.copyto(dots, base, casting="unsafe")  # truncation = floor, the values are ≥ 0
+        dots[first] = start   # the end dots exactly, whatever the rounding along the way
+        dots[last] = end
         out.append(dots)
     return out[0], out[1], segment
 
@@ -292,3 +296,21 @@ def _place_labels(frame: Frame, labels: Sequence[Label], dots_x: float, dots_y: 
             if 0 <= c < frame.cols:
                 frame.codes[row, c] = ord(char)
                 frame.layers[row, c] = label.layer
+
+
+def changed_spans(old: Frame | None, new: Frame) -> list[tuple[int, int, int]]:
+    """The cells that differ between two frames, as (row, start, end) spans (end exclusive).
+
+    One span per changed row, from its first to its last changed cell; every row when the
+    sizes differ or there is no old frame. A caller redraws only these.
+    """
+    if old is None or old.codes.shape != new.codes.shape:
+        return [(r, 0, new.cols) for r in range(new.rows)] if new.cols else []
+    diff = (old.codes != new.codes) | (old.layers != new.layers)
+    rows = np.flatnonzero(diff.any(axis=1))
+    if rows.size == 0:
+        return []
+    sub = diff[rows]
+    first = sub.argmax(axis=1)
+    last = new.cols - sub[:, ::-1].argmax(axis=1)
+    return [(int(r), int(a), int(b)) for r, a, b in zip(rows, first, last)]
