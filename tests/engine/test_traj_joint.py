@@ -55,9 +55,11 @@ def test_joint_move_limits_timing_and_endpoints(q0, q1, sf, af):
         # velocity continuous: between samples it changes by at most a·dt
         dt = t[1] - t[0]
         assert np.all(np.abs(np.diff(s.qd, axis=0)) <= a * dt * (1 + 1e-6) + 1e-12)
-        # q̇ is the derivative of q (trapezoid rule of q̇ reproduces q)
+        # q̇ is the derivative of q: the trapezoid rule integrates the piecewise-linear q̇ exactly
+        # except in the steps holding one of the (at most 2 per joint) breaks of q̈, each off by
+        # at most |Δq̈|·dt²/8 ≤ a·dt²/4
         integral = q0 + np.concatenate([np.zeros((1, 4)), np.cumsum((s.qd[1:] + s.qd[:-1]) / 2 * dt, axis=0)])
-        np.testing.assert_allclose(integral, s.q, atol=a.max() * dt * dt * traj.duration + 1e-9)
+        np.testing.assert_allclose(integral, s.q, rtol=0, atol=a.max() * dt * dt / 2 + 1e-12)
 
 
 @settings(max_examples=60)

@@ -190,8 +190,11 @@ class Trajectory:
         """
         return self._evaluate(t)[0]
 
-    def _evaluate(self, t: ArrayLike) -> tuple[Sample, NDArray[np.int8]]:
-        """Sample plus the inverse kinematics' reason code per time (0 on joint pieces)."""
+    def _evaluate(self, t: ArrayLike, accelerations: bool = True) -> tuple[Sample, NDArray[np.int8]]:
+        """Sample plus the inverse kinematics' reason code per time (0 on joint pieces).
+
+        ``accelerations=False`` skips q̈ and ẍ (left NaN) where they cost extra (for checks).
+        """
         robot = self._robot
         t = np.atleast_1d(np.asarray(t, dtype=float)).ravel()
         if not np.all(np.isfinite(t)):
@@ -211,28 +214,37 @@ class Trajectory:
         world = self._world[idx]
         joint = ~world
         if np.any(joint):
-            qj, qdj, qddj = value[joint], rate[joint], accel[joint]
+            sel = slice(None) if not np.any(world) else joint
+            qj, qdj, qddj = value[sel], rate[sel], accel[sel]
             jac = robot.jacobian(qj)
-            jdot = robot.jacobian_dot(qj, qdj)
-            q[joint], qd[joint], qdd[joint] = qj, qdj, qddj
-            pose[joint] = _fk_unwrapped(robot, qj)
-            pose_d[joint] = np.einsum("nij,nj->ni", jac, qdj)
-            pose_dd[joint] = np.einsum("nij,nj->ni", jac, qddj) + np.einsum("nij,nj->ni", jdot, qdj)
+            q[sel], qd[sel], qdd[sel] = qj, qdj, qddj
+            pose[sel] = _fk_unwrapped(robot, qj)
+            pose_d[sel] = np.einsum("nij,nj->ni", jac, qdj)
+            if accelerations:
+                jdot = robot.jacobian_dot(qj, qdj)
+                pose_dd[sel] = np.einsum("nij,nj->ni", jac, qddj) + np.einsum("nij,nj->ni", jdot, qdj)
+            else:
+                pose_dd[sel] = np.nan
         if np.any(world):
             hands = self._hand[idx]
             for sign, name in ((1, "right"), (-1, "left")):
                 sel = world & (hands == sign)
                 if not np.any(sel):
                     continue
+                if np.all(sel):
+                    sel = slice(None)
                 x, xd, xdd = value[sel], rate[sel], accel[sel]
                 qw, code = robot.ik_mask(x, name)
                 qw[:, 0] += self._t1_offset[idx[sel]]
                 qw[:, 3] = qw[:, 0] + qw[:, 1] - x[:, 3]
                 jac = robot.jacobian(qw)
                 qdw = _solve(jac, xd)
-                jdot = robot.jacobian_dot(qw, qdw)
-                qddw = _solve(jac, xdd - np.einsum("nij,nj->ni", jdot, qdw))
-                q[sel], qd[sel], qdd[sel] = qw, qdw, qddw
+                if accelerations:
+                    jdot = robot.jacobian_dot(qw, qdw)
+                    qdd[sel] = _solve(jac, xdd - np.einsum("nij,nj->ni", jdot, qdw))
+                else:
+                    qdd[sel] = np.nan
+                q[sel], qd[sel] = qw, qdw
                 pose[sel], pose_d[sel], pose_dd[sel] = x, xd, xdd
                 codes[sel] = code
         segment = np.searchsorted(self._segment_starts, tc, side="right") - 1
@@ -253,17 +265,41 @@ class Trajectory:
         return concatenate([self, other])
 
 
+_OFF_BLOCK = np.array([[0, 0, 1, 1], [0, 0, 1, 1], [1, 1, 0, 1], [0, 0, 1, 0]], bool)
+
+
 def _solve(jac: NDArray[np.float64], rhs: NDArray[np.float64]) -> NDArray[np.float64]:
-    """J⁻¹·rhs per sample; least squares where J is singular (the checks refuse such paths,
-    but sampling must not fail on them)."""
+    """J⁻¹·rhs per sample, shapes (N, 4, 4) and (N, 4).
+
+    A SCARA's Jacobian is block-triangular — (x, y) from (θ1, θ2), z from d3 alone, roll from
+    θ1, θ2, θ4 — so it is solved in closed form (a 2×2 inverse and two divisions), which is
+    several times faster than a batched general solve. Least squares where J is singular (the
+    checks refuse such paths, but sampling must not fail on them).
+    """
+    if np.any(jac[[0, -1]][:, _OFF_BLOCK]):   # not the SCARA structure: general solve
+        return _general_solve(jac, rhs)
+    a, b, c, d = jac[:, 0, 0], jac[:, 0, 1], jac[:, 1, 0], jac[:, 1, 1]
+    det = a * d - b * c
+    singular = np.abs(det) < 1e-12
+    if np.any(singular):
+        return _general_solve(jac, rhs)
+    out = np.empty_like(rhs)
+    out[:, 0] = (d * rhs[:, 0] - b * rhs[:, 1]) / det
+    out[:, 1] = (a * rhs[:, 1] - c * rhs[:, 0]) / det
+    out[:, 2] = rhs[:, 2] / jac[:, 2, 2]
+    out[:, 3] = (rhs[:, 3] - jac[:, 3, 0] * out[:, 0] - jac[:, 3, 1] * out[:, 1]) / jac[:, 3, 3]
+    return out
+
+
+def _general_solve(jac: NDArray[np.float64], rhs: NDArray[np.float64]) -> NDArray[np.float64]:
     det = np.linalg.det(jac)
     singular = np.abs(det) < 1e-12
-    if not np.any(singular):
-        return np.linalg.solve(jac, rhs[:, :, None])[:, :, 0]
     out = np.empty_like(rhs)
     ok = ~singular
-    out[ok] = np.linalg.solve(jac[ok], rhs[ok][:, :, None])[:, :, 0]
-    out[singular] = np.einsum("nij,nj->ni", np.linalg.pinv(jac[singular]), rhs[singular])
+    if np.any(ok):
+        out[ok] = np.linalg.solve(jac[ok], rhs[ok][:, :, None])[:, :, 0]
+    if np.any(singular):
+        out[singular] = np.einsum("nij,nj->ni", np.linalg.pinv(jac[singular]), rhs[singular])
     return out
 
 

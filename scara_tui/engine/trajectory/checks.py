@@ -107,7 +107,7 @@ def check_trajectory(trajectory: "Trajectory", *, what: str, label: object = Non
     """
     robot = trajectory.robot
     times = check_times(trajectory.duration, trajectory.path.breaks)
-    sample, codes = trajectory._evaluate(times)
+    sample, codes = trajectory._evaluate(times, accelerations=False)
     q, qd = sample.q, sample.qd
     found: list[tuple[int, int | None, str]] = []
 

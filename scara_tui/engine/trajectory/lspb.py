@@ -94,28 +94,45 @@ class Piecewise:
 
     def end_value(self) -> NDArray[np.float64]:
         """Value at ``duration``, shape (D,)."""
-        return self.evaluate([self.duration])[0][0]
+        c0, c1, c2 = self.coef[-1]
+        d = self.breaks[-1] - self.breaks[-2]
+        return c0 + (c1 + c2 * d) * d
 
     def start_value(self) -> NDArray[np.float64]:
         """Value at 0, shape (D,)."""
         return self.coef[0, 0].copy()
 
-    def recentred(self, start: float, probe: float | None = None) -> NDArray[np.float64]:
-        """Coefficients (3, D) of the piece valid at time ``probe`` (default ``start``),
-        re-expressed in local time ``τ' = t - start`` (held constant outside [0, duration]).
+    def recentred(self, starts: ArrayLike, probes: ArrayLike | None = None) -> NDArray[np.float64]:
+        """Coefficients of the pieces valid at times ``probes`` (default ``starts``),
+        re-expressed in local times ``τ' = t - starts``; held constant outside [0, duration].
 
-        Pass a ``probe`` inside the interval of interest (e.g. its midpoint) so that rounding
-        of ``start`` near a break cannot pick the neighbouring piece.
+        Parameters
+        ----------
+        starts, probes : array_like, shape (P,)
+            Pass probes inside the intervals of interest (e.g. their midpoints) so that rounding
+            of a start near a break cannot pick the neighbouring piece.
+
+        Returns
+        -------
+        ndarray, shape (P, 3, D)
         """
-        probe = start if probe is None else probe
-        if probe >= self.duration:
-            return np.stack([self.end_value(), np.zeros(self.dims), np.zeros(self.dims)])
-        if probe < 0.0:
-            return np.stack([self.start_value(), np.zeros(self.dims), np.zeros(self.dims)])
-        idx = int(self.locate(np.array([probe]))[0][0])
-        c0, c1, c2 = self.coef[idx]
-        d = start - float(self.breaks[idx])
-        return np.stack([c0 + (c1 + c2 * d) * d, c1 + 2.0 * c2 * d, c2])
+        starts = np.atleast_1d(np.asarray(starts, dtype=float))
+        probes = starts if probes is None else np.atleast_1d(np.asarray(probes, dtype=float))
+        idx = np.clip(np.searchsorted(self.breaks, probes, side="right") - 1, 0, self.coef.shape[0] - 1)
+        c = self.coef[idx]
+        d = (starts - self.breaks[idx])[:, None]
+        out = np.empty_like(c)
+        out[:, 0] = c[:, 0] + (c[:, 1] + c[:, 2] * d) * d
+        out[:, 1] = c[:, 1] + 2.0 * c[:, 2] * d
+        out[:, 2] = c[:, 2]
+        before, after = probes < 0.0, probes >= self.duration
+        if np.any(before):
+            out[before] = 0.0
+            out[before, 0] = self.start_value()
+        if np.any(after):
+            out[after] = 0.0
+            out[after, 0] = self.end_value()
+        return out
 
 
 def merge(parts: Sequence[tuple[Piecewise, float, Sequence[int]]], dims: int,
@@ -152,10 +169,9 @@ def merge(parts: Sequence[tuple[Piecewise, float, Sequence[int]]], dims: int,
         cuts = np.array([0.0, duration])
     cuts[-1] = duration
     coef = np.zeros((cuts.size - 1, 3, dims))
-    for i, start in enumerate(cuts[:-1]):
-        middle = 0.5 * (start + cuts[i + 1])
-        for pw, off, cols in parts:
-            coef[i, :, list(cols)] = pw.recentred(float(start) - off, float(middle) - off).T
+    starts, middles = cuts[:-1], 0.5 * (cuts[:-1] + cuts[1:])
+    for pw, off, cols in parts:
+        coef[:, :, list(cols)] = pw.recentred(starts - off, middles - off)
     return Piecewise(cuts, coef)
 
 
