@@ -75,10 +75,12 @@ def test_joint_rates_are_derivatives_of_the_joint_path(poses, speed, accel):
     q_minus, q_mid, q_plus = (traj.sample(t + d) for d in (-h, 0.0, h))
     fd_qd = (q_plus.q - q_minus.q) / (2 * h)
     qdd_scale = np.abs(q_mid.qdd).max(axis=0) + 1e-9
-    np.testing.assert_allclose(q_mid.qd, fd_qd, atol=1e-6 + 1e-6 * qdd_scale.max())
-    # q̈ against a difference of q̇, away from the blend boundaries where q̈ jumps
     breaks = traj.path.breaks
     away = np.min(np.abs(t[:, None] - breaks[None, :]), axis=1) > 2 * h
+    np.testing.assert_allclose(q_mid.qd[away], fd_qd[away], atol=1e-6 + 1e-6 * qdd_scale.max())
+    # within h of a blend boundary q̈ jumps: the central difference is off by up to h·max|q̈|
+    np.testing.assert_allclose(q_mid.qd, fd_qd, atol=1e-6 + 2 * h * qdd_scale.max())
+    # q̈ against a difference of q̇, away from the blend boundaries where q̈ jumps
     fd_qdd = (q_plus.qd - q_minus.qd) / (2 * h)
     np.testing.assert_allclose(q_mid.qdd[away], fd_qdd[away], atol=1e-4 * (1 + qdd_scale.max()))
     # and J q̇ = ẋ, J q̈ + J̇ q̇ = ẍ
@@ -217,6 +219,12 @@ def test_refuses_a_path_into_the_inner_dead_zone():
     y = 0.26 - profile.distance_at(info.value.time)
     q, _ = ROBOT.ik_mask([0.15, y, 0.3, 0.0], "right")
     assert q[1] == pytest.approx(ROBOT.q_upper[1], abs=math.radians(0.5))
+
+
+def test_refusal_names_the_segment_label():
+    poses = [[0.4, 0.0, 0.3, 0.0], [0.45, 0.0, 0.3, 0.0], [0.45, 0.0, 0.05, 0.0]]
+    with pytest.raises(PlanningError, match=r"linear move \(line 12\)"):
+        linear_path(ROBOT, poses, label=["line 11", "line 12"])
 
 
 def test_refuses_a_path_below_the_stroke():

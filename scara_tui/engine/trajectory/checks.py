@@ -95,7 +95,8 @@ def check_trajectory(trajectory: "Trajectory", *, what: str, label: object = Non
     what : str
         Name of the motion for the message, e.g. ``"linear move"``.
     label : object
-        The caller's tag, quoted in the message.
+        The caller's tag, quoted in the message (default: the label of the segment where the
+        problem is).
     cartesian : bool
         Also refuse singularities (|sin θ2| < :data:`SINGULARITY_THRESHOLD`), hand flips (θ2
         changing sign) and θ1 wrapping through ±180° — for paths planned in world coordinates.
@@ -172,5 +173,7 @@ def check_trajectory(trajectory: "Trajectory", *, what: str, label: object = Non
     if found:
         i, j, detail = min(found, key=lambda f: f[0])
         t = float(times[i])
+        if label is None:   # name the segment (e.g. the program line) where it happens
+            label = trajectory.segments[int(sample.segment[i])].label
         raise PlanningError(f"{_prefix(what, label)}: at t = {t:.3f} s, "
                             f"{describe_pose(sample.pose[i])}: {detail}", time=t, joint=j)
