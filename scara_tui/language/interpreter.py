@@ -503,8 +503,17 @@ class _Compilation:
         method = getattr(self, "do_" + type(st).__name__)
         method(st)
 
+    def warn(self, node: ast.Node, message: str, hint: str | None = None, length: int = 1) -> None:
+        if len(self.warnings) < 100 and not any(w.line == node.line and w.message == message for w in self.warnings):
+            self.warnings.append(Diagnostic(self.file, node.line, node.column, message, hint, "warning", length))
+
     def do_Assign(self, st: ast.Assign) -> None:
         value = self.evaluating(lambda: _evaluate(st.value, self))
+        if st.key in self.state.file_points:
+            self.state.file_points.discard(st.key)
+            taught = self.state.values[st.key][0]
+            self.warn(st, f"{st.name} = ... replaces the taught point {taught} from {self.state.points_source}",
+                      "give the computed point another name", length=len(st.name))
         self.state.values[st.key] = (st.name, value)  # type: ignore[assignment]
 
     def do_Move(self, st: ast.Move) -> None:
@@ -649,6 +658,8 @@ class _Compilation:
 
     def do_Display(self, st: ast.Display) -> None:
         self.flush(st)
+        if not self.pieces:
+            self.warn(st, "DISPLAY before any motion has nothing to show", length=7)
         self.displays.append(DisplayMarker(self.time, st.line, self.motions, self.here()))
 
     def do_Payload(self, st: ast.Payload) -> None:

@@ -143,6 +143,8 @@ def test_print_logs_text_and_values_at_the_current_time():
 
 def test_display_markers_record_time_line_and_position():
     plan = plan_of(P1 + "DISPLAY\nGO P1\nDISPLAY\nDELAY 1")
+    (warning,) = plan.warnings
+    assert warning.severity == "warning" and warning.line == 2 and "nothing to show" in warning.message
     first, second = plan.displays
     assert (first.time, first.line, first.motions) == (0.0, 2, 0)
     assert second.line == 4 and second.motions == 1
@@ -211,6 +213,14 @@ def test_points_file_in_the_folder_is_loaded_and_points_statement_switches(tmp_p
     assert np.allclose(ROBOT.fk(plan.q_end)[:3] * 1000, [350, 150, 200], atol=1e-6)
     d = error_of("POINTS \"cell2.yaml\"\nGO pick", folder=tmp_path)
     assert d.line == 2 and "'pick' is not defined" in d.message and "cell2.yaml" in d.hint
+
+
+def test_redefining_a_taught_point_is_a_warning(tmp_path):
+    save_points(tmp_path / "points.yaml", {"pick": Point(300, -100, 150, 0, "right")})
+    plan = plan_of("PICK = XY(350, 0, 200, 0)\nGO pick\nPICK = HERE", folder=tmp_path)
+    (warning,) = plan.warnings
+    assert warning.line == 1 and "replaces the taught point pick from points.yaml" in warning.message
+    assert np.allclose(ROBOT.fk(plan.q_end)[:3] * 1000, [350, 0, 200], atol=1e-6)
 
 
 @pytest.mark.parametrize("name", ["../x.yaml", "/etc/passwd", "sub/../../x.yaml"])
