@@ -92,7 +92,7 @@ def _payload_steps(schedule: Sequence[tuple[float, float, float]], dt: float, st
 
 @dataclass(frozen=True)
 class RawRun:
-    """Kernel output: arrays (S+1, N, 4), flags, divergence sample per robot (-1 = none)."""
+    """Kernel output: arrays (N, S+1, 4), flags, divergence sample per robot (-1 = none)."""
 
     ref: Reference
     q: NDArray[np.float64]
@@ -119,12 +119,12 @@ def run(plants: Sequence[Robot], configs: Sequence[ControllerConfig], ref: Refer
     plant = np.stack([plant_row(r) for r in plants])
     ctrl = np.stack([control_row(r, c) for r, c in zip(plants, configs)])
     state = np.ascontiguousarray(np.concatenate([q0, qd0], axis=1))
-    out_q = np.empty((steps + 1, n, 4))
-    out_v = np.empty((steps + 1, n, 4))
-    out_tau = np.full((steps + 1, n, 4), np.nan)
-    flags = np.zeros((steps + 1, n, 4), dtype=np.int8)
+    out_q = np.empty((n, steps + 1, 4))
+    out_v = np.empty((n, steps + 1, 4))
+    out_tau = np.full((n, steps + 1, 4), np.nan)
+    flags = np.zeros((n, steps + 1, 4), dtype=np.int8)
     diverged = np.full(n, -1, dtype=np.int64)
-    out_q[0], out_v[0] = q0, qd0
+    out_q[:, 0], out_v[:, 0] = q0, qd0
 
     changes = _payload_steps(payload_schedule, dt, steps)
     bounds = sorted({0, steps, *range(0, steps, CHUNK_STEPS), *(k for k, *_ in changes)})
@@ -150,8 +150,8 @@ def run(plants: Sequence[Robot], configs: Sequence[ControllerConfig], ref: Refer
             break
     integrate.final_effort(ref.q, ref.qd, ref.qdd, plant, ctrl, state, steps, out_tau, flags, diverged)
     for i in np.flatnonzero(diverged >= 0):
-        out_q[diverged[i] + 1:, i] = np.nan
-        out_v[diverged[i] + 1:, i] = np.nan
+        out_q[i, diverged[i] + 1:] = np.nan
+        out_v[i, diverged[i] + 1:] = np.nan
     return RawRun(ref, out_q, out_v, out_tau, flags.astype(bool), diverged, tuple(payload_events))
 
 
@@ -159,7 +159,7 @@ def divergence_message(raw: RawRun, i: int, robot: Robot) -> tuple[float, str]:
     """(time, message) of robot i's divergence: which joint and by how much."""
     k = int(raw.diverged[i])
     t = float(raw.ref.t[k])
-    q, qd = raw.q[k, i], raw.qd[k, i]
+    q, qd = raw.q[i, k], raw.qd[i, k]
     seg = int(raw.ref.segment[k])
     if not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
         return t, f"simulation diverged at t = {t:.3f} s (segment {seg}): the state is no longer finite"
@@ -182,15 +182,17 @@ def row_result(raw: RawRun, i: int, robot: Robot, config: ControllerConfig, dt: 
                extra_events: Sequence[Event] = ()) -> SimulationResult:
     """Robot i's run as a :class:`SimulationResult`, with its events."""
     ref = raw.ref
-    q = raw.q[:, i].copy()
-    tau = raw.tau[:, i].copy()
+    def own(series: NDArray[np.float64]) -> NDArray[np.float64]:
+        return series[i] if series.shape[0] == 1 else series[i].copy()  # don't pin a whole batch
+
+    q, qd, tau = own(raw.q), own(raw.qd), own(raw.tau)
     finite = np.all(np.isfinite(q), axis=1)
     events = list(raw.payload_events) + list(extra_events)
-    events += saturation_events(ref.t, raw.over[:, i], tau, robot.effort_max, ref.segment, config.saturate)
+    events += saturation_events(ref.t, raw.over[i], tau, robot.effort_max, ref.segment, config.saturate)
     events += limit_events(ref.t[finite], q[finite], robot.q_lower, robot.q_upper, ref.segment[finite])
     events.sort(key=lambda e: (e.time, e.kind, -1 if e.joint is None else e.joint))
     return SimulationResult(
-        t=ref.t, q_d=ref.q, qd_d=ref.qd, qdd_d=ref.qdd, q=q, qd=raw.qd[:, i].copy(), tau=tau,
+        t=ref.t, q_d=ref.q, qd_d=ref.qd, qdd_d=ref.qdd, q=q, qd=qd, tau=tau,
         x_d=robot.fk(ref.q), x=robot.fk(q), segment=ref.segment, events=tuple(events),
         robot=robot, controller=config, dt=dt)
 
@@ -281,6 +283,5 @@ def simulate_batch(robots: Robot | Sequence[Robot], trajectory: Any,
     raw = run(robot_list, config_list, ref, dt, start, rate, payload_schedule, progress, cancel)
     diverged_at = np.where(raw.diverged >= 0, ref.t[np.maximum(raw.diverged, 0)], np.nan)
     return BatchResult(
-        t=ref.t, q_d=ref.q, qd_d=ref.qd, qdd_d=ref.qdd, q=raw.q.transpose(1, 0, 2),
-        qd=raw.qd.transpose(1, 0, 2), tau=raw.tau.transpose(1, 0, 2), over_limit=raw.over.transpose(1, 0, 2),
+        t=ref.t, q_d=ref.q, qd_d=ref.qd, qdd_d=ref.qdd, q=raw.q, qd=raw.qd, tau=raw.tau, over_limit=raw.over,
         diverged_at=diverged_at, robots=tuple(robot_list), controllers=tuple(config_list), dt=dt, _raw=raw)

@@ -1,6 +1,7 @@
 """The compiled simulation kernel: computed-torque control held over each step, plant by RK4.
 
-One code path serves the single-robot run (N = 1) and the batch (N robots on one reference).
+One code path serves the single-robot run (N = 1) and the batch (N robots on one reference);
+each robot runs its chunk of steps in turn, its samples contiguous in (N, S+1, 4) arrays.
 It is compiled with numba (``cache=True``: the machine code is stored beside this file, or in
 the user's cache folder, and reused by later processes); :func:`warm_up` compiles or loads it
 ahead of the first simulation. Measured figures: benchmarks/bench_simulation.py.
@@ -26,21 +27,27 @@ from numba import njit
 
 
 @njit(cache=True)
+def _tanh(x):  # pragma: no cover - compiled
+    """tanh(x) as 1 − 2/(e^(2x) + 1): a third cheaper than libm's tanh, absolute error < 5e-16."""
+    return 1.0 - 2.0 / (math.exp(2.0 * x) + 1.0)
+
+
+@njit(cache=True)
 def _accel(q2, v1, v2, v3, v4, t1, t2, t3, t4, p):  # pragma: no cover - compiled
     """Plant accelerations (4 floats) at joint-2 angle q2 and rates v under efforts t."""
     beta = p[1]
     c2 = math.cos(q2)
     bs = beta * math.sin(q2)
-    r4 = t4 - p[9] * v4 - p[13] * math.tanh(v4 * p[17])
-    r1 = t1 + bs * (2.0 * v1 + v2) * v2 - p[6] * v1 - p[10] * math.tanh(v1 * p[14]) + r4
-    r2 = t2 - bs * v1 * v1 - p[7] * v2 - p[11] * math.tanh(v2 * p[15]) + r4
+    r4 = t4 - p[9] * v4 - p[13] * _tanh(v4 * p[17])
+    r1 = t1 + bs * (2.0 * v1 + v2) * v2 - p[6] * v1 - p[10] * _tanh(v1 * p[14]) + r4
+    r2 = t2 - bs * v1 * v1 - p[7] * v2 - p[11] * _tanh(v2 * p[15]) + r4
     a = p[0] + 2.0 * beta * c2
     b = p[2] + beta * c2
     d = p[2]
-    det = a * d - b * b
-    x1 = (d * r1 - b * r2) / det
-    x2 = (a * r2 - b * r1) / det
-    x3 = (t3 + p[5] - p[8] * v3 - p[12] * math.tanh(v3 * p[16])) * p[4]
+    inv_det = 1.0 / (a * d - b * b)
+    x1 = (d * r1 - b * r2) * inv_det
+    x2 = (a * r2 - b * r1) * inv_det
+    x3 = (t3 + p[5] - p[8] * v3 - p[12] * _tanh(v3 * p[16])) * p[4]
     return x1, x2, x3, x1 + x2 + r4 * p[3]
 
 
@@ -78,7 +85,7 @@ def _effort(q1, q2, q3, q4, v1, v2, v3, v4, rq, rv, ra, c):  # pragma: no cover 
 def _limit(t, j, p, c, flags, k, n):  # pragma: no cover - compiled
     """Flag an effort over the actuator's limit and clip it when the control row says so."""
     if abs(t) > p[18 + j]:
-        flags[k, n, j] = 1
+        flags[n, k, j] = 1
     clip = c[21 + j]
     if t > clip:
         return clip
@@ -98,10 +105,10 @@ def final_effort(ref_q, ref_v, ref_a, plant, ctrl, state, k, out_tau, out_flag, 
         s = state[n]
         t1, t2, t3, t4 = _effort(s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7],
                                  ref_q[k], ref_v[k], ref_a[k], c)
-        out_tau[k, n, 0] = _limit(t1, 0, p, c, out_flag, k, n)
-        out_tau[k, n, 1] = _limit(t2, 1, p, c, out_flag, k, n)
-        out_tau[k, n, 2] = _limit(t3, 2, p, c, out_flag, k, n)
-        out_tau[k, n, 3] = _limit(t4, 3, p, c, out_flag, k, n)
+        out_tau[n, k, 0] = _limit(t1, 0, p, c, out_flag, k, n)
+        out_tau[n, k, 1] = _limit(t2, 1, p, c, out_flag, k, n)
+        out_tau[n, k, 2] = _limit(t3, 2, p, c, out_flag, k, n)
+        out_tau[n, k, 3] = _limit(t4, 3, p, c, out_flag, k, n)
 
 
 @njit(cache=True)
@@ -121,24 +128,24 @@ def run_steps(ref_q, ref_v, ref_a, dt, plant, ctrl, state, k0, k1,
         (q, q̇) at sample k0 on entry, at k1 (or at divergence) on return.
     k0, k1 : int
         Sample range; steps k0..k1-1 are taken.
-    out_q, out_v : ndarray, shape (S+1, N, 4)
+    out_q, out_v : ndarray, shape (N, S+1, 4)
         Written at samples k0+1..k1.
-    out_tau : ndarray, shape (S+1, N, 4)
+    out_tau : ndarray, shape (N, S+1, 4)
         Applied (clipped) effort, written at samples k0..k1-1.
-    out_flag : ndarray of int8, shape (S+1, N, 4)
+    out_flag : ndarray of int8, shape (N, S+1, 4)
         Set to 1 where the commanded effort exceeded the actuator limit.
     diverged : ndarray of int64, shape (N,)
         -1 while a robot runs; set to the sample index where its run diverged.
     """
     half = 0.5 * dt
     sixth = dt / 6.0
-    for k in range(k0, k1):
-        for n in range(plant.shape[0]):
+    for n in range(plant.shape[0]):
+        p = plant[n]
+        c = ctrl[n]
+        s = state[n]
+        for k in range(k0, k1):
             if diverged[n] >= 0:
-                continue
-            p = plant[n]
-            c = ctrl[n]
-            s = state[n]
+                break
             q1, q2, q3, q4 = s[0], s[1], s[2], s[3]
             v1, v2, v3, v4 = s[4], s[5], s[6], s[7]
             t1, t2, t3, t4 = _effort(q1, q2, q3, q4, v1, v2, v3, v4, ref_q[k], ref_v[k], ref_a[k], c)
@@ -146,10 +153,10 @@ def run_steps(ref_q, ref_v, ref_a, dt, plant, ctrl, state, k0, k1,
             t2 = _limit(t2, 1, p, c, out_flag, k, n)
             t3 = _limit(t3, 2, p, c, out_flag, k, n)
             t4 = _limit(t4, 3, p, c, out_flag, k, n)
-            out_tau[k, n, 0] = t1
-            out_tau[k, n, 1] = t2
-            out_tau[k, n, 2] = t3
-            out_tau[k, n, 3] = t4
+            out_tau[n, k, 0] = t1
+            out_tau[n, k, 1] = t2
+            out_tau[n, k, 2] = t3
+            out_tau[n, k, 3] = t4
             # RK4 stages; only q2 enters the accelerations, the other positions follow the rates.
             a1, a2, a3, a4 = _accel(q2, v1, v2, v3, v4, t1, t2, t3, t4, p)
             w1, w2, w3, w4 = v1 + half * a1, v2 + half * a2, v3 + half * a3, v4 + half * a4
@@ -169,8 +176,8 @@ def run_steps(ref_q, ref_v, ref_a, dt, plant, ctrl, state, k0, k1,
             s[0], s[1], s[2], s[3] = q1, q2, q3, q4
             s[4], s[5], s[6], s[7] = v1, v2, v3, v4
             j = k + 1
-            out_q[j, n, 0], out_q[j, n, 1], out_q[j, n, 2], out_q[j, n, 3] = q1, q2, q3, q4
-            out_v[j, n, 0], out_v[j, n, 1], out_v[j, n, 2], out_v[j, n, 3] = v1, v2, v3, v4
+            out_q[n, j, 0], out_q[n, j, 1], out_q[n, j, 2], out_q[n, j, 3] = q1, q2, q3, q4
+            out_v[n, j, 0], out_v[n, j, 1], out_v[n, j, 2], out_v[n, j, 3] = v1, v2, v3, v4
             rq = ref_q[j]
             rv = ref_v[j]
             ok = True
@@ -190,8 +197,8 @@ def warm_up() -> float:
     plant = np.ones((1, PLANT_WIDTH))
     ctrl = np.ones((1, CONTROL_WIDTH))
     ctrl[0, 21:] = np.inf
-    out = np.zeros((3, 1, 4))
-    flags = np.zeros((3, 1, 4), dtype=np.int8)
+    out = np.zeros((1, 3, 4))
+    flags = np.zeros((1, 3, 4), dtype=np.int8)
     diverged = np.full(1, -1, dtype=np.int64)
     state = np.zeros((1, 8))
     run_steps(ref, ref, ref, 1e-3, plant, ctrl, state, 0, 2, out, out.copy(), out.copy(), flags, diverged)

@@ -171,3 +171,26 @@ def test_massless_tool_cannot_be_simulated():
     robot = replace(ROBOT, tool_inertia=LinkInertia(0.5, 0.0, 0.0), quill_inertia=LinkInertia(1.0, 0.0, 0.0))
     with pytest.raises(SimulationError, match="rotary inertia"):
         simulate(robot, GENTLE)
+
+
+def test_kernel_plant_step_matches_numpy_rk4_with_friction():
+    """Each recorded step is one RK4 step of dynamics.forward_dynamics(friction=True) with τ held."""
+    plant = ROBOT.with_payload(2.0, 0.004)
+    res = simulate(plant, FAST, ControllerConfig(bandwidth=30.0, mass_error_pct=10.0))
+    q, qd, tau, dt = res.q[:-1], res.qd[:-1], res.tau[:-1], res.dt
+
+    def accel(q_, qd_):
+        return plant.forward_dynamics(q_, qd_, tau, friction=True)
+
+    k1q, k1v = qd, accel(q, qd)
+    k2q, k2v = qd + dt / 2 * k1v, accel(q + dt / 2 * k1q, qd + dt / 2 * k1v)
+    k3q, k3v = qd + dt / 2 * k2v, accel(q + dt / 2 * k2q, qd + dt / 2 * k2v)
+    k4q, k4v = qd + dt * k3v, accel(q + dt * k3q, qd + dt * k3v)
+    np.testing.assert_allclose(res.q[1:], q + dt / 6 * (k1q + 2 * k2q + 2 * k3q + k4q), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(res.qd[1:], qd + dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v), rtol=0, atol=1e-9)
+
+
+def test_kernel_tanh_matches_numpy():
+    from scara_tui.engine.integrate import _tanh
+    for x in np.concatenate([np.linspace(-30, 30, 2001), [-1e-12, 0.0, 1e-300, 400.0, -400.0]]):
+        assert abs(_tanh(x) - np.tanh(x)) < 5e-16
