@@ -11,7 +11,7 @@ points, variables and settings (SPEED ...) persist; the joints are taken from th
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Iterable
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -22,6 +22,7 @@ from numpy.typing import ArrayLike, NDArray
 from .engine.batch import SimulationCancelled
 from .engine.control import ControllerConfig
 from .engine.errors import ScaraError
+from .engine.evaluate import Evaluation, evaluate
 from .language.interpreter import Interpreter, Plan, simulate_plan
 from .language.points import DEFAULT_POINTS_FILE
 from .language.tokens import FUNCTIONS, RESERVED, STATEMENTS
@@ -59,8 +60,8 @@ class RunOutcome:
     plan : Plan
         The interpreter's plan (trajectory, markers, PRINT log).
     result : SimulationResult
-    evaluation : object or None
-        The engine's Evaluation of ``result`` (None while the engine has no ``evaluate``).
+    evaluation : Evaluation
+        The engine's evaluation of ``result``.
     labels : tuple
         Source line of each trajectory segment (``result.segment`` indexes it).
     markers : tuple of Marker
@@ -98,10 +99,8 @@ class RunOutcome:
     def summary(self) -> str:
         """One line: duration and, when evaluated, the path deviation."""
         text = f"{self.plan.duration:.2f} s, {self.plan.motions} motion(s)"
-        deviation = _evaluation_value(self.evaluation, ("path_deviation_max_mm", "path_max_mm",
-                                                        "max_path_deviation_mm"))
-        if deviation is not None:
-            text += f", path deviation max {deviation:.2f} mm"
+        if self.evaluation is not None:
+            text += f", path deviation max {self.evaluation.path_deviation_max_mm:.2f} mm"
         return text
 
 
@@ -126,26 +125,8 @@ class CommandOutcome:
     final_q: NDArray[np.float64]
 
 
-def _evaluation_value(evaluation: Any, names: Iterable[str]) -> float | None:
-    if evaluation is None:
-        return None
-    for name in names:
-        value = getattr(evaluation, name, None)
-        if isinstance(value, (int, float)):
-            return float(value)
-    return None
-
-
-def evaluate_result(result: Any) -> Any:
-    """The engine's evaluation of ``result``, or None when the engine has no ``evaluate`` yet."""
-    from . import engine
-
-    evaluate = getattr(engine, "evaluate", None)
-    if evaluate is None:
-        try:
-            from .engine.evaluate import evaluate  # type: ignore[no-redef]
-        except ImportError:
-            return None
+def evaluate_result(result: Any) -> Evaluation:
+    """The engine's evaluation of ``result`` (what the EVALUATE screen shows)."""
     return evaluate(result)
 
 

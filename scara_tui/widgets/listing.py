@@ -1,5 +1,9 @@
 """A program listing with line numbers and the line being played highlighted.
 
+Only up/down/page keys and Enter are bound here (the scroll bindings of ScrollView are not
+inherited), so the screen's playback keys (space, arrows left/right, Home/End) keep working
+while the listing has the focus.
+
 Clicking a line (or Enter on the cursor line) posts :class:`ProgramListing.LineSelected` so the
 screen can move playback to the first time that line runs.
 """
@@ -16,7 +20,7 @@ from textual.scroll_view import ScrollView
 from textual.strip import Strip
 
 
-class ProgramListing(ScrollView, can_focus=True):
+class ProgramListing(ScrollView, can_focus=True, inherit_bindings=False):
     """Read-only numbered listing of a program's source.
 
     Attributes
@@ -38,6 +42,8 @@ class ProgramListing(ScrollView, can_focus=True):
     BINDINGS = [
         Binding("up", "cursor(-1)", "Line up", show=False, id="program.listing_up"),
         Binding("down", "cursor(1)", "Line down", show=False, id="program.listing_down"),
+        Binding("pageup", "cursor(-10)", "Page up", show=False, id="program.listing_page_up"),
+        Binding("pagedown", "cursor(10)", "Page down", show=False, id="program.listing_page_down"),
         Binding("enter", "select", "Play from line", show=False, id="program.listing_select"),
     ]
 

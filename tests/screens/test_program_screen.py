@@ -1,0 +1,342 @@
+"""PROGRAM screen, driven through the Pilot like a user: run, playback, command line, cancel."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from scara_tui import program_run
+from scara_tui.app import ScaraApp
+from scara_tui.engine.trajectory import joint_move
+from scara_tui.language.points import Point, save_points
+from scara_tui.session import Session
+from scara_tui.widgets.command_line import CommandLine
+from scara_tui.widgets.listing import ProgramListing
+from scara_tui.widgets.log_pane import LogPane
+from scara_tui.widgets.timeline import Timeline
+from scara_tui.workspace import Workspace
+
+DEMO = """' pick and place
+SPEED 60
+PRINT "start"
+GO P1
+MOVE P2
+DISPLAY
+JUMP pick
+PRINT "done"
+HOME
+"""
+#: Motion lines of DEMO, in the order they run.
+MOTION_LINES = [4, 5, 7, 9]
+LONG = """GO P1
+DELAY 300
+"""
+POINTS = {
+    "P1": Point(350.0, 0.0, 150.0, 0.0, "right"),
+    "P2": Point(300.0, 200.0, 150.0, 45.0, "right"),
+    "pick": Point(250.0, -250.0, 120.0, -30.0, "right"),
+}
+
+
+def make_workspace(folder: Path) -> Workspace:
+    (folder / "demo.prg").write_text(DEMO, encoding="utf-8")
+    (folder / "long.prg").write_text(LONG, encoding="utf-8")
+    save_points(folder / "points.yaml", POINTS)
+    return Workspace(folder)
+
+
+def make_app(folder: Path) -> ScaraApp:
+    return ScaraApp(Session(make_workspace(folder)))
+
+
+async def open_program(pilot) -> object:
+    await pilot.press("f4")
+    await pilot.pause()
+    screen = pilot.app.screen
+    assert type(screen).__name__ == "ProgramScreen"
+    return screen
+
+
+async def run_and_wait(pilot, screen) -> None:
+    await pilot.press("r")
+    await pilot.app.workers.wait_for_complete()
+    await pilot.pause()
+    assert not screen.running
+
+
+async def pause_playback(pilot, screen) -> None:
+    if screen.playback.playing:
+        await pilot.press("space")
+    assert not screen.playback.playing
+
+
+async def type_command(pilot, text: str) -> None:
+    command = pilot.app.screen.query_one(CommandLine)
+    if not command.has_focus:
+        await pilot.press("colon")
+    assert command.has_focus
+    command.value = ""
+    await pilot.press(*list(text))
+    await pilot.press("enter")
+    await pilot.app.workers.wait_for_complete()
+    await pilot.pause()
+
+
+def tool_mm(app, q) -> np.ndarray:
+    pose = app.session.robot.fk(q)
+    return np.array([pose[0] * 1000, pose[1] * 1000, pose[2] * 1000])
+
+
+async def test_running_a_program_stores_the_run_shows_progress_and_highlights_lines(tmp_path):
+    app = make_app(tmp_path)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_program(pilot)
+        listing = screen.query_one(ProgramListing)
+        assert listing.line_text(4) == "GO P1"
+        await run_and_wait(pilot, screen)
+        progress = screen.query_one("#program-progress")
+        assert progress.progress == pytest.approx(1.0)     # it went all the way
+        assert not progress.display and screen.query_one(Timeline).display
+        assert len(app.session.runs) == 1
+        run = app.session.runs[0]
+        assert run.program == tmp_path / "demo.prg"
+        assert run.result.t[-1] == pytest.approx(screen.playback.end)
+        assert run.evaluation.cycle_time > 0
+        assert run.extra["segment_lines"][0] == 4
+        log = screen.query_one(LogPane)
+        assert any("start" in t for t in log.texts("print"))
+        assert any("done" in t for t in log.texts("print"))
+        # the animation plays by itself; at 2x the highlighted line walks the program
+        assert screen.playback.playing
+        await pause_playback(pilot, screen)
+        await pilot.press("home", "right_square_bracket", "space")
+        assert screen.playback.speed == 2.0 and screen.playback.playing
+        seen = []
+        while screen.playback.playing:
+            await pilot.pause(0.05)
+            if listing.current is not None and (not seen or seen[-1] != listing.current):
+                seen.append(listing.current)
+        assert seen == sorted(seen) and set(seen) <= set(MOTION_LINES)
+        assert seen[-1] == MOTION_LINES[-1] and len(seen) >= 2
+        assert any("DISPLAY" in t and "line 6" in t for t in log.texts("display"))
+        # the robot is left where the program ended (HOME)
+        np.testing.assert_allclose(app.session.q, app.session.robot.home(), atol=1e-9)
+
+
+async def test_play_pause_step_speed_and_scrub(tmp_path):
+    app = make_app(tmp_path)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_program(pilot)
+        await run_and_wait(pilot, screen)
+        await pause_playback(pilot, screen)
+        pb = screen.playback
+        listing = screen.query_one(ProgramListing)
+        plan = screen.outcome.plan
+        await pilot.press("home")
+        assert pb.time == pb.start and pb.index == 0
+        assert listing.current == MOTION_LINES[0]
+        await pilot.press("right")
+        assert pb.index == pb.frame_stride
+        await pilot.press("right", "right", "left")
+        assert pb.index == 2 * pb.frame_stride
+        await pilot.press("left", "left")
+        assert pb.index == 0
+        await pilot.press("end")
+        assert pb.time == pb.end and listing.current == MOTION_LINES[-1]
+        # play from the end restarts from the start, and time moves forward while playing
+        await pilot.press("space")
+        assert pb.playing and pb.time < 0.5 * pb.end
+        started_at = pb.time
+        await pilot.pause(0.3)
+        await pilot.press("space")
+        assert not pb.playing and started_at < pb.time < pb.end
+        paused_at = pb.time
+        await pilot.pause(0.2)
+        assert pb.time == paused_at
+        # speed: [ slower, ] faster, within 0.1x .. 10x
+        before = pb.speed
+        await pilot.press("left_square_bracket")
+        assert pb.speed < before
+        await pilot.press("plus")
+        assert pb.speed == before
+        for _ in range(12):
+            await pilot.press("minus")
+        assert pb.speed == pytest.approx(0.1)
+        # scrub: a click on the timeline at 3/4 of its width seeks there
+        timeline = screen.query_one(Timeline)
+        width = timeline.size.width
+        await pilot.click(timeline, offset=(round(0.75 * (width - 1)), 0))
+        await pilot.pause()
+        assert pb.fraction == pytest.approx(0.75, abs=1.0 / (width - 1))
+        assert listing.current == plan.line_at(pb.time)
+        assert timeline.fraction == pytest.approx(pb.fraction)
+        # clicking a listing line jumps to the time it starts
+        line_y = 4 - 1 - listing.scroll_offset.y
+        await pilot.click(listing, offset=(4, line_y))
+        await pilot.pause()
+        assert listing.current == 4 and pb.time == pytest.approx(0.0, abs=1e-9)
+
+
+async def test_commands_move_the_robot_remember_speed_and_recall_history(tmp_path):
+    app = make_app(tmp_path)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_program(pilot)
+        robot = app.session.robot
+        q_before = app.session.q.copy()
+        await type_command(pilot, "GO P2")
+        assert len(app.session.runs) == 1 and app.session.runs[0].program is None
+        np.testing.assert_allclose(tool_mm(app, app.session.q), [300.0, 200.0, 150.0], atol=1e-6)
+        assert not np.allclose(app.session.q, q_before)
+        q_p2 = app.session.q.copy()
+        await type_command(pilot, "SPEED 20")
+        assert len(app.session.runs) == 1          # a setting moves nothing
+        await type_command(pilot, "GO P1")
+        np.testing.assert_allclose(tool_mm(app, app.session.q), [350.0, 0.0, 150.0], atol=1e-6)
+        q_p1 = app.session.q.copy()
+        await type_command(pilot, "GO P2")
+        assert screen.runner.settings["SPEED"] == 20.0
+        # SPEED 20 still applies two commands later: the move took the planner's time at 20 %
+        expected = joint_move(robot, q_p1, q_p2, speed_fraction=0.2, accel_fraction=0.5).duration
+        assert app.session.runs[-1].result.t[-1] == pytest.approx(expected, abs=1.5e-3)
+        at_default = joint_move(robot, q_p1, q_p2, speed_fraction=0.5, accel_fraction=0.5).duration
+        assert expected > at_default
+        # a point defined at the command line can be used by the next command
+        await type_command(pilot, "P9 = P1 + XY(0, 0, 30, 0)")
+        await type_command(pilot, "MOVE P9")
+        np.testing.assert_allclose(tool_mm(app, app.session.q), [350.0, 0.0, 180.0], atol=1e-6)
+        # history: up walks back, down walks forward to the empty draft
+        command = screen.query_one(CommandLine)
+        assert command.has_focus and command.value == ""
+        await pilot.press("up")
+        assert command.value == "MOVE P9"
+        await pilot.press("up")
+        assert command.value == "P9 = P1 + XY(0, 0, 30, 0)"
+        await pilot.press("down", "down")
+        assert command.value == ""
+
+
+async def test_tab_completes_keywords_and_point_names(tmp_path):
+    app = make_app(tmp_path)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_program(pilot)
+        await pilot.press("colon")
+        command = screen.query_one(CommandLine)
+        await pilot.press("j", "u", "tab")
+        assert command.value == "JUMP "
+        await pilot.press("p", "i", "tab")
+        assert command.value == "JUMP pick "
+        command.value = ""
+        await pilot.press("S", "P", "tab")
+        assert command.value == "SPEED"
+        hint = screen.query_one("#program-hint")
+        assert hint.display and "SPEEDS" in str(hint.render())
+        assert command.has_focus                    # Tab did not move the focus
+
+
+async def test_a_bad_command_shows_a_diagnostic_in_place_and_changes_nothing(tmp_path):
+    app = make_app(tmp_path)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_program(pilot)
+        await type_command(pilot, "SPEED 30")
+        q_before = app.session.q.copy()
+        await type_command(pilot, "MOVEE P1")
+        box = screen.query_one("#program-diagnostic")
+        shown = str(box.render())
+        assert box.display and "MOVEE" in shown and "^" in shown and "MOVE" in shown
+        command = screen.query_one(CommandLine)
+        assert command.value == "MOVEE P1" and command.has_focus   # left for editing
+        await type_command(pilot, "GO P77")
+        shown = str(screen.query_one("#program-diagnostic").render())
+        assert "P77" in shown
+        await type_command(pilot, "GO XY(2000, 0, 100, 0)")
+        assert "reach" in str(screen.query_one("#program-diagnostic").render()).lower()
+        np.testing.assert_allclose(app.session.q, q_before)
+        assert app.session.runs == []
+        assert screen.runner.settings["SPEED"] == 30.0
+        assert not any("Traceback" in t for t in screen.query_one(LogPane).texts())
+        # a good command clears the diagnostic
+        await type_command(pilot, "GO P1")
+        assert not screen.query_one("#program-diagnostic").display
+
+
+def slowed_simulation(monkeypatch, seconds_per_report: float = 0.01) -> None:
+    """Make the real simulation take a while: each progress report waits a little."""
+    real = program_run.simulate_plan
+
+    def slow(plan, controller, *, progress=None, **kwargs):
+        def report(fraction):
+            time.sleep(seconds_per_report)
+            if progress is not None:
+                progress(fraction)
+        return real(plan, controller, progress=report, **kwargs)
+
+    monkeypatch.setattr(program_run, "simulate_plan", slow)
+
+
+async def test_a_long_run_shows_progress_and_escape_cancels_it(tmp_path, monkeypatch):
+    slowed_simulation(monkeypatch)                  # ~1200 reports: about 12 s
+    app = make_app(tmp_path)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_program(pilot)
+        screen.select_program(tmp_path / "long.prg")
+        await pilot.press("r")
+        assert screen.running and screen.has_class("-running")
+        progress = screen.query_one("#program-progress")
+        assert progress.display and not screen.query_one(Timeline).display
+        for _ in range(200):
+            await pilot.pause(0.05)
+            if progress.progress > 0.1:
+                break
+        assert screen.running and 0.1 < progress.progress < 1.0
+        await pilot.press("escape")
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        assert not screen.running and not screen.has_class("-running")
+        assert app.session.runs == []
+        assert any("cancelled" in t for t in screen.query_one(LogPane).texts())
+        # the screen still works afterwards
+        screen.select_program(tmp_path / "demo.prg")
+        await run_and_wait(pilot, screen)
+        assert len(app.session.runs) == 1
+
+
+async def test_program_picker_and_controller_settings(tmp_path):
+    app = make_app(tmp_path)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_program(pilot)
+        await pilot.press("o")
+        await pilot.pause()
+        assert type(app.screen).__name__ == "ProgramPickerScreen"
+        await pilot.press("down", "enter")       # demo.prg, long.prg -> long.prg
+        await pilot.pause()
+        assert app.session.program == tmp_path / "long.prg"
+        assert screen.query_one(ProgramListing).line_text(2) == "DELAY 300"
+        await pilot.press("c")
+        await pilot.pause()
+        assert type(app.screen).__name__ == "ControllerSettingsScreen"
+        await pilot.press("space")               # first switch: payload known -> off
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        assert app.screen is screen
+        assert screen.controller.payload_known is False
+        screen.select_program(tmp_path / "demo.prg")
+        await run_and_wait(pilot, screen)
+        assert app.session.runs[-1].result.controller.payload_known is False
+        assert "payload unknown" in app.session.runs[-1].name
+
+
+async def test_narrow_terminal_hides_the_side_panel_and_l_shows_it(tmp_path):
+    app = make_app(tmp_path)
+    async with app.run_test(size=(60, 24)) as pilot:
+        screen = await open_program(pilot)
+        side = screen.query_one("#program-side")
+        assert not side.display
+        await pilot.press("l")
+        await pilot.pause()
+        assert side.display
+        await pilot.press("l")
+        await pilot.pause()
+        assert not side.display
