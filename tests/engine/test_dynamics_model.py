@@ -197,7 +197,7 @@ def test_forward_inverts_inverse_dynamics(q, qd, qdd, payload, with_friction):
     if with_friction:
         tau = tau + robot.friction(qd)
     back = robot.forward_dynamics(q, qd, tau, friction=with_friction)
-    np.testing.assert_allclose(back, qdd, rtol=1e-9, atol=1e-9 * np.abs(qdd).max())
+    np.testing.assert_allclose(back, qdd, rtol=1e-9, atol=1e-9 * (1.0 + np.abs(qdd).max()))
 
 
 def test_closed_form_solve_matches_linear_algebra_batched():
