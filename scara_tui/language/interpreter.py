@@ -483,7 +483,8 @@ class _Compilation:
         except UnreachableError as exc:
             raise self.fail(node, f"{what}: {exc}", _REASON_HINTS.get(exc.reason), length=len(what.split()[0]))
         except PlanningError as exc:
-            raise self.fail(node, f"{what}: {exc}", _planning_hint(str(exc)), length=len(what.split()[0]))
+            raise self.fail(node, f"{what}: {exc}", _planning_hint(str(exc), what.startswith("MOVE")),
+                            length=len(what.split()[0]))
 
     def ik(self, node: ast.Statement, what: str, target: Point, hand: str) -> NDArray[np.float64]:
         try:
@@ -737,16 +738,24 @@ def _evaluate(expr: ast.Expr, env: _Compilation) -> Value:
     return evaluate(expr, env)
 
 
-def _planning_hint(message: str) -> str | None:
+def _planning_hint(message: str, linear: bool = False) -> str | None:
     low = message.lower()
     if "singular" in low:
-        return "a straight line through the base axis or with the arm stretched out is singular; add a via point or use GO"
+        return ("the arm is singular stretched out at the edge of the workspace; keep straight lines "
+                "away from the edge, or use GO")
+    if "unreachable" in low or "dead zone" in low or "reach" in low:
+        return ("the straight line leaves the workspace (the dead zone around the base or beyond the "
+                "reach); add a via point around it, or use GO or JUMP")
     if "hand" in low:
         return "use GO or JUMP to change hands, then MOVE"
     if "speed" in low or "velocity" in low:
         return "lower SPEEDS (mm/s) for straight lines, SPEED (%) for GO and JUMP"
     if "acceleration" in low:
         return "lower ACCELS (mm/s²) or ACCEL (%)"
+    if "outside its limits" in low and linear:
+        where = " (it passes too close to the base)" if "joint 2" in low else ""
+        return (f"the straight line needs a joint beyond its limit on the way{where}; "
+                "add a via point around it, or use GO or JUMP")
     if "limit" in low:
         return "move the point or try the other hand (/L or /R)"
     return None

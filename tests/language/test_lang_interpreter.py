@@ -264,7 +264,17 @@ def test_unreachable_point_says_why_and_where():
 
 def test_straight_line_through_the_dead_zone_is_refused_with_its_line():
     d = error_of(P1 + "GO P1\nMOVE XY(-300, 100, 200, 0)")
-    assert d.line == 3 and d.message.startswith("MOVE")
+    assert d.line == 3 and d.message.startswith("MOVE") and "via point" in d.hint
+
+
+def test_straight_line_through_the_singularity_is_refused_with_its_line():
+    d = error_of("GO XY(598, -30, 200, 0)\nMOVE XY(599.95, 0, 200, 0), XY(598, 30, 200, 0)")
+    assert d.line == 2 and "singularity" in d.message and "edge" in d.hint
+
+
+def test_joint_speed_limit_on_a_straight_line_names_the_line_and_what_to_lower():
+    d = error_of("GO XY(300, 300, 200, 0)\nSPEEDS 5000\nACCELS 50000\nMOVE XY(300, -300, 200, 0)")
+    assert d.line == 4 and "exceeds its limit" in d.message and "SPEEDS" in d.hint
 
 
 def test_move_cannot_flip_the_hand():
