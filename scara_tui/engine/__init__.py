@@ -17,12 +17,12 @@ from .batch import BatchResult, SimulationCancelled, simulate_batch
 from .control import ControllerConfig
 from .evaluate import Evaluation, evaluate
 from .result import Event, SimulationResult
-from .simulate import simulate
+from .simulate import simulate, warm_up as warm_up_simulation
 
 __all__ = [
     "Joint", "LinkInertia", "PlanningError", "Robot", "RobotFileError", "ScaraError",
     "SimulationError", "UnreachableError", "load_robot",
     "dynamics",
     "BatchResult", "ControllerConfig", "Event", "SimulationCancelled", "SimulationResult",
-    "simulate", "simulate_batch", "Evaluation", "evaluate",
+    "simulate", "simulate_batch", "Evaluation", "evaluate", "warm_up_simulation",
 ]

@@ -4,7 +4,8 @@ One code path serves the single-robot run (N = 1) and the batch (N robots on one
 each robot runs its chunk of steps in turn, its samples contiguous in (N, S+1, 4) arrays.
 It is compiled with numba (``cache=True``: the machine code is stored beside this file, or in
 the user's cache folder, and reused by later processes); :func:`warm_up` compiles or loads it
-ahead of the first simulation. Measured figures: benchmarks/bench_simulation.py.
+ahead of the first simulation. The stepping functions release the GIL (``nogil``), so a run in
+a worker thread does not stall an event loop in the main thread. Measured figures: benchmarks/bench_simulation.py.
 
 The kernel works on packed parameter rows, see :func:`scara_tui.engine.control.plant_row` and
 :func:`scara_tui.engine.control.control_row` for their layout. Per step k (time t_k = k·dt):
@@ -94,7 +95,7 @@ def _limit(t, j, p, c, flags, k, n):  # pragma: no cover - compiled
     return t
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def final_effort(ref_q, ref_v, ref_a, plant, ctrl, state, k, out_tau, out_flag, diverged):  # pragma: no cover
     """Controller output at sample k (the last one), without integrating."""
     for n in range(plant.shape[0]):
@@ -111,7 +112,7 @@ def final_effort(ref_q, ref_v, ref_a, plant, ctrl, state, k, out_tau, out_flag, 
         out_tau[n, k, 3] = _limit(t4, 3, p, c, out_flag, k, n)
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def run_steps(ref_q, ref_v, ref_a, dt, plant, ctrl, state, k0, k1,
               out_q, out_v, out_tau, out_flag, diverged):  # pragma: no cover - compiled
     """Advance every live robot from sample k0 to sample k1.

@@ -18,7 +18,7 @@ from .errors import SimulationError
 from .result import SimulationResult
 from .robot import Robot
 
-__all__ = ["SimulationCancelled", "simulate"]
+__all__ = ["SimulationCancelled", "simulate", "warm_up"]
 
 
 def simulate(robot: Robot, trajectory: Any, controller: ControllerConfig = ControllerConfig(), *,
@@ -70,3 +70,14 @@ def simulate(robot: Robot, trajectory: Any, controller: ControllerConfig = Contr
         time, message = divergence_message(raw, 0, robot)
         raise SimulationError(message, time=time)
     return row_result(raw, 0, robot, controller, dt)
+
+
+def warm_up() -> float:
+    """Compile the simulation kernel, or load it from numba's cache, before the first run.
+
+    The first compilation on a machine takes about 2 s; later processes load the cached
+    machine code in about 0.2 s (plus ~0.3 s to import numba). Call it early, e.g. from a
+    background thread while a screen opens. Returns the seconds taken.
+    """
+    from . import integrate
+    return integrate.warm_up()

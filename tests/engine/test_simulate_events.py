@@ -194,3 +194,27 @@ def test_kernel_tanh_matches_numpy():
     from scara_tui.engine.integrate import _tanh
     for x in np.concatenate([np.linspace(-30, 30, 2001), [-1e-12, 0.0, 1e-300, 400.0, -400.0]]):
         assert abs(_tanh(x) - np.tanh(x)) < 5e-16
+
+
+def test_simulates_a_planned_motion_with_segments():
+    """A real planned trajectory (joint move then linear path) drives the simulator end to end."""
+    from scara_tui.engine import evaluate
+    from scara_tui.engine.trajectory import joint_move, linear_path
+
+    plant = ROBOT.with_payload(1.0, 0.002)
+    start = ROBOT.home()
+    goal = ROBOT.ik(ROBOT.fk(start) + [0.05, -0.1, -0.05, 0.3], hand="right")
+    move = joint_move(plant, start, goal)
+    line = linear_path(plant, [ROBOT.fk(goal), ROBOT.fk(goal) + [-0.1, 0.0, 0.0, 0.0]], q_start=goal)
+    motion = move.then(line)
+    res = simulate(plant, motion)
+    sample = motion.sample(res.t)
+    np.testing.assert_array_equal(res.segment, sample.segment)
+    assert set(np.unique(res.segment)) == set(range(len(motion.segments)))
+    # friction is the only model error: without it only the hold's lag remains, largest where the
+    # trapezoids' acceleration jumps between samples (~Δq̈·dt / (e·ω) ≈ 3e-4 rad on joint 1)
+    ideal = replace(plant, joints=tuple(replace(j, viscous=0.0, coulomb=0.0) for j in plant.joints))
+    exact = evaluate(simulate(ideal, motion))
+    real = evaluate(res)
+    assert exact.path_deviation_max_mm < 0.5
+    assert exact.path_deviation_max_mm < real.path_deviation_max_mm < 20.0
