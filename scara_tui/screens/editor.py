@@ -130,8 +130,11 @@ class EditorScreen(Screen):
         return [f"{self.relative} (EDIT)"] if self.dirty else []
 
     def file_moved(self, old: Path, new: Path | None) -> None:
-        """The file manager renamed (``new``) or deleted (None) a file; follow our own."""
-        if self.path is None or Path(old).resolve() != self.path.resolve():
+        """The file manager renamed (``new``) or deleted (None) a file or folder; follow ours."""
+        if self.path is None:
+            return
+        old, mine = Path(old), self.path
+        if mine != old and old not in mine.parents:
             return
         if new is None:
             self.saved_text = ""        # the buffer is now unsaved work
@@ -139,7 +142,7 @@ class EditorScreen(Screen):
         else:
             if self._store is not None and self.relative is not None:
                 self._store.discard(self.relative)
-            self.path = Path(new)
+            self.path = Path(new) / mine.relative_to(old) if mine != old else Path(new)
             self.relative = self._relative_of(self.path)
             self._autosave()
         self._update_status()

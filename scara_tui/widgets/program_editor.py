@@ -45,7 +45,7 @@ def _scara_theme() -> TextAreaTheme:
     return TextAreaTheme(name=THEME_NAME, syntax_styles=styles)
 
 
-class ProgramTextArea(TextArea):
+class ProgramTextArea(TextArea, inherit_bindings=False):
     """The editor's text area.
 
     Parameters
@@ -58,7 +58,6 @@ class ProgramTextArea(TextArea):
         Passed to :class:`textual.widgets.TextArea`.
     """
 
-    inherit_bindings = False
     BINDINGS = [binding for binding in TextArea.BINDINGS
                 if not (isinstance(binding, Binding) and binding.key in _APP_KEYS)] + [
         Binding("ctrl+home", "document_start", "Start of text", show=False),
