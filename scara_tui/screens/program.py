@@ -39,7 +39,6 @@ from textual.worker import get_current_worker
 from .. import program_run
 from ..engine.control import ControllerConfig
 from ..engine.errors import ScaraError
-from ..engine.units import pose_to_human
 from ..language.diagnostics import ProgramError, format_diagnostic
 from ..playback import FRAME_RATE, Marker, Playback, format_speed
 from ..session import RunRecord
@@ -105,8 +104,8 @@ class ProgramScreen(Screen):
         yield Header()
         with Horizontal(id="program-body"):
             with Vertical(id="program-stage"):
-                yield ProgramStage(self.session.robot, ascii_mode=self.session.ascii_mode,
-                                   id="program-view")
+                yield ProgramStage(self.session.robot, workcell_path=self.session.workspace.workcell_path,
+                                   ascii_mode=self.session.ascii_mode, id="program-view")
                 with Horizontal(id="program-transport"):
                     yield Static(id="program-status")
                     yield Timeline(id="program-timeline")
@@ -555,9 +554,9 @@ class ProgramScreen(Screen):
             status.update(Text(f"{what} … Esc cancels", style="bold"))
             return
         playback = self.playback
-        pose = pose_to_human(self.session.robot.fk(self.session.q))
         if playback is None:
-            status.update(Text(f"X{pose[0]:.0f} Y{pose[1]:.0f} Z{pose[2]:.0f} U{pose[3]:.0f}  r: run"))
+            program = self.session.program.name if self.session.program else "a program (o)"
+            status.update(Text(f"no run yet: r runs {program}", style="dim"))
             return
         glyph = (">" if playback.playing else "||") if self.session.ascii_mode else (
             "▶" if playback.playing else "⏸")

@@ -7,6 +7,7 @@ is not available, shows the joints and tool pose as text so the screen still wor
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -16,12 +17,16 @@ from textual.app import ComposeResult
 from textual.containers import Container
 from textual.widgets import Static
 
+from ..engine.errors import ScaraError
 from ..engine.robot import Robot
+from ..graphics import load_workcell
 from ..engine.units import joints_to_human, pose_to_human
 
 try:  # the graphics helper's widget
     from .view3d import WireframeView
-except ImportError:  # pragma: no cover - only while the widget is being written
+except ModuleNotFoundError as exc:  # pragma: no cover - only while the widget is being written
+    if exc.name != f"{__package__}.view3d":
+        raise
     WireframeView = None  # type: ignore[assignment,misc]
 
 
@@ -46,10 +51,11 @@ class ProgramStage(Container):
     ProgramStage > #stage-text { padding: 1 1; }
     """
 
-    def __init__(self, robot: Robot, *, ascii_mode: bool = False, id: str | None = None,
-                 classes: str | None = None) -> None:
+    def __init__(self, robot: Robot, *, workcell_path: Path | None = None, ascii_mode: bool = False,
+                 id: str | None = None, classes: str | None = None) -> None:
         super().__init__(id=id, classes=classes)
         self.robot = robot
+        self.workcell_path = workcell_path
         self.ascii_mode = ascii_mode
         self.result: Any = None
         self.q: NDArray[np.float64] = robot.home()
@@ -57,10 +63,20 @@ class ProgramStage(Container):
         self.trace_actual: NDArray[np.float64] = np.zeros((0, 3))
 
     def compose(self) -> ComposeResult:
-        if WireframeView is not None:
-            yield WireframeView(self.robot, id="stage-view")
-        else:
+        if WireframeView is None:
             yield Static(id="stage-text")
+            return
+        try:
+            workcell = load_workcell(self.workcell_path)
+        except ScaraError as exc:
+            self.notify(f"workcell not drawn: {exc}", severity="warning", timeout=8)
+            workcell = None
+        yield WireframeView(self.robot, workcell, ascii_mode=self.ascii_mode, id="stage-view")
+
+    @property
+    def view(self) -> Any:
+        """The WireframeView (None while it is not available)."""
+        return self.query_one("#stage-view") if WireframeView is not None else None
 
     def on_mount(self) -> None:
         self.border_title = "3D"
@@ -121,6 +137,11 @@ class ProgramStage(Container):
             text.append(f"\ntool error {gap:.3f} mm\n")
         self.query_one("#stage-text", Static).update(text)
 
-    def _draw_view(self) -> None:  # pragma: no cover - filled in when the widget lands
-        view = self.query_one("#stage-view")
-        view.q = self.q
+    def _draw_view(self) -> None:
+        view = self.view
+        view.set_ascii(self.ascii_mode)
+        view.set_configuration(self.q)
+        if len(self.trace_actual):
+            view.set_trace(self.trace_desired, self.trace_actual)
+        else:
+            view.set_trace(None, None)
