@@ -5,7 +5,13 @@ each robot runs its chunk of steps in turn, its samples contiguous in (N, S+1, 4
 It is compiled with numba (``cache=True``: the machine code is stored beside this file, or in
 the user's cache folder, and reused by later processes); :func:`warm_up` compiles or loads it
 ahead of the first simulation. The stepping functions release the GIL (``nogil``), so a run in
-a worker thread does not stall an event loop in the main thread. Measured figures: benchmarks/bench_simulation.py.
+a worker thread does not stall an event loop in the main thread.
+
+Why numba (measured on the 2-core development machine, benchmarks/bench_simulation.py): a
+pure-Python scalar closed form needs ~70-85 ms for the 10 s / 1 ms run before any bookkeeping
+(the target is 100 ms in all), and numpy vectorised over a batch of 1000 costs ~0.75 µs per
+robot-step (target 0.5). This kernel: ~0.3 µs per step for one robot, ~0.33 µs per robot-step
+in a batch of 1000; compiling takes ~2 s once, loading from the cache ~0.2 s.
 
 The kernel works on packed parameter rows, see :func:`scara_tui.engine.control.plant_row` and
 :func:`scara_tui.engine.control.control_row` for their layout. Per step k (time t_k = k·dt):
