@@ -1,0 +1,57 @@
+"""``scara-tui render``: options, colour, and located errors with exit code 2."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from scara_tui import exitcodes
+from scara_tui.cli import main
+
+GOLDEN = Path(__file__).parent / "golden"
+
+
+def test_prints_the_golden_frame_through_the_entry_point(capsys, monkeypatch):
+    monkeypatch.delenv("NO_COLOR", raising=False)
+    assert main(["render", "--view", "top", "--pose", "400,-250,150,30", "--ascii"]) == exitcodes.OK
+    out = capsys.readouterr().out
+    assert "\x1b[" not in out            # stdout is not a terminal here: plain text
+    assert out == (GOLDEN / "pose_top_ascii.txt").read_text(encoding="utf-8")
+
+
+def test_colour_on_request_and_plain_text_otherwise(capsys):
+    assert main(["render", "--size", "40x12", "--color"]) == exitcodes.OK
+    coloured = capsys.readouterr().out
+    assert "\x1b[97m" in coloured and "\x1b[0m" in coloured          # the robot layer's colour
+    assert main(["render", "--size", "40x12", "--no-color"]) == exitcodes.OK
+    plain = capsys.readouterr().out
+    import re
+    assert re.sub(r"\x1b\[[0-9;]*m", "", coloured) == plain
+
+
+def test_size_joint_values_and_no_workcell(capsys):
+    assert main(["render", "--size", "33x7", "--q=-30,45,100,0", "--workcell", "none", "--no-grid"]) == 0
+    lines = capsys.readouterr().out.rstrip("\n").split("\n")
+    assert len(lines) == 7 and {len(s) for s in lines} == {33}
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["--size", "80by24"], "--size must look like 80x24"),
+    (["--size", "0x10"], "1..1000"),
+    (["--q", "1,2,3"], "--q expects 4"),
+    (["--q", "1,2,x,4"], "--q expects 4 numbers"),
+    (["--pose", "900,0,100,0"], "beyond the outer reach"),
+    (["--D", "0"], "D (screen distance, zoom) must be greater than 0"),
+    (["--rho", "-5"], "ρ (eye distance) must be greater than 0 mm"),
+    (["--phi", "95"], "-90°..90°"),
+    (["--highlight", "gripper"], "no part called 'gripper'"),
+    (["--workcell", "/no/such/cell.yaml"], "file not found"),
+    (["--robot", "/no/such/robot.yaml"], "file not found"),
+    (["--cell-aspect", "0"], "--cell-aspect"),
+])
+def test_mistakes_exit_2_with_a_message_and_no_traceback(argv, words, capsys):
+    assert main(["render", *argv]) == exitcodes.PROGRAM_ERROR
+    captured = capsys.readouterr()
+    assert words in captured.err and "Traceback" not in captured.err
+    assert captured.out == ""
