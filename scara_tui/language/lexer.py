@@ -17,6 +17,8 @@ Lexical rules
 
 from __future__ import annotations
 
+import re
+
 from .diagnostics import Diagnostic
 from .tokens import Kind, Token
 
@@ -24,12 +26,16 @@ _OPERATORS = set("+-*/^(),=:")
 _COMMENT = ("'", ";")
 
 
-def _is_name_start(ch: str) -> bool:
-    return ch.isascii() and (ch.isalpha() or ch == "_")
-
-
-def _is_name_char(ch: str) -> bool:
-    return ch.isascii() and (ch.isalnum() or ch == "_")
+_MASTER = re.compile(r"""
+    (?P<space>[ \t\f\v]+)
+  | (?P<comment>['\;].*)
+  | (?P<number>(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?)(?P<tail>[A-Za-z0-9_.]*)
+  | (?P<name>[A-Za-z_][A-Za-z0-9_]*)
+  | (?P<string>"(?:[^"]|"")*")
+  | (?P<open_string>".*)
+  | (?P<hand>/[LlRr])(?![A-Za-z0-9_])
+  | (?P<op>[-+*/^(),=:])
+""", re.VERBOSE | re.ASCII)
 
 
 def tokenize(text: str, file: str = "<program>") -> tuple[list[Token], list[Diagnostic]]:
@@ -57,41 +63,42 @@ def _tokenize_line(line: str, line_no: int, file: str, tokens: list[Token],
                    diags: list[Diagnostic]) -> None:
     i = 0
     n = len(line)
+    match = _MASTER.match
+    append = tokens.append
     while i < n:
-        ch = line[i]
-        col = i + 1
-        if ch in " \t\f\v":
-            i += 1
-        elif ch in _COMMENT:
-            return
-        elif ch.isascii() and (ch.isdigit() or (ch == "." and i + 1 < n and line[i + 1].isascii()
-                                                 and line[i + 1].isdigit())):
-            i = _number(line, i, line_no, file, tokens, diags)
-        elif _is_name_start(ch):
-            j = i + 1
-            while j < n and _is_name_char(line[j]):
-                j += 1
-            tokens.append(Token(Kind.NAME, line[i:j], line_no, col))
-            i = j
-        elif ch == '"':
-            i = _string(line, i, line_no, file, tokens, diags)
-        elif ch == "/" and i + 1 < n and line[i + 1].upper() in ("L", "R") and (
-                i + 2 >= n or not _is_name_char(line[i + 2])):
-            tokens.append(Token(Kind.HAND, line[i:i + 2], line_no, col,
-                                "left" if line[i + 1].upper() == "L" else "right"))
-            i += 2
-        elif ch in _OPERATORS:
-            tokens.append(Token(Kind.OP, ch, line_no, col))
-            i += 1
-        else:
+        m = match(line, i)
+        if m is None:
             j = i + 1
             while j < n and not _starts_token(line[j]):
                 j += 1
             bad = line[i:j]
-            diags.append(Diagnostic(file, line_no, col, _bad_character_message(bad),
+            diags.append(Diagnostic(file, line_no, i + 1, _bad_character_message(bad),
                                     _bad_character_hint(bad), length=j - i))
-            tokens.append(Token(Kind.ERROR, bad, line_no, col))
+            append(Token(Kind.ERROR, bad, line_no, i + 1))
             i = j
+            continue
+        kind = m.lastgroup
+        text = m.group()
+        col = i + 1
+        i = m.end()
+        if kind == "space":
+            continue
+        if kind == "comment":
+            return
+        if kind == "name":
+            append(Token(Kind.NAME, text, line_no, col))
+        elif kind == "op":
+            append(Token(Kind.OP, text, line_no, col))
+        elif kind in ("number", "tail"):
+            _number(text, m.group("tail"), line_no, col, file, tokens, diags)
+        elif kind == "string":
+            append(Token(Kind.STRING, text, line_no, col, text[1:-1].replace('""', '"')))
+        elif kind == "hand":
+            append(Token(Kind.HAND, text, line_no, col, "left" if text[1] in "Ll" else "right"))
+        else:  # open_string
+            diags.append(Diagnostic(file, line_no, col, "text has no closing double quote",
+                                    'end the text with " on the same line', length=len(text)))
+            append(Token(Kind.ERROR, text, line_no, col))
 
 
 def _starts_token(ch: str) -> bool:
@@ -119,61 +126,17 @@ def _bad_character_hint(bad: str) -> str | None:
     return hints.get(bad[0])
 
 
-def _number(line: str, i: int, line_no: int, file: str, tokens: list[Token],
-            diags: list[Diagnostic]) -> int:
-    n = len(line)
-    start = i
-    while i < n and line[i].isascii() and line[i].isdigit():
-        i += 1
-    if i < n and line[i] == ".":
-        i += 1
-        while i < n and line[i].isascii() and line[i].isdigit():
-            i += 1
-    if i < n and line[i] in "eE":
-        j = i + 1
-        if j < n and line[j] in "+-":
-            j += 1
-        if j < n and line[j].isascii() and line[j].isdigit():
-            while j < n and line[j].isascii() and line[j].isdigit():
-                j += 1
-            i = j
-    end = i
-    while i < n and (_is_name_char(line[i]) or line[i] == "."):
-        i += 1
-    text = line[start:i]
-    if i != end:
-        diags.append(Diagnostic(file, line_no, start + 1, f"malformed number '{text}'",
+def _number(text: str, tail: str, line_no: int, col: int, file: str, tokens: list[Token],
+            diags: list[Diagnostic]) -> None:
+    if tail:
+        diags.append(Diagnostic(file, line_no, col, f"malformed number '{text}'",
                                 "write numbers like 12, 1.5 or 2e3; names cannot start with a digit",
-                                length=i - start))
-        tokens.append(Token(Kind.ERROR, text, line_no, start + 1))
-        return i
+                                length=len(text)))
+        tokens.append(Token(Kind.ERROR, text, line_no, col))
+        return
     value = float(text)
     if value == float("inf"):
-        diags.append(Diagnostic(file, line_no, start + 1, f"number '{text}' is too large",
-                                length=i - start))
-        tokens.append(Token(Kind.ERROR, text, line_no, start + 1))
-        return i
-    tokens.append(Token(Kind.NUMBER, text, line_no, start + 1, value))
-    return i
-
-
-def _string(line: str, i: int, line_no: int, file: str, tokens: list[Token],
-            diags: list[Diagnostic]) -> int:
-    n = len(line)
-    start = i
-    i += 1
-    chars: list[str] = []
-    while i < n:
-        if line[i] == '"':
-            if i + 1 < n and line[i + 1] == '"':
-                chars.append('"')
-                i += 2
-                continue
-            tokens.append(Token(Kind.STRING, line[start:i + 1], line_no, start + 1, "".join(chars)))
-            return i + 1
-        chars.append(line[i])
-        i += 1
-    diags.append(Diagnostic(file, line_no, start + 1, "text has no closing double quote",
-                            'end the text with " on the same line', length=n - start))
-    tokens.append(Token(Kind.ERROR, line[start:], line_no, start + 1))
-    return n
+        diags.append(Diagnostic(file, line_no, col, f"number '{text}' is too large", length=len(text)))
+        tokens.append(Token(Kind.ERROR, text, line_no, col))
+        return
+    tokens.append(Token(Kind.NUMBER, text, line_no, col, value))

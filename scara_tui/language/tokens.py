@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from enum import Enum
+from typing import NamedTuple
 
 
 class Kind(Enum):
@@ -19,9 +19,8 @@ class Kind(Enum):
     ERROR = "error"        # a character or literal the lexer could not read (already reported)
 
 
-@dataclass(frozen=True)
-class Token:
-    """One token: its kind, its text as written, its value and where it starts (1-based)."""
+class Token(NamedTuple):
+    """One token: its kind, its text as written, where it starts (1-based) and its value."""
 
     kind: Kind
     text: str
