@@ -27,6 +27,7 @@ from dataclasses import dataclass, replace
 from typing import Literal
 
 import numpy as np
+import yaml
 from numpy.typing import ArrayLike, NDArray
 
 from ..engine.errors import RobotFileError
@@ -188,7 +189,7 @@ def points_to_text(points: Mapping[str, Point]) -> str:
             fields.append(f"hand: {point.hand}")
         if point.note:
             fields.append(f"note: {_yaml_string(point.note)}")
-        lines.append(f"  {name}: {{{', '.join(fields)}}}\n")
+        lines.append(f"  {_yaml_key(name)}: {{{', '.join(fields)}}}\n")
     return "".join(lines)
 
 
@@ -202,6 +203,11 @@ def _yaml_number(value: float) -> str:
     text = f"{float(value):.3f}".rstrip("0")
     text = text + "0" if text.endswith(".") else text
     return "0.0" if text == "-0.0" else text
+
+
+def _yaml_key(name: str) -> str:
+    """The name, quoted when YAML 1.1 would read it as something else (``NO``, ``Y``, ``null``)."""
+    return name if yaml.safe_load(name) == name else f'"{name}"'
 
 
 def _yaml_string(text: str) -> str:

@@ -30,6 +30,12 @@ def test_text_round_trip_keeps_values_and_order(points):
         assert back[name] == point
 
 
+@pytest.mark.parametrize("name", ["NO", "yes", "Y", "n", "null", "True", "e1", "inf"])
+def test_names_yaml_would_misread_are_quoted(name):
+    text = points_to_text({name: Point(1, 2, 3)})
+    assert list(load_points_text(text)) == [name]
+
+
 def test_save_and_load_file(tmp_path):
     path = tmp_path / "points.yaml"
     pts = {"P1": Point(350, 0, 200, 0, "right"), "pick": Point(300.5, -150, 150, 90, None, "feeder")}
