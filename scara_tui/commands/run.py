@@ -263,7 +263,7 @@ def _print_summary(out: Output, ev: Evaluation) -> None:
 
 
 @dataclass(frozen=True)
-class Warning_:
+class RunWarning:
     """A warning of the run: from the program or from the simulation."""
 
     source: str
@@ -275,16 +275,16 @@ class Warning_:
         return {"source": self.source, "line": self.line, "time_s": self.time, "message": self.message}
 
 
-def _warnings(plan: Plan, ev: Evaluation) -> list[Warning_]:
-    found = [Warning_("program", w.message, w.line, None) for w in plan.warnings]
+def _warnings(plan: Plan, ev: Evaluation) -> list[RunWarning]:
+    found = [RunWarning("program", w.message, w.line, None) for w in plan.warnings]
     lines = plan.segment_lines()
     for event in ev.violations:
         line = lines[event.segment] if 0 <= event.segment < len(lines) else None
-        found.append(Warning_("simulation", event.message, line, event.time))
+        found.append(RunWarning("simulation", event.message, line, event.time))
     return found
 
 
-def _print_warnings(out: Output, warnings: list[Warning_], quiet: bool) -> None:
+def _print_warnings(out: Output, warnings: list[RunWarning], quiet: bool) -> None:
     if not warnings:
         if not quiet:
             out.line("warnings none")
@@ -331,7 +331,7 @@ def _point_dict(p: Point) -> dict[str, object]:
     return {"x_mm": p.x, "y_mm": p.y, "z_mm": p.z, "roll_deg": p.roll, "hand": p.hand}
 
 
-def run_report(loaded: LoadedProgram, plan: Plan, ev: Evaluation, warnings: list[Warning_],
+def run_report(loaded: LoadedProgram, plan: Plan, ev: Evaluation, warnings: list[RunWarning],
                gates: list[Gate], exit_code: int) -> dict[str, object]:
     """The ``--report`` document (schema ``scara-tui/run-report/1``, see docs/headless.md)."""
     segments = []

@@ -89,3 +89,17 @@ def test_colour_only_on_a_terminal_and_never_with_no_color(monkeypatch):
     assert Output(_Tty()).colour is False
     monkeypatch.setenv("NO_COLOR", "")
     assert Output(_Tty()).colour is True
+
+
+def test_progress_bar_only_on_a_terminal():
+    from scara_tui.commands.headless import Progress
+
+    tty, pipe = _Tty(), io.StringIO()
+    for stream in (tty, pipe):
+        bar = Progress("simulating", stream)
+        for fraction in (0.0, 0.25, 0.5, 1.0):
+            bar(fraction)
+        bar.close()
+    assert pipe.getvalue() == ""
+    shown = tty.getvalue()
+    assert " 25%" in shown and "100%" in shown and shown.endswith("\r")
