@@ -27,7 +27,8 @@ from ..widgets.jog_panel import JOG_KEYS, JogPanel
 from ..widgets.point_list import PointList
 from ..widgets.readout import PoseReadout
 from .dialogs import ConfirmScreen, PromptScreen
-from ..widgets.robot_view import make_view, show_robot, view_set_ascii
+from ..widgets.robot_view import make_view, session_workcell, show_points, show_robot, view_set_ascii
+from ..widgets.view3d import WireframeView
 
 #: Duration (s) of an animated move to a taught point or to the other hand.
 MOVE_DURATION = 0.5
@@ -118,12 +119,14 @@ class TeachScreen(Screen):
         self._move: tuple[NDArray[np.float64], NDArray[np.float64], int, str] | None = None
         self._move_timer = None
         self.move_duration = MOVE_DURATION
+        self._workcell_problem: str | None = None
 
     # ------------------------------------------------------------------ layout
     def compose(self) -> ComposeResult:
         yield Header()
         with Horizontal(id="teach-body"):
-            yield make_view(id="teach-view")
+            workcell, self._workcell_problem = session_workcell(self.session)
+            yield make_view(self.session, id="teach-view", workcell=workcell)
             with Vertical(id="teach-panel"):
                 yield JogPanel(id="teach-jog")
                 yield PoseReadout(id="teach-readout")
@@ -151,6 +154,8 @@ class TeachScreen(Screen):
         self.refresh_points()
         if self.load_problem:
             self.say(f"Could not read the points: {self.load_problem}", "error")
+        elif self._workcell_problem:
+            self.say(self._workcell_problem, "warning")
         else:
             self.say("Jog with the keys on the buttons; p records the pose as a point.")
 
@@ -177,13 +182,14 @@ class TeachScreen(Screen):
         session = self.session
         self.query_one(JogPanel).show(self.mode, self.step, session.hand)
         self.query_one(PoseReadout).show(session.robot, session.q, session.ascii_mode)
-        show_robot(self.query_one("#teach-view"), session)
+        show_robot(self.query_one("#teach-view", WireframeView), session)
 
     def refresh_points(self, select: str | None = None) -> None:
         assert self.points is not None
         point_list = self.query_one(PointList)
         point_list.show(self.points.book.items(), select)
         point_list.border_title = self.points_title()
+        show_points(self.query_one("#teach-view", WireframeView), self.points.book.items())
         if not len(self.points.book):
             point_list.border_subtitle = "p records a point"
 
@@ -193,7 +199,7 @@ class TeachScreen(Screen):
         return self.points.name + (" *" if self.points.book.modified else "")
 
     def on_ascii_changed(self, ascii_mode: bool) -> None:
-        view_set_ascii(self.query_one("#teach-view"), ascii_mode)
+        view_set_ascii(self.query_one("#teach-view", WireframeView), ascii_mode)
         self.refresh_robot()
 
     # ------------------------------------------------------------------ jogging
