@@ -30,8 +30,11 @@ from .dynamics import lumped_parameters
 from .errors import SimulationError
 from .robot import LinkInertia, Robot
 
-#: Default closed-loop bandwidth ω (rad/s): Kp = ω², Kv = 2ω.
-DEFAULT_BANDWIDTH = 25.0
+#: Default closed-loop bandwidth ω (rad/s): Kp = ω², Kv = 2ω. 80 rad/s (≈13 Hz) is a typical
+#: industrial position-loop bandwidth; with the 1 kHz control rate ω·dt = 0.08 stays well inside
+#: RK4's and the zero-order hold's stable range, and the uncompensated plant friction leaves
+#: about a millimetre of path deviation on the demo (25 rad/s left over 10 mm).
+DEFAULT_BANDWIDTH = 80.0
 
 
 def _gain_tuple(name: str, value: ArrayLike | None) -> tuple[float, float, float, float] | None:
