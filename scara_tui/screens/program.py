@@ -93,7 +93,7 @@ class ProgramScreen(Screen):
         self._last_progress = -1.0
         self._last_tick: float | None = None
         self._listing_program: Path | None = None
-        self._side_forced: bool | None = None
+        self._q_at_suspend: np.ndarray | None = None
 
     @property
     def session(self):
@@ -130,10 +130,18 @@ class ProgramScreen(Screen):
         self._show_idle()
         self.query_one(ProgramListing).focus()
 
+    def on_screen_suspend(self) -> None:
+        self._q_at_suspend = np.array(self.session.q)
+        if self.playback is not None and self.playback.playing:
+            self._pause()
+
     def on_screen_resume(self) -> None:
         if self.session.program != self._listing_program and not self.running:
             self._load_listing()
-        self.query_one(ProgramStage).show_q(self.session.q)
+        moved = self._q_at_suspend is None or not np.allclose(self.session.q, self._q_at_suspend)
+        if self.playback is None or moved:
+            # another mode (TEACH) moved the robot: show where it is now
+            self.query_one(ProgramStage).show_q(self.session.q)
         self._update_status()
 
     def on_resize(self, event: Resize) -> None:
@@ -550,18 +558,17 @@ class ProgramScreen(Screen):
     def _update_status(self) -> None:
         status = self.query_one("#program-status", Static)
         if self.running:
-            what = "planning + simulating" if self.run_kind == "program" else "command"
-            status.update(Text(f"{what} … Esc cancels", style="bold"))
+            status.update(Text("running… Esc cancels", style="bold"), layout=False)
             return
         playback = self.playback
         if playback is None:
             program = self.session.program.name if self.session.program else "a program (o)"
-            status.update(Text(f"no run yet: r runs {program}", style="dim"))
+            status.update(Text(f"r runs {program}", style="dim"), layout=False)
             return
         glyph = (">" if playback.playing else "||") if self.session.ascii_mode else (
             "▶" if playback.playing else "⏸")
         status.update(Text(f"{glyph} {playback.time:6.2f}/{playback.end:.2f}s "
-                           f"x{format_speed(playback.speed)}"))
+                           f"x{format_speed(playback.speed)}"), layout=False)
 
     # ---------------------------------------------------------------- palette
     def action_controller(self) -> None:

@@ -340,3 +340,70 @@ async def test_narrow_terminal_hides_the_side_panel_and_l_shows_it(tmp_path):
         await pilot.press("l")
         await pilot.pause()
         assert not side.display
+
+
+BROKEN = """GO P1
+MOVE P2
+GO XY(5000, 0, 100, 0)
+"""
+
+
+async def test_a_program_error_is_logged_with_its_line_and_nothing_is_stored(tmp_path):
+    app = make_app(tmp_path)
+    (tmp_path / "broken.prg").write_text(BROKEN, encoding="utf-8")
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_program(pilot)
+        q_before = app.session.q.copy()
+        screen.select_program(tmp_path / "broken.prg")
+        await run_and_wait(pilot, screen)
+        assert app.session.runs == [] and screen.playback is None
+        errors = screen.query_one(LogPane).texts("error")
+        assert errors and "line 3" in errors[0] and "reach" in errors[0]
+        assert screen.query_one(ProgramListing).current == 3
+        np.testing.assert_allclose(app.session.q, q_before)
+
+
+async def test_display_at_the_command_line_replays_the_motion_so_far(tmp_path):
+    app = make_app(tmp_path)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_program(pilot)
+        await type_command(pilot, "GO P1")
+        await pause_playback(pilot, screen)
+        await pilot.press("escape", "end")
+        assert screen.playback.at_end
+        await type_command(pilot, "DISPLAY")
+        assert screen.playback.playing and screen.playback.time < screen.playback.end
+        assert len(app.session.runs) == 1
+
+
+async def test_ascii_mode_reaches_the_listing_timeline_and_view(tmp_path):
+    app = make_app(tmp_path)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_program(pilot)
+        await run_and_wait(pilot, screen)
+        await pause_playback(pilot, screen)
+        await pilot.press("ctrl+t")
+        await pilot.pause()
+        listing = screen.query_one(ProgramListing)
+        row = listing.current - 1 - listing.scroll_offset.y
+        assert ">" in listing.render_line(row).text and "▶" not in listing.render_line(row).text
+        assert screen.query_one(Timeline).ascii_mode
+        view = screen.query_one("#program-view").view
+        if view is not None:
+            assert view.ascii_mode
+
+
+async def test_palette_commands_run_and_switch_the_controller(tmp_path):
+    app = make_app(tmp_path)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_program(pilot)
+        commands = {c.title: c for c in screen.palette_commands()}
+        assert "Run program (r)" in commands
+        commands["Controller: toggle gravity compensation"].callback()
+        assert screen.controller.compensate_gravity is False
+        commands["Controller: ideal (reset)"].callback()
+        assert screen.controller == type(screen.controller)()
+        commands["Run program (r)"].callback()
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        assert len(app.session.runs) == 1
