@@ -27,14 +27,18 @@ from scara_tui.graphics import Camera, Renderer, default_scene, load_workcell, p
 
 
 def best_time(fn, repeat: int, number: int) -> float:  # type: ignore[no-untyped-def]
-    """Best of ``repeat`` runs of ``number`` calls, in ms per call."""
+    """Best of ``repeat`` runs of ``number`` calls, in ms per call.
+
+    The best run is the one least disturbed by other processes on a shared machine; it uses
+    CPU time of this process, which waiting for a core does not inflate.
+    """
     fn()
     runs = []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         for _ in range(number):
             fn()
-        runs.append((time.perf_counter() - t0) / number * 1e3)
+        runs.append((time.process_time() - t0) / number * 1e3)
     return min(runs)
 
 
@@ -48,13 +52,14 @@ def drawille_frame(screen: np.ndarray) -> str:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--repeat", type=int, default=25)
     args = parser.parse_args()
     robot = load_robot()
     scene = default_scene(robot, load_workcell(), trace_points=3000)
     renderer = Renderer()
     geometry = scene.geometry()
-    print(f"scene: {len(geometry.vertices)} vertices, {len(geometry.edges)} edges")
+    chain_edges = sum(b - a - 1 for a, b, _ in geometry.chains)
+    print(f"scene: {len(geometry.vertices)} vertices, {len(geometry.edges)} edges + {chain_edges} trace edges")
     print(f"{'size':>8} {'mode':>8} {'camera ms':>10} {'config ms':>10} {'drawille ms':>12} {'ratio':>7} {'segments':>9}")
     for cols, rows in ((80, 24), (200, 60)):
         for mode in ("braille", "ascii"):
@@ -72,8 +77,8 @@ def main() -> None:
                 scene.set_configuration(q + np.array([0.01 * (step[0] % 50), 0.0, 0.001 * (step[0] % 50), 0.0]))
                 renderer.render_scene(scene, Camera(), cols, rows, mode)
 
-            t_cam = best_time(camera_frame, args.repeat, 50)
-            t_cfg = best_time(config_frame, args.repeat, 50)
+            t_cam = best_time(camera_frame, args.repeat, 20)
+            t_cfg = best_time(config_frame, args.repeat, 20)
             scene.set_configuration(robot.home())
             line = f"{cols}x{rows:<5} {mode:>8} {t_cam:10.3f} {t_cfg:10.3f}"
             if mode == "braille":
@@ -82,8 +87,9 @@ def main() -> None:
                 t_dw = best_time(lambda: drawille_frame(screen), max(3, args.repeat // 2), 3)
                 line += f" {t_dw:12.2f} {t_dw / t_cam:6.0f}x {len(screen):9d}"
             print(line)
-    times = [best_time(lambda: renderer.render_scene(scene, Camera(), 200, 60), 1, 20) for _ in range(5)]
-    print(f"200x60 braille spread over 5 runs: median {statistics.median(times):.3f} ms, max {max(times):.3f} ms")
+    times = [best_time(lambda: renderer.render_scene(scene, Camera(), 200, 60), 1, 20) for _ in range(25)]
+    print(f"200x60 braille, 25 runs of 20 frames: best {min(times):.3f}, median {statistics.median(times):.3f}, "
+          f"worst {max(times):.3f} ms per frame (CPU time; the machine's load shows in the spread)")
 
 
 if __name__ == "__main__":

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from functools import cached_property
 from typing import Literal
 
 import numpy as np
@@ -139,6 +140,25 @@ class Camera:
         cp = math.cos(self.phi)
         back = np.array([cp * math.cos(self.theta), cp * math.sin(self.theta), math.sin(self.phi)])
         return np.asarray(self.target) + self.rho * back
+
+    @cached_property
+    def matrix(self) -> NDArray[np.float64]:
+        """The world-to-eye matrix A of the seed's eq. (1), shape (4, 4), read-only.
+
+        See :func:`scara_tui.graphics.projection.view_matrix` for its derivation.
+        """
+        st, ct = math.sin(self.theta), math.cos(self.theta)
+        sp, cp = math.sin(self.phi), math.cos(self.phi)
+        rot = np.array([
+            [-st, ct, 0.0],
+            [sp * ct, sp * st, -cp],
+            [-cp * ct, -cp * st, -sp],
+        ])
+        out = np.eye(4)
+        out[:3, :3] = rot
+        out[:3, 3] = -rot @ self.eye
+        out.flags.writeable = False
+        return out
 
 
 #: The classic four views of CAD. Orthographic ones keep the world's z up on the screen

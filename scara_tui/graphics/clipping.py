@@ -72,28 +72,20 @@ def clip_rectangle(xy: NDArray[np.float64], index: NDArray[np.intp], width: floa
     """
     xy = np.asarray(xy, dtype=float).reshape(-1, 4)
     x_max, y_max = width - EDGE, height - EDGE
-    finite = np.all(np.isfinite(xy), axis=1)
-    xy, index = xy[finite], np.asarray(index)[finite]
     x0, y0, x1, y1 = xy.T
     dx, dy = x1 - x0, y1 - y0
-    t_in = np.zeros(len(xy))
-    t_out = np.ones(len(xy))
-    ok = np.ones(len(xy), dtype=bool)
+    # The four borders at once: the segment P0 + t·d is inside border k where p_k·t ≤ q_k.
+    p = np.array((-dx, dx, -dy, dy))
+    q = np.array((x0, x_max - x0, y0, y_max - y0))
     with np.errstate(divide="ignore", invalid="ignore"):
-        for p, q in ((-dx, x0), (dx, x_max - x0), (-dy, y0), (dy, y_max - y0)):
-            parallel = p == 0
-            ok &= ~(parallel & (q < 0))
-            t = q / p
-            entering = p < 0
-            t_in = np.where(~parallel & entering, np.maximum(t_in, t), t_in)
-            t_out = np.where(~parallel & ~entering, np.minimum(t_out, t), t_out)
-    ok &= t_in <= t_out
-    xy, index = xy[ok], index[ok]
-    t_in, t_out = t_in[ok], t_out[ok]
+        t = q / p
+        t_in = np.where(p < 0, t, 0.0).max(axis=0)
+        t_out = np.where(p > 0, t, 1.0).min(axis=0)
+        ok = (t_in <= t_out) & ~((p == 0) & (q < 0)).any(axis=0) & np.isfinite(xy).all(axis=1)
+    if not ok.all():
+        xy, index, t_in, t_out = xy[ok], np.asarray(index)[ok], t_in[ok], t_out[ok]
     d = xy[:, 2:] - xy[:, :2]
-    start = xy[:, :2] + t_in[:, None] * d
-    end = xy[:, :2] + t_out[:, None] * d
-    out = np.concatenate([start, end], axis=1)
+    out = np.concatenate([xy[:, :2] + t_in[:, None] * d, xy[:, :2] + t_out[:, None] * d], axis=1)
     np.clip(out[:, 0::2], 0.0, x_max, out=out[:, 0::2])
     np.clip(out[:, 1::2], 0.0, y_max, out=out[:, 1::2])
-    return out, index
+    return out, np.asarray(index)

@@ -39,18 +39,11 @@ NEAR = 1e-3
 
 
 def view_matrix(camera: Camera) -> NDArray[np.float64]:
-    """The 4x4 world-to-eye matrix A of eq. (1), shape (4, 4)."""
-    st, ct = math.sin(camera.theta), math.cos(camera.theta)
-    sp, cp = math.sin(camera.phi), math.cos(camera.phi)
-    rot = np.array([
-        [-st, ct, 0.0],
-        [sp * ct, sp * st, -cp],
-        [-cp * ct, -cp * st, -sp],
-    ])
-    out = np.eye(4)
-    out[:3, :3] = rot
-    out[:3, 3] = -rot @ camera.eye
-    return out
+    """The 4x4 world-to-eye matrix A of eq. (1) (rows Xe, Ye, Ze; see above), shape (4, 4).
+
+    Computed once per camera and cached (read-only).
+    """
+    return camera.matrix
 
 
 def seed_matrix(theta: float, phi_polar: float, rho: float) -> NDArray[np.float64]:

@@ -21,7 +21,8 @@ BRAILLE_BASE = 0x2800
 SPACE = 0x20
 
 
-_BITS_FLAT = BRAILLE_BITS.reshape(-1)  # index (row % 4) * 2 + (column % 2)
+#: Bit number (0-7) of each dot, by (row % 4) * 2 + (column % 2).
+_BIT_NUMBER = np.log2(BRAILLE_BITS.reshape(-1)).astype(np.int32)
 #: Code point of each dot pattern (a space for no dots).
 BRAILLE_CODES = np.where(np.arange(256) > 0, BRAILLE_BASE + np.arange(256), SPACE).astype(np.uint32)
 
@@ -129,6 +130,16 @@ class Workspace:
             self._arrays[name] = arr
         return arr[:size]
 
+    def slot_table(self, cols: int, rows: int) -> NDArray[np.int32]:
+        """For each dot of a Braille grid (row-major, 2·cols x 4·rows): 8·cell + bit number."""
+        key = (cols, rows)
+        if getattr(self, "_slot_key", None) != key:
+            y, x = np.mgrid[0:4 * rows, 0:2 * cols]
+            cell = (y >> 2) * cols + (x >> 1)
+            self._slot_table = (cell * 8 + _BIT_NUMBER[(y & 3) * 2 + (x & 1)]).astype(np.int32).reshape(-1)
+            self._slot_key = key
+        return self._slot_table
+
     def arange(self, size: int) -> NDArray[np.float64]:
         """0, 1, ..., size-1 as floats."""
         if self._arange.size < size:
@@ -210,18 +221,15 @@ def rasterize_braille(screen: NDArray[np.float64], layer: NDArray[np.uint8], col
     ix, iy, segment = line_dots(screen, work)
     if ix.size:
         ncell = rows * cols
-        cell = _cell_index(iy >> 2, ix >> 1, cols, work)
-        # The dot's bit inside its cell: BRAILLE_BITS[row % 4, column % 2].
-        which = work.get("which", ix.size, np.int32)
-        np.bitwise_and(iy, 3, out=which)
-        which <<= 1
-        which |= ix & 1
-        bit = work.get("bit", ix.size, np.uint8)
-        np.take(_BITS_FLAT, which, out=bit, mode="clip")
-        bits = np.zeros(ncell, dtype=np.uint8)
-        np.bitwise_or.at(bits, cell, bit)
-        frame.codes.reshape(ncell)[:] = BRAILLE_CODES[bits]
-        np.maximum.at(frame.layers.reshape(ncell), cell, _dot_layers(layer, segment, work))
+        # Each dot's byte among its cell's eight, in Unicode's bit order: a table over the
+        # dot grid gives 8·cell + bit number, so packing the bytes yields the patterns.
+        slot = _cell_index(iy, ix, 2 * cols, work)
+        np.take(work.slot_table(cols, rows), slot, out=slot, mode="clip")
+        dots = np.zeros(ncell * 8, dtype=np.uint8)
+        dots[slot] = 1
+        frame.codes.reshape(ncell)[:] = BRAILLE_CODES[np.packbits(dots, bitorder="little")]
+        slot >>= 3
+        np.maximum.at(frame.layers.reshape(ncell), slot, _dot_layers(layer, segment, work))
     _place_labels(frame, labels, 2.0, 4.0)
     return frame
 

@@ -52,41 +52,49 @@ def project_geometry(parts: Geometry | Sequence[Geometry], camera: Camera, viewp
     if viewport.width <= 0 or viewport.height <= 0 or n_vert == 0:
         return np.empty((0, 4)), np.empty(0, dtype=np.uint8)
     work = work or Workspace()
-    a = view_matrix(camera)
     w, h = float(viewport.width), float(viewport.height)
     perspective = camera.projection == "perspective"
 
-    # ---- vertices: eye coordinates, then dots (SX, SY)
-    eye = work.get("eye", n_vert * 3, np.float64).reshape(n_vert, 3)
+    # ---- vertices: eye coordinates with Xe, Ye pre-scaled to dots, then SX, SY
+    focal = camera.D * viewport.focal_unit
+    if not perspective:
+        focal /= camera.rho
+    a = np.array(view_matrix(camera))
+    a[0] *= focal / viewport.dot_width
+    a[1] *= focal / viewport.dot_height
+    # Eye coordinates as three contiguous rows (3, V): far cheaper than (V, 3) here.
+    eye = work.get("eye", n_vert * 3, np.float64).reshape(3, n_vert)
     offsets = []
     at = 0
     for p in parts:
         offsets.append(at)
-        if len(p.vertices):
-            np.matmul(p.vertices, a[:3, :3].T, out=eye[at:at + len(p.vertices)])
-        at += len(p.vertices)
-    eye += a[:3, 3]
+        n = len(p.vertices)
+        if n:
+            np.matmul(a[:3, :3], p.vertices_t, out=eye[:, at:at + n])
+        at += n
+    for k in range(3):
+        eye[k] += a[k, 3]
     sx, sy = work.get("sx", n_vert, np.float64), work.get("sy", n_vert, np.float64)
-    focal = camera.D * viewport.focal_unit
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         if perspective:
-            np.divide(focal, eye[:, 2], out=sy)
-            np.multiply(eye[:, 0], sy, out=sx)
-            np.multiply(eye[:, 1], sy, out=sy)
+            np.divide(1.0, eye[2], out=sy)
+            np.multiply(eye[0], sy, out=sx)
+            np.multiply(eye[1], sy, out=sy)
+            sx += w / 2.0
+            sy += h / 2.0
         else:
-            np.multiply(eye[:, 0], focal / camera.rho, out=sx)
-            np.multiply(eye[:, 1], focal / camera.rho, out=sy)
-        sx *= 1.0 / viewport.dot_width
-        sx += w / 2.0
-        sy *= 1.0 / viewport.dot_height
-        sy += h / 2.0
-        front = eye[:, 2] >= NEAR if perspective else None
+            np.add(eye[0], w / 2.0, out=sx)
+            np.add(eye[1], h / 2.0, out=sy)
+        # on screen (and in front of the eye): drawn as they are
+        ok_v = (sx >= 0.0) & (sx < w) & (sy >= 0.0) & (sy < h)
+        if perspective:
+            front = eye[2] >= NEAR
+            ok_v &= front
 
     # ---- edges: explicit ones, then the thinned chains
-    chain_edges = [_thinned_chain(start + off, stop + off, sx, sy, front, w, h, exact_chains)
-                   for p, off in zip(parts, offsets) for start, stop, _ in p.chains]
-    chain_layers = [layer for p in parts for _, _, layer in p.chains]
-    n_edge = sum(len(p.edges) for p in parts) + sum(len(c) - 1 for c in chain_edges if len(c) > 1)
+    chain_edges = [_thinned_chains(p.chains, off, sx, sy, ok_v, w, exact_chains)
+                   for p, off in zip(parts, offsets) if p.chains]
+    n_edge = sum(len(p.edges) for p in parts) + sum(len(c[0]) for c in chain_edges)
     if n_edge == 0:
         return np.empty((0, 4)), np.empty(0, dtype=np.uint8)
     e0, e1 = work.get("e0", n_edge, np.int32), work.get("e1", n_edge, np.int32)
@@ -99,35 +107,31 @@ def project_geometry(parts: Geometry | Sequence[Geometry], camera: Camera, viewp
             np.add(p.edges[:, 1], off, out=e1[at:at + n])
             layers[at:at + n] = p.layers
             at += n
-    for kept, layer in zip(chain_edges, chain_layers):
-        n = len(kept) - 1
-        if n > 0:
-            e0[at:at + n] = kept[:-1]
-            e1[at:at + n] = kept[1:]
-            layers[at:at + n] = layer
-            at += n
+    for c0, c1, clayers in chain_edges:
+        n = len(c0)
+        e0[at:at + n] = c0
+        e1[at:at + n] = c1
+        layers[at:at + n] = clayers
+        at += n
     rows = work.get("screen", 4 * n_edge, np.float64).reshape(4, n_edge)
     for row, coord, end in ((0, sx, e0), (1, sy, e0), (2, sx, e1), (3, sy, e1)):
         np.take(coord, end, out=rows[row], mode="clip")
     screen = rows.T
-    with np.errstate(invalid="ignore"):
-        ok = (rows[0] >= 0.0) & (rows[0] < w) & (rows[2] >= 0.0) & (rows[2] < w)
-        ok &= (rows[1] >= 0.0) & (rows[1] < h) & (rows[3] >= 0.0) & (rows[3] < h)
-    if perspective:
-        f0, f1 = front[e0], front[e1]
-        ok &= f0 & f1
+    ok = ok_v[e0]
+    ok &= ok_v[e1]
     if ok.all():
         return screen, layers
 
     # ---- clip the few edges that need it, written back in place
     valid = ok
     if perspective:
+        f0, f1 = front[e0], front[e1]
         offscreen = np.flatnonzero(~ok & f0 & f1)
         crossing = np.flatnonzero(f0 != f1)
         if crossing.size:
-            seg = np.stack([eye[e0[crossing]], eye[e1[crossing]]], axis=1)
+            seg = np.stack([eye[:, e0[crossing]].T, eye[:, e1[crossing]].T], axis=1)
             cut, keep = clip_near(seg, NEAR)
-            near_xy = eye_to_screen(cut, camera, viewport).reshape(-1, 4)
+            near_xy = (cut[:, :, :2] / cut[:, :, 2:] + (w / 2.0, h / 2.0)).reshape(-1, 4)
             clipped, cindex = clip_rectangle(near_xy, crossing[keep], w, h)
             rows[:, cindex] = clipped.T
             valid[cindex] = True
@@ -142,25 +146,40 @@ def project_geometry(parts: Geometry | Sequence[Geometry], camera: Camera, viewp
     return np.ascontiguousarray(rows[:, valid]).T, layers[valid]
 
 
-def _thinned_chain(start: int, stop: int, sx: NDArray[np.float64], sy: NDArray[np.float64],
-                   front: NDArray[np.bool_] | None, w: float, h: float, exact: bool) -> NDArray[np.int32]:
-    """Vertex indices kept of the chain ``start:stop`` (see :func:`project_geometry`)."""
-    if stop - start <= 2:
-        return np.arange(start, stop, dtype=np.int32)
-    x, y = sx[start:stop], sy[start:stop]
-    with np.errstate(invalid="ignore"):
-        ok = (x >= 0) & (x < w) & (y >= 0) & (y < h)
-    if front is not None:
-        ok &= front[start:stop]
-    key = y.astype(np.int64, copy=True) if ok.all() else np.where(ok, y, 0).astype(np.int64)
-    key *= int(w)
-    key += np.where(ok, x, 0).astype(np.int64) if not ok.all() else x.astype(np.int64)
-    bad = np.flatnonzero(~ok)
-    key[bad] = -1 - bad  # never equal to a neighbour's
+def _thinned_chains(chains: Sequence[tuple[int, int, int]], offset: int, sx: NDArray[np.float64],
+                    sy: NDArray[np.float64], ok_v: NDArray[np.bool_], w: float, exact: bool
+                    ) -> tuple[NDArray[np.int32], NDArray[np.int32], NDArray[np.uint8]]:
+    """Edges (e0, e1, layers) of one part's chains after thinning (see :func:`project_geometry`).
+
+    The chains are processed in one pass over the vertex range they cover; a chain's first and
+    last vertices are always kept and no edge joins two chains.
+    """
+    chains = sorted(chains)
+    lo, hi = chains[0][0] + offset, chains[-1][1] + offset
+    key = np.floor(sy[lo:hi])
+    key *= w
+    key += np.floor(sx[lo:hi])
+    key[~ok_v[lo:hi]] = np.nan          # off screen or behind the eye: equal to nothing
     same = key[1:] == key[:-1]
-    drop = np.zeros(stop - start, dtype=bool)
+    starts = np.array([c[0] + offset - lo for c in chains[1:]], dtype=np.intp)
+    if starts.size:
+        same[starts - 1] = False
+        same[np.array([c[1] + offset - lo - 1 for c in chains[:-1]])] = False
+    drop = np.zeros(hi - lo, dtype=bool)
     drop[1:-1] = same[:-1] & same[1:] if exact else same[:-1]
-    return (np.flatnonzero(~drop) + start).astype(np.int32)
+    for (_, end, _), (begin, _, _) in zip(chains[:-1], chains[1:]):
+        drop[end + offset - lo:begin + offset - lo] = True   # vertices between chains: in none
+    kept = np.flatnonzero(~drop).astype(np.int32)
+    e0, e1 = kept[:-1], kept[1:]
+    if starts.size:
+        # the edge ending at a chain's first vertex would join it to the previous chain
+        join = np.searchsorted(e1, starts)
+        keep = np.ones(len(e1), dtype=bool)
+        keep[join[join < len(e1)]] = False
+        e0, e1 = e0[keep], e1[keep]
+    first = np.array([c[0] + offset - lo for c in chains])
+    layers = np.array([c[2] for c in chains], dtype=np.uint8)[np.searchsorted(first, e0, side="right") - 1]
+    return e0 + np.int32(lo), e1 + np.int32(lo), layers
 
 
 class Renderer:

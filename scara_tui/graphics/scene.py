@@ -73,7 +73,7 @@ class RobotDrawing:
             shapes.stadium_outline(robot.link2, p.link2_radius, p.quill_radius * 2.2), t, 2 * t, Layer.ROBOT,
             verticals=_stadium_verticals(10))
         self._quill = shapes.cylinder(p.quill_radius, p.quill_length, Layer.ROBOT, n=12, verticals=4)
-        self._tool, self._mark = _tool_shapes(robot.tool_length, p)
+        self._tool = shapes.merge(_tool_shapes(robot.tool_length, p))
 
     def parts(self, q: ArrayLike) -> dict[str, Geometry]:
         """The robot's bodies at joints ``q`` (4,) (rad, rad, m, rad), in world coordinates."""
@@ -82,7 +82,7 @@ class RobotDrawing:
         link1_frame = f1 @ shapes.translation(-self.robot.link1, 0.0, 0.0)
         link2_frame = f2 @ shapes.translation(-self.robot.link2, 0.0, 0.0)
         quill_frame = f2 @ shapes.translation(0.0, 0.0, -float(q[2]))
-        tool = shapes.merge([self._tool, self._mark]).transformed(f4)
+        tool = self._tool.transformed(f4)
         return {
             "base": self._base,
             "link1": self._link1.transformed(link1_frame),
@@ -193,6 +193,8 @@ class Scene:
         self._highlight: frozenset[str] = frozenset()
         self._robot_parts = self.drawing.parts(self.q)
         self._cache: list[Geometry] | None = None
+        self._static = Geometry.empty()
+        self._static_key: object = None
         self.version = 0
 
     # ------------------------------------------------------------ state
@@ -271,23 +273,26 @@ class Scene:
         ])
 
     def parts(self) -> list[Geometry]:
-        """The drawing in a few pieces (static, robot, overlays, traces), highlighted parts last.
-
-        The renderer projects the pieces without merging them, so a moving robot does not copy
-        a long trace every frame.
+        """The drawing in two pieces: everything but the traces (highlighted parts last), and the
+        traces. The renderer projects the pieces without merging them, so a moving robot does
+        not copy a long trace every frame.
         """
         if self._cache is not None:
             return self._cache
         ov = self.overlays
-        static: list[Geometry] = []
         high: list[Geometry] = []
-        if ov.grid:
-            static.append(self._grid)
-        if ov.axes:
-            static.append(self._axes)
+        key = (ov, self._highlight)
+        if self._static_key != key:
+            static: list[Geometry] = []
+            if ov.grid:
+                static.append(self._grid)
+            if ov.axes:
+                static.append(self._axes)
+            if ov.workcell:
+                static += [g for name, g in self._workcell_parts.items() if name not in self._highlight]
+            self._static, self._static_key = shapes.merge(static), key
         if ov.workcell:
-            for name, g in self._workcell_parts.items():
-                (high if name in self._highlight else static).append(g)
+            high += [g for name, g in self._workcell_parts.items() if name in self._highlight]
         moving: list[Geometry] = []
         if ov.workspace:
             moving.append(self.workspace_rings())
@@ -298,7 +303,7 @@ class Scene:
         if ov.vias:
             moving += [shapes.cross(p, 0.02, Layer.VIA) for _, p in self._vias]
         moving += [g.with_layer(Layer.HIGHLIGHT) for g in high]
-        self._cache = [shapes.merge(static), shapes.merge(moving)]
+        self._cache = [shapes.merge([self._static, *moving])]
         if ov.trace:
             self._cache.append(self._traces)
         return self._cache

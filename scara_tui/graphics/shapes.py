@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Iterable, Sequence
 
 import numpy as np
@@ -70,6 +71,11 @@ class Geometry:
             edges.append(np.column_stack([idx[:-1], idx[1:]]))
             layers.append(np.full(stop - start - 1, layer, dtype=np.uint8))
         return Geometry(self.vertices, np.concatenate(edges).astype(np.int32), np.concatenate(layers))
+
+    @cached_property
+    def vertices_t(self) -> NDArray[np.float64]:
+        """The vertices as three contiguous rows x, y, z, shape (3, V) (cached)."""
+        return np.ascontiguousarray(self.vertices.T)
 
     @property
     def segments(self) -> NDArray[np.float64]:

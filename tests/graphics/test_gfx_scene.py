@@ -148,3 +148,22 @@ def test_default_scene_frame_is_mostly_on_screen(robot):
     assert rows.size > 50
     # the robot is drawn away from the frame's edges (the default camera frames it)
     assert rows.min() > 0 and cols.min() > 0 and cols.max() < 79
+
+
+@pytest.mark.parametrize("gap", [False, True])
+def test_several_chains_thin_like_their_edges_and_never_join(gap):
+    from scara_tui.graphics.shapes import merge
+    rng = np.random.default_rng(7)
+    walks = [np.cumsum(rng.normal(0, 0.003, (300, 3)), axis=0) + rng.uniform(-0.3, 0.3, 3) for _ in range(3)]
+    parts = [Geometry.chain(w, layer) for w, layer in zip(walks, (Layer.TRACE_DESIRED, Layer.TRACE_ACTUAL, 1))]
+    if gap:   # vertices between the chains that belong to none (an explicit geometry in between)
+        parts.insert(1, Geometry.from_edges([(5, 5, 5), (5, 5, 6)], [[0, 1]], Layer.GRID))
+    g = merge(parts)
+    cam = Camera(rho=1.2, D=3.0, target=(0, 0, 0))
+    vp = Viewport.for_cells(50, 15)
+    thin, thin_layers = project_geometry(g, cam, vp)
+    full, full_layers = project_geometry(g.explicit(), cam, vp)
+    for layer in set(full_layers.tolist()):
+        dots = [set(zip(*line_dots(s[lay == layer])[:2])) for s, lay in ((thin, thin_layers), (full, full_layers))]
+        assert dots[0] == dots[1], layer
+    assert len(thin) < len(full)
