@@ -1,0 +1,210 @@
+"""VIEW: camera keys and typed numbers, validation, presets, four views, overlay toggles."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from scara_tui.app import ScaraApp
+from scara_tui.graphics import Camera
+from scara_tui.screens.view import ViewScreen, parse_camera
+from scara_tui.session import Session
+from scara_tui.widgets.view3d import WireframeView
+from scara_tui.workspace import Workspace
+
+
+@pytest.fixture
+def workspace(tmp_path):
+    folder = tmp_path / "ws"
+    folder.mkdir()
+    (folder / "demo.prg").write_text("HOME\n")
+    return folder
+
+
+def make_app(folder) -> ScaraApp:
+    return ScaraApp(Session(Workspace(folder)))
+
+
+async def open_view(app, pilot) -> ViewScreen:
+    await pilot.pause()
+    await pilot.press("f2")
+    await pilot.pause()
+    assert isinstance(app.screen, ViewScreen)
+    return app.screen
+
+
+def fields(screen: ViewScreen) -> dict[str, float]:
+    return {key: float(text) for key, text in screen.field_texts().items()}
+
+
+def message(screen: ViewScreen) -> str:
+    return str(screen.query_one("#view-message").render())
+
+
+async def test_keys_move_the_camera_and_the_numbers_follow(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_view(app, pilot)
+        view = screen.active_view
+        assert app.focused is view
+        start = fields(screen)
+        assert start["theta"] == pytest.approx(math.degrees(view.camera.theta), abs=0.05)
+        await pilot.press("right", "right")
+        await pilot.pause()
+        assert fields(screen)["theta"] == pytest.approx(start["theta"] + 10.0, abs=0.05)
+        await pilot.press("up")
+        await pilot.pause()
+        assert fields(screen)["phi"] == pytest.approx(start["phi"] + 5.0, abs=0.05)
+        await pilot.press("plus")
+        await pilot.pause()
+        assert fields(screen)["D"] == pytest.approx(start["D"] * 1.15, abs=0.006)
+        await pilot.press("pageup")
+        await pilot.pause()
+        assert fields(screen)["rho"] == pytest.approx(start["rho"] * 1.15, abs=0.6)
+        assert view.camera.rho * 1000 == pytest.approx(fields(screen)["rho"], abs=0.6)
+
+
+async def test_mouse_drag_orbits_and_wheel_zooms(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_view(app, pilot)
+        view = screen.active_view
+        theta = view.camera.theta
+        await pilot.mouse_down(view, offset=(30, 8))
+        await pilot.hover(view, offset=(34, 8))
+        await pilot.mouse_up(view, offset=(34, 8))
+        await pilot.pause()
+        assert view.camera.theta != pytest.approx(theta)
+        assert fields(screen)["theta"] == pytest.approx(math.degrees(view.camera.theta), abs=0.05)
+
+
+async def test_typed_numbers_are_applied(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_view(app, pilot)
+        view = screen.active_view
+        await pilot.press("e", *"30", "tab", *"40", "tab", *"1500", "tab", *"2", "enter")
+        await pilot.pause()
+        cam = view.camera
+        assert math.degrees(cam.theta) == pytest.approx(30.0)
+        assert math.degrees(cam.phi) == pytest.approx(40.0)
+        assert cam.rho == pytest.approx(1.5)
+        assert cam.D == pytest.approx(2.0)
+        assert app.focused is view                   # Enter hands the keys back to the view
+        assert "θ 30.0°" in message(screen)
+
+
+@pytest.mark.parametrize("field_tabs, text, expected", [
+    (0, "abc", "θ: 'abc' is not a number"),
+    (1, "120", "φ (elevation) must lie within -90°..90°"),
+    (2, "-5", "ρ (eye distance) must be greater than 0"),
+    (3, "0", "D (screen distance, zoom) must be greater than 0"),
+])
+async def test_bad_typed_values_are_refused_with_a_message(workspace, field_tabs, text, expected):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_view(app, pilot)
+        view = screen.active_view
+        before = view.camera
+        await pilot.press("e", *["tab"] * field_tabs, *text, "enter")
+        await pilot.pause()
+        assert view.camera == before
+        assert expected in message(screen) and "Not applied" in message(screen)
+        key = ("theta", "phi", "rho", "D")[field_tabs]
+        assert screen.query_one(f"#cam-{key}").has_class("-bad")
+        await pilot.press("escape")                  # Esc puts the camera's numbers back
+        await pilot.pause()
+        assert app.focused is view
+        assert fields(screen)["theta"] == pytest.approx(math.degrees(before.theta), abs=0.05)
+
+
+def test_parse_camera_reads_degrees_and_millimetres():
+    cam = parse_camera({"theta": "90", "phi": "-30", "rho": "1000", "D": "1.5"}, Camera())
+    assert cam.theta == pytest.approx(math.pi / 2) and cam.phi == pytest.approx(-math.pi / 6)
+    assert cam.rho == pytest.approx(1.0) and cam.D == 1.5
+
+
+async def test_presets_set_the_classic_views(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_view(app, pilot)
+        view = screen.active_view
+        await pilot.press("t")
+        await pilot.pause()
+        assert fields(screen)["phi"] == pytest.approx(90.0) and view.camera.projection == "orthographic"
+        assert "orthographic" in str(screen.query_one("#view-projection").render())
+        await pilot.press("f")
+        await pilot.pause()
+        assert fields(screen)["phi"] == pytest.approx(0.0) and fields(screen)["theta"] == pytest.approx(-90.0)
+        await pilot.press("s")
+        await pilot.pause()
+        assert fields(screen)["theta"] == pytest.approx(0.0)
+        await pilot.press("p")
+        await pilot.pause()
+        assert view.camera.projection == "perspective"
+
+
+async def test_four_views(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_view(app, pilot)
+        await pilot.press("v")
+        await pilot.pause()
+        quad = [screen.query_one(f"#view-{n}", WireframeView) for n in ("top", "front", "side", "persp")]
+        assert all(v.display for v in quad) and not screen.query_one("#view-main").display
+        assert [round(math.degrees(v.camera.phi)) for v in quad] == [90, 0, 0, 25]
+        assert all(v.size.width > 20 and v.size.height >= 5 for v in quad)
+        assert all(v.text().strip() for v in quad)   # each one draws the robot
+        assert screen.active_view.id == "view-persp" and app.focused is quad[3]
+        quad[0].focus()                              # the numbers follow the chosen view
+        await pilot.pause()
+        assert fields(screen)["phi"] == pytest.approx(90.0)
+        await pilot.press("left")
+        await pilot.pause()
+        assert fields(screen)["theta"] == pytest.approx(-95.0)
+        await pilot.press("v")
+        await pilot.pause()
+        assert screen.query_one("#view-main").display and not screen.query_one("#view-quad").display
+
+
+@pytest.mark.parametrize("key, flag", [("g", "grid"), ("c", "workcell"), ("w", "workspace"),
+                                       ("j", "joint_axes"), ("r", "trace")])
+async def test_overlay_toggles(workspace, key, flag):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_view(app, pilot)
+        view = screen.active_view
+        before = getattr(view.scene.overlays, flag)
+        frame_before = view.text()
+        await pilot.press(key)
+        await pilot.pause()
+        assert getattr(view.scene.overlays, flag) is (not before)
+        assert screen.query_one(f"#toggle-{flag}").has_class("-on") is (not before)
+        if flag != "trace":                          # no run yet: the trace is empty
+            assert view.text() != frame_before
+        await pilot.press(key)
+        await pilot.pause()
+        assert getattr(view.scene.overlays, flag) is before
+
+
+async def test_the_robot_is_drawn_at_the_session_joints(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_view(app, pilot)
+        np.testing.assert_allclose(screen.active_view.q, app.session.q)
+        await pilot.press("f3", "q", "q", "w")       # jog in TEACH
+        await pilot.pause()
+        await pilot.press("f2")
+        await pilot.pause()
+        np.testing.assert_allclose(screen.active_view.q, app.session.q)
+        assert all(np.allclose(v.q, app.session.q) for v in screen.views)
+
+
+def test_view_snapshot_80x24(workspace, snap_compare):
+    assert snap_compare(make_app(workspace), press=["f2", "_"], terminal_size=(80, 24))
+
+
+def test_four_view_snapshot_80x24(workspace, snap_compare):
+    assert snap_compare(make_app(workspace), press=["f2", "_", "v", "_"], terminal_size=(80, 24))
