@@ -50,6 +50,37 @@ def drawille_frame(screen: np.ndarray) -> str:
     return canvas.frame()
 
 
+def widget_costs(scene, renderer: Renderer, repeat: int) -> None:  # type: ignore[no-untyped-def]
+    """What the widget adds per frame at 200 x 60: Line-API strips versus a Rich Text."""
+    from rich.console import Console
+    from rich.style import Style
+    from rich.text import Text
+
+    from scara_tui.graphics.layers import STYLES
+    from scara_tui.widgets.view3d import strip_of
+
+    styles = {k: Style.parse(v) if v else Style() for k, v in STYLES.items()}
+    frame = renderer.render_scene(scene, Camera(), 200, 60)
+    lines = frame.lines()
+
+    def strips() -> None:
+        runs = frame.all_runs(join_blanks=True)
+        [strip_of(lines[r], runs[r], frame.cols, styles.__getitem__) for r in range(frame.rows)]
+
+    console = Console(width=200, color_system="truecolor", file=open("/dev/null", "w"))
+
+    def rich_text() -> None:
+        text = Text()
+        for r in range(frame.rows):
+            for a, b, layer in frame.runs(r):
+                text.append(lines[r][a:b], styles[layer])
+            text.append("\n")
+        list(console.render(text))
+
+    print(f"widget, 200x60: strips for every row {best_time(strips, repeat, 10):.3f} ms; "
+          f"a Rich Text rendered {best_time(rich_text, max(3, repeat // 3), 3):.3f} ms")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=25)
@@ -87,6 +118,7 @@ def main() -> None:
                 t_dw = best_time(lambda: drawille_frame(screen), max(3, args.repeat // 2), 3)
                 line += f" {t_dw:12.2f} {t_dw / t_cam:6.0f}x {len(screen):9d}"
             print(line)
+    widget_costs(scene, renderer, args.repeat)
     times = [best_time(lambda: renderer.render_scene(scene, Camera(), 200, 60), 1, 20) for _ in range(25)]
     print(f"200x60 braille, 25 runs of 20 frames: best {min(times):.3f}, median {statistics.median(times):.3f}, "
           f"worst {max(times):.3f} ms per frame (CPU time; the machine's load shows in the spread)")

@@ -100,9 +100,10 @@ def render_text(args: argparse.Namespace) -> str:
     if not colour:
         return frame.text()
     out = []
+    runs = frame.all_runs(join_blanks=True)
     for row, line in enumerate(frame.lines()):
         parts = []
-        for start, end, layer in frame.runs(row):
+        for start, end, layer in runs[row]:
             code = SGR.get(layer, "")
             parts.append(f"\x1b[{code}m{line[start:end]}\x1b[0m" if code else line[start:end])
         out.append("".join(parts))

@@ -94,6 +94,31 @@ class Frame:
         """The frame as text, rows joined by newlines (no trailing newline)."""
         return "\n".join(self.lines())
 
+    def all_runs(self, join_blanks: bool = False) -> list[list[tuple[int, int, int]]]:
+        """:meth:`runs` of every row, computed together (one pass over the frame).
+
+        With ``join_blanks``, empty cells (spaces, which look the same in any colour) join the
+        run before them, so a row needs fewer styled pieces; a row's leading blanks keep layer 0.
+        """
+        rows, cols = self.layers.shape
+        if cols == 0:
+            return [[] for _ in range(rows)]
+        layers = self.layers
+        if join_blanks:
+            source = np.where(layers > 0, np.arange(cols), 0)
+            np.maximum.accumulate(source, axis=1, out=source)
+            layers = np.take_along_axis(layers, source, axis=1)
+        change = np.ones((rows, cols), dtype=bool)
+        np.not_equal(layers[:, 1:], layers[:, :-1], out=change[:, 1:])
+        r, c = np.nonzero(change)
+        ends = np.full(len(c), cols)
+        same_row = r[1:] == r[:-1]
+        ends[:-1][same_row] = c[1:][same_row]
+        out: list[list[tuple[int, int, int]]] = [[] for _ in range(rows)]
+        for row, run in zip(r.tolist(), zip(c.tolist(), ends.tolist(), layers[r, c].tolist())):
+            out[row].append(run)
+        return out
+
     def runs(self, row: int) -> list[tuple[int, int, int]]:
         """(start, end, layer) spans of equal layer along ``row``; end exclusive."""
         lay = self.layers[row]

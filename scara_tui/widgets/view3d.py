@@ -19,7 +19,7 @@ Mouse: drag to orbit (right/left turns, down raises the eye), wheel to zoom.
 from __future__ import annotations
 
 import math
-from typing import Iterable
+from typing import Callable, Iterable
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -316,8 +316,10 @@ class WireframeView(Widget, can_focus=True):
         if old is None or len(self._strips) != frame.rows:
             self._strips = [Strip.blank(width, base)] * frame.rows
         lines = frame.lines()
+        runs = frame.all_runs(join_blanks=True)
         for row, start, end in spans:
-            self._strips[row] = self._strip(frame, lines[row], row)
+            row_runs = runs[row]
+            self._strips[row] = strip_of(lines[row], row_runs, frame.cols, self._style)
         self._frame = frame
         self.frames_drawn += 1
         if old is None:
@@ -335,9 +337,6 @@ class WireframeView(Widget, can_focus=True):
             self._styles[layer] = style
         return style
 
-    def _strip(self, frame: Frame, line: str, row: int) -> Strip:
-        segments = [Segment(line[a:b], self._style(layer)) for a, b, layer in frame.runs(row)]
-        return Strip(segments, frame.cols)
 
     def render_line(self, y: int) -> Strip:
         if 0 <= y < len(self._strips):
@@ -351,3 +350,7 @@ class WireframeView(Widget, can_focus=True):
         """The last frame as plain text (for tests and logs)."""
         return self._frame.text() if self._frame is not None else ""
 
+
+def strip_of(line: str, runs: list[tuple[int, int, int]], width: int, style_of: Callable[[int], Style]) -> Strip:
+    """One row of a frame as a Strip: a Segment per run of cells of the same layer."""
+    return Strip([Segment(line[a:b], style_of(layer)) for a, b, layer in runs], width)

@@ -92,6 +92,9 @@ def test_frame_lines_and_runs():
     assert frame.text() == "\n".join(lines)
     assert frame.runs(0) == [(0, 5, Layer.ROBOT), (5, 6, 0), (6, 8, Layer.TOOL), (8, 10, 0)]
     assert frame.runs(1) == [(0, 10, 0)]
+    assert frame.all_runs() == [frame.runs(0), frame.runs(1)]
+    # blanks join the run before them: only the leading blanks keep layer 0
+    assert frame.all_runs(join_blanks=True) == [[(0, 6, Layer.ROBOT), (6, 10, Layer.TOOL)], [(0, 10, 0)]]
 
 
 # ------------------------------------------------------------------ ASCII
