@@ -202,10 +202,15 @@ class Runner:
             pass
         return sorted(self.interpreter.points, key=str.upper)
 
-    def completion_words(self) -> list[str]:
-        """What Tab completes: statements, functions, other reserved words, points, variables."""
-        words = set(STATEMENTS) | set(FUNCTIONS) | set(RESERVED)
-        return sorted(words, key=str.upper) + self.point_names() + sorted(self.interpreter.variables)
+    def completion_words(self, before: str = "") -> list[str]:
+        """What Tab completes after the text ``before`` the word: at the start of a line the
+        statements, points and variables; later on functions, points, variables and the other
+        reserved words (HERE, TO, STEP, LIMZ ...)."""
+        names = self.point_names() + sorted(self.interpreter.variables, key=str.upper)
+        if not before.strip():
+            return sorted(STATEMENTS) + names
+        words = set(FUNCTIONS) | (set(RESERVED) - set(STATEMENTS)) | {"LIMZ"}
+        return sorted(words) + names
 
     @property
     def settings(self) -> dict[str, object]:

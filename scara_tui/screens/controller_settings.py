@@ -66,14 +66,13 @@ class ControllerSettingsScreen(ModalScreen[ControllerConfig | None]):
     ControllerSettingsScreen > Vertical { width: 56; max-width: 100%; height: auto; max-height: 100%;
         border: thick $accent; background: $surface; padding: 0 1; }
     ControllerSettingsScreen #settings-title { text-style: bold; }
-    ControllerSettingsScreen Checkbox { height: 1; border: none; padding: 0; background: $surface; }
     ControllerSettingsScreen .number-row { height: 1; }
-    ControllerSettingsScreen .number-row Label { width: 22; }
-    ControllerSettingsScreen .number-row Input { width: 12; height: 1; border: none; padding: 0 1; }
+    ControllerSettingsScreen .number-row Label { width: 22; padding-left: 1; }
+    ControllerSettingsScreen .number-row Input { width: 12; }
     ControllerSettingsScreen .unit { width: 8; padding-left: 1; }
     ControllerSettingsScreen #settings-error { color: $error; height: auto; }
-    ControllerSettingsScreen #settings-buttons { height: auto; align-horizontal: right; }
-    ControllerSettingsScreen Button { margin-left: 1; min-width: 10; height: 1; border: none; }
+    ControllerSettingsScreen #settings-buttons { height: auto; align-horizontal: right; margin-top: 1; }
+    ControllerSettingsScreen Button { margin-left: 1; }
     """
     BINDINGS = [
         Binding("escape", "cancel", "Cancel", id="controller.cancel"),
@@ -89,17 +88,17 @@ class ControllerSettingsScreen(ModalScreen[ControllerConfig | None]):
         with Vertical():
             yield Label("Controller (computed torque)", id="settings-title")
             for field, label in SWITCHES:
-                yield Checkbox(label, getattr(self.config, field), id=f"sw-{field}")
+                yield Checkbox(label, getattr(self.config, field), id=f"sw-{field}", compact=True)
             for field, label, unit in NUMBERS:
                 with Horizontal(classes="number-row"):
                     yield Label(label)
-                    yield Input(f"{getattr(self.config, field):g}", id=f"num-{field}")
+                    yield Input(f"{getattr(self.config, field):g}", id=f"num-{field}", compact=True)
                     yield Label(unit, classes="unit")
             yield Label("", id="settings-error")
             with Horizontal(id="settings-buttons"):
-                yield Button("Ideal (^R)", id="ideal")
-                yield Button("Cancel", id="cancel")
-                yield Button("Apply (^S)", variant="primary", id="apply")
+                yield Button("Ideal ^R", id="ideal", compact=True)
+                yield Button("Cancel Esc", id="cancel", compact=True)
+                yield Button("Apply ^S", variant="primary", id="apply", compact=True)
 
     def on_mount(self) -> None:
         for box in self.query(Input):

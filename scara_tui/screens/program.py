@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 from rich.text import Text
 from textual import on, work
+from textual.actions import SkipAction
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
@@ -65,8 +66,11 @@ class ProgramScreen(Screen):
         Binding("r", "run", "Run", id="program.run"),
         Binding("o", "pick_program", "Open", id="program.open"),
         Binding("c", "controller", "Controller", id="program.controller"),
-        Binding("colon,i", "focus_command", "Command", key_display=":", id="program.command"),
-        Binding("escape", "escape", "Cancel", show=False, id="program.cancel"),
+        # priority: checked before keys are queued to the focused widget, so the keys typed
+        # right after ':' already go to the command line (the action skips when it has focus)
+        Binding("colon,i", "focus_command", "Command", key_display=":", priority=True,
+                id="program.command"),
+        Binding("escape", "escape", "Cancel", show=False, priority=True, id="program.cancel"),
         Binding("left", "step(-1)", "Step back", show=False, id="program.step_back"),
         Binding("right", "step(1)", "Step", show=False, id="program.step"),
         Binding("shift+left", "step(-10)", "Back 10", show=False, id="program.step_back10"),
@@ -331,11 +335,14 @@ class ProgramScreen(Screen):
             self._runner = program_run.Runner(self.session.workspace)
         return self._runner
 
-    def _completion_words(self) -> list[str]:
-        return self.runner.completion_words()
+    def _completion_words(self, before: str) -> list[str]:
+        return self.runner.completion_words(before)
 
     def action_focus_command(self) -> None:
-        self.query_one(CommandLine).focus()
+        command_line = self.query_one(CommandLine)
+        if command_line.has_focus:
+            raise SkipAction()          # ':' and 'i' are typed into the command line
+        self.set_focus(command_line)    # at once, not call_later
 
     @on(CommandLine.Submitted, "#program-command")
     def _command_submitted(self, event: CommandLine.Submitted) -> None:
@@ -430,9 +437,10 @@ class ProgramScreen(Screen):
             self.cancel_run()
             return
         command_line = self.query_one(CommandLine)
-        if command_line.has_focus:
-            self._clear_diagnostic()
-            self.query_one(ProgramListing).focus()
+        if not command_line.has_focus:
+            raise SkipAction()
+        self._clear_diagnostic()
+        self.set_focus(self.query_one(ProgramListing))
 
     def cancel_run(self) -> None:
         """Ask the running plan/simulation to stop (it stops within a few hundred steps)."""

@@ -85,9 +85,7 @@ def complete(text: str, cursor: int, candidates: Iterable[str]) -> Completion:
     written in upper case, other names as they were defined.
     """
     cursor = max(0, min(cursor, len(text)))
-    start = cursor
-    while start > 0 and _WORD_CHARS.match(text[start - 1]):
-        start -= 1
+    start = word_start(text, cursor)
     word = text[start:cursor]
     if not word:
         return Completion(text, cursor, ())
@@ -113,6 +111,14 @@ def complete(text: str, cursor: int, candidates: Iterable[str]) -> Completion:
     return Completion(new, start + len(shown), options)
 
 
+def word_start(text: str, cursor: int) -> int:
+    """Index where the word (letters, digits, ``_``) ending at ``cursor`` starts."""
+    start = max(0, min(cursor, len(text)))
+    while start > 0 and _WORD_CHARS.match(text[start - 1]):
+        start -= 1
+    return start
+
+
 def _common_prefix(words: Sequence[str]) -> str:
     first, last = min(words), max(words)
     n = 0
@@ -126,8 +132,9 @@ class CommandLine(Input):
 
     Parameters
     ----------
-    candidates : callable returning an iterable of str
-        Words Tab completes (keywords and the current point names), asked at each Tab.
+    candidates : callable(text_before_word) returning an iterable of str
+        Words Tab may complete to (keywords, the current point names), asked at each Tab with
+        the line's text before the word being completed.
     history : History, optional
         Shared history (default: a new one).
 
@@ -150,7 +157,7 @@ class CommandLine(Input):
             super().__init__()
             self.options = options
 
-    def __init__(self, candidates: Callable[[], Iterable[str]], history: History | None = None,
+    def __init__(self, candidates: Callable[[str], Iterable[str]], history: History | None = None,
                  **kwargs) -> None:
         super().__init__(**kwargs)
         self.cursor_blink = False
@@ -169,7 +176,8 @@ class CommandLine(Input):
         if not self.has_focus:
             self.screen.focus_next()
             return
-        result = complete(self.value, self.cursor_position, self._candidates())
+        before = word_start(self.value, self.cursor_position)
+        result = complete(self.value, self.cursor_position, self._candidates(self.value[:before]))
         if result.text != self.value:
             self.value = result.text
         self.cursor_position = result.cursor

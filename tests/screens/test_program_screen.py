@@ -228,6 +228,15 @@ async def test_tab_completes_keywords_and_point_names(tmp_path):
         assert command.value == "JUMP "
         await pilot.press("p", "i", "tab")
         assert command.value == "JUMP pick "
+        await pilot.press("L", "I", "tab")          # after a statement: LIMZ, not LIMZ the statement
+        assert command.value == "JUMP pick LIMZ "
+        command.value = ""
+        await pilot.press("m", "o", "tab")          # a line starts with a statement: MOVE, not MOD
+        assert command.value == "MOVE "
+        await pilot.press("p", "tab")               # P1, P2 and pick: ambiguous, nothing added
+        assert command.value == "MOVE p"
+        await pilot.press("2", "tab")
+        assert command.value == "MOVE P2 "
         command.value = ""
         await pilot.press("S", "P", "tab")
         assert command.value == "SPEED"
