@@ -12,9 +12,11 @@ from collections.abc import Iterable
 
 import numpy as np
 from numpy.typing import NDArray
+from rich.text import Text
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
+from textual.markup import escape
 from textual.screen import ModalScreen, Screen
 from textual.widgets import Button, Footer, Header, Label, OptionList, Static
 
@@ -173,7 +175,7 @@ class TeachScreen(Screen):
     def say(self, text: str, severity: str = "information") -> None:
         """Show a message in the panel (``information``, ``warning`` or ``error``)."""
         message = self.query_one("#teach-message", Static)
-        message.update(text)
+        message.update(Text(text))
         message.set_class(severity == "warning", "-warning")
         message.set_class(severity == "error", "-error")
 
@@ -318,8 +320,8 @@ class TeachScreen(Screen):
         existing = book.find(name)
         if existing is not None:
             self.app.push_screen(
-                ConfirmScreen(f"{existing} exists already:\n  {book[existing].describe()}\n"
-                              f"Overwrite it with the current pose?\n  {point.describe()}",
+                ConfirmScreen(escape(f"{existing} exists already:\n  {book[existing].describe()}\n"
+                              f"Overwrite it with the current pose?\n  {point.describe()}"),
                               yes="Overwrite", no="Keep it"),
                 lambda yes: self._record(existing, point, True) if yes else None)
             return
@@ -341,8 +343,8 @@ class TeachScreen(Screen):
             return
         point = point_from_q(self.session.robot, self.session.q)
         self.app.push_screen(
-            ConfirmScreen(f"Overwrite {name}\n  {self.points.book[name].describe()}\nwith the current pose\n"
-                          f"  {point.describe()}?", yes="Overwrite", no="Keep it"),
+            ConfirmScreen(escape(f"Overwrite {name}\n  {self.points.book[name].describe()}\nwith the current pose\n"
+                          f"  {point.describe()}?"), yes="Overwrite", no="Keep it"),
             lambda yes: self._record(name, point, True) if yes else None)
 
     def action_rename(self) -> None:
@@ -361,7 +363,7 @@ class TeachScreen(Screen):
             self.refresh_points(select=stored)
             self.say(f"Renamed {name} to {stored}.")
 
-        self.app.push_screen(PromptScreen(f"Rename {name} to:", name), renamed)
+        self.app.push_screen(PromptScreen(escape(f"Rename {name} to:"), name), renamed)
 
     def action_delete(self) -> None:
         name = self._selected()
@@ -375,7 +377,7 @@ class TeachScreen(Screen):
             self.refresh_points()
             self.say(f"Deleted {name}.")
 
-        self.app.push_screen(ConfirmScreen(f"Delete point {name}?\n  {self.points.book[name].describe()}",
+        self.app.push_screen(ConfirmScreen(escape(f"Delete point {name}?\n  {self.points.book[name].describe()}"),
                                            yes="Delete", no="Keep"), confirmed)
 
     def action_goto(self) -> None:
@@ -395,8 +397,8 @@ class TeachScreen(Screen):
             return
         if self.load_problem:
             self.app.push_screen(
-                ConfirmScreen(f"{self.points.name} could not be read:\n{self.load_problem}\n"
-                              "Replace it with the points shown here?", yes="Replace", no="Cancel"),
+                ConfirmScreen(escape(f"{self.points.name} could not be read:\n{self.load_problem}\n"
+                              "Replace it with the points shown here?"), yes="Replace", no="Cancel"),
                 lambda yes: self._save(force=True) if yes else None)
             return
         self._save()
@@ -407,9 +409,9 @@ class TeachScreen(Screen):
             self.points.save(force=force)
         except PointsChangedOnDisk as exc:
             self.app.push_screen(
-                MergeChoiceScreen(f"{exc}.\nMerge their points with yours (nothing is lost; "
+                MergeChoiceScreen(escape(f"{exc}.\nMerge their points with yours (nothing is lost; "
                                   "conflicting points are kept as NAME_theirs), reload theirs "
-                                  "and drop your changes, or overwrite theirs?"),
+                                  "and drop your changes, or overwrite theirs?")),
                 self._after_save_choice)
             return
         except ScaraError as exc:
@@ -444,7 +446,7 @@ class TeachScreen(Screen):
 
     def action_reload(self) -> None:
         if self.points is not None and self.points.book.modified:
-            self.app.push_screen(ConfirmScreen(f"Reload {self.points.name} and drop your unsaved changes?",
+            self.app.push_screen(ConfirmScreen(escape(f"Reload {self.points.name} and drop your unsaved changes?"),
                                                yes="Reload", no="Keep mine"),
                                  lambda yes: self._reload() if yes else None)
             return
@@ -489,8 +491,8 @@ class TeachScreen(Screen):
                 self.say(f"{self.points.name} changed on disk; saving will ask again.", "warning")  # type: ignore[union-attr]
 
         self.app.push_screen(
-            MergeChoiceScreen(f"{self.points.name} changed on disk while you have unsaved points.\n"
-                              "Merge the file's points with yours, or reload and drop yours?",
+            MergeChoiceScreen(escape(f"{self.points.name} changed on disk while you have unsaved points.\n"
+                              "Merge the file's points with yours, or reload and drop yours?"),
                               overwrite=False), chosen)
 
     def on_screen_suspend(self) -> None:

@@ -13,6 +13,7 @@ import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+from rich.text import Text
 from textual import on
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
@@ -278,13 +279,13 @@ class ViewScreen(Screen):
             on_ = getattr(self.overlays, flag)
             box = ("[x]" if on_ else "[ ]") if ascii_mode else ("■" if on_ else "□")
             button = self.query_one(f"#toggle-{flag}", Button)
-            button.label = f"{box} {label} {key}"
+            button.label = Text(f"{box} {label} {key}")
             button.set_class(on_, "-on")
 
     # ------------------------------------------------------------------ messages
     def say(self, text: str, severity: str = "information") -> None:
         message = self.query_one("#view-message", Static)
-        message.update(text)
+        message.update(Text(text))
         message.set_class(severity == "warning", "-warning")
         message.set_class(severity == "error", "-error")
 
