@@ -1,9 +1,9 @@
 """Turning clipped screen segments into terminal cells: Braille (2 x 4 dots a cell) or ASCII.
 
-Everything is vectorised: the segments' dots are generated in one go by a DDA whose step is at
-most one dot along either axis, so every line is 8-connected at any slope. Each cell gets a
-character (a Unicode code point) and a layer id (see :mod:`scara_tui.graphics.layers` for the
-priority rule).
+Everything is vectorised (no Python loop per dot): the segments' dots are generated in one go
+by a DDA whose steps are shorter than one dot along either axis, with the end dots exact, so
+every line is 8-connected at any slope. Each cell gets a character (a Unicode code point) and
+a layer id (see :mod:`scara_tui.graphics.layers` for the priority rule).
 """
 
 from __future__ import annotations

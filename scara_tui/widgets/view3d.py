@@ -291,6 +291,12 @@ class WireframeView(Widget, can_focus=True):
     def on_resize(self, event: events.Resize) -> None:
         self._invalidate(full=True)
 
+    def notify_style_update(self) -> None:
+        # The theme or a pseudo-class (focus) changed the base style the strips carry.
+        super().notify_style_update()
+        if self.is_mounted and self.rich_style != self._base_style:
+            self._invalidate(full=True)
+
     def _invalidate(self, full: bool = False) -> None:
         if full:
             self._frame = None

@@ -136,3 +136,22 @@ async def test_default_robot_and_no_workcell():
         view = app.query_one(WireframeView)
         assert view.scene.workcell is None and Layer.WORKCELL not in view.frame.layers
         assert view.camera.projection == "orthographic"
+
+
+async def test_focus_restyles_the_cached_lines(robot):
+    class FocusApp(ViewApp):
+        CSS = "WireframeView:focus { background: darkblue; }"
+
+    app = FocusApp(robot=robot)
+    async with app.run_test(size=(40, 12)) as pilot:
+        await pilot.pause()
+        view = app.query_one(WireframeView)
+        view.blur()
+        await pilot.pause()
+        before = view.render_line(0)
+        view.focus()
+        await pilot.pause()
+        await pilot.pause()
+        after = view.render_line(0)
+        assert after.text == before.text
+        assert [s.style.bgcolor for s in after] != [s.style.bgcolor for s in before]
