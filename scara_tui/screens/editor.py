@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Iterable
 
 import numpy as np
+from rich.text import Text
 from textual import work
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
@@ -348,7 +349,7 @@ class EditorScreen(Screen):
         if self.path is None:
             return
         self.checking = True
-        self.query_one("#edit-status", Static).update(f"checking {self.relative} …")
+        self.query_one("#edit-status", Static).update(Text(f"checking {self.relative} …"))
         self._check_worker(self.text_area.text, self.relative or self.path.name,
                            np.array(self.session.q), then_run)
 
@@ -537,7 +538,7 @@ class EditorScreen(Screen):
             parts.append(f"{errors} error(s), {len(self.diagnostics) - errors} warning(s){stale}")
         elif self.checked_text is not None and self.checked_text == area.text:
             parts.append("checked: no problems")
-        status.update("  |  ".join(parts))
+        status.update(Text("  |  ".join(parts)))
 
     def palette_commands(self) -> Iterable[SystemCommand]:
         yield SystemCommand("Editor: save", "write the file atomically (Ctrl+S)", self.action_save)

@@ -140,13 +140,13 @@ class FilesScreen(Screen):
             box.update("The folder is empty. n creates a program.")
             return
         if not entry.usable:
-            box.update(f"{entry.name} is a link that leads outside the workspace; "
-                       "scara-tui does not follow it.")
+            box.update(Text(f"{entry.name} is a link that leads outside the workspace; "
+                            "scara-tui does not follow it."))
             return
         try:
             box.update(preview(self.session.workspace, entry.relative))
         except ScaraError as exc:
-            box.update(str(exc))
+            box.update(Text(str(exc)))
 
     # ------------------------------------------------------------ operations
     def _usable_selection(self) -> Entry | None:

@@ -40,3 +40,15 @@ def screen_text(app) -> str:
     """Everything the app's current screen shows, as plain text lines."""
     strips = app.screen._compositor.render_strips()  # noqa: SLF001
     return "\n".join(strip.text for strip in strips)
+
+
+async def wait_until(pilot, predicate, timeout: float = 10.0) -> bool:
+    """Pause until ``predicate()`` is true (or ``timeout`` seconds passed); returns its value."""
+    import time
+
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        if time.monotonic() > deadline:
+            return bool(predicate())
+        await pilot.pause(0.05)
+    return True

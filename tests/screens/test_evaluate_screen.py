@@ -1,0 +1,269 @@
+"""EVALUATE as a user drives it: joint and world plots, zoom, summary, comparison, export."""
+
+from __future__ import annotations
+
+import json
+import shutil
+
+import pytest
+
+from editor_support import screen_text, wait_until
+from scara_tui.app import ScaraApp
+from scara_tui.engine.control import ControllerConfig
+from scara_tui.program_run import Runner
+from scara_tui.screens.evaluate import EvaluateScreen
+from scara_tui.session import RunRecord, Session
+from scara_tui.widgets.plots import EvaluationPlot
+from scara_tui.widgets.summary_table import EventsTable, SummaryTable
+from scara_tui.workspace import Workspace, demo_folder
+
+
+@pytest.fixture
+def workspace(tmp_path):
+    target = tmp_path / "ws"
+    shutil.copytree(demo_folder(), target)
+    return Workspace(target)
+
+
+def record_run(workspace: Workspace, controller: ControllerConfig = ControllerConfig(),
+               program: str = "demo.prg") -> RunRecord:
+    outcome = Runner(workspace).run_program(workspace.folder / program, workspace.robot.home(), controller)
+    return RunRecord(f"{program} #1", outcome.program, outcome.result, outcome.evaluation, outcome.extra())
+
+
+def make_app(workspace: Workspace, runs=()) -> ScaraApp:
+    session = Session(workspace)
+    for run in runs:
+        session.add_run(run)
+    return ScaraApp(session)
+
+
+async def open_evaluate(pilot) -> EvaluateScreen:
+    await pilot.pause()
+    await pilot.press("f5")
+    await pilot.pause()
+    await pilot.pause()
+    screen = pilot.app.screen
+    assert isinstance(screen, EvaluateScreen)
+    return screen
+
+
+async def test_without_runs_it_says_how_to_get_one(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await open_evaluate(pilot)
+        assert await wait_until(pilot, lambda: "no runs yet" in screen_text(app))
+
+
+async def test_joint_plots_have_axes_units_and_legends(workspace):
+    app = make_app(workspace, [record_run(workspace)])
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_evaluate(pilot)
+        shown = screen_text(app)
+        assert "θ1 position [deg]" in shown and "t [s]" in shown
+        assert "desired" in shown and "actual" in shown
+        await pilot.press("3", "t")                           # d3 force with its limit
+        await pilot.pause()
+        shown = screen_text(app)
+        assert "d3 torque [N]" in shown and "limit ±" in shown
+        await pilot.press("a")                                # all four joints
+        await pilot.pause()
+        shown = screen_text(app)
+        for title in ("θ1 torque", "θ2 torque", "d3 torque", "θ4 torque"):
+            assert title in shown
+        await pilot.press("o")                                # one joint, every quantity
+        await pilot.pause()
+        shown = screen_text(app)
+        for title in ("d3 position", "d3 velocity", "d3 tracking error", "d3 torque"):
+            assert title in shown
+        assert screen.layout_mode == "quantities"
+
+
+async def test_world_view_shows_path_height_and_deviation(workspace):
+    app = make_app(workspace, [record_run(workspace)])
+    async with app.run_test(size=(80, 24)) as pilot:
+        await open_evaluate(pilot)
+        await pilot.press("w")
+        await pilot.pause()
+        shown = screen_text(app)
+        for text in ("path from above", "x [mm]", "height z [mm]", "path deviation [mm]", "via points"):
+            assert text in shown
+
+
+async def test_zoom_pan_and_typed_range_change_the_time_axis(workspace):
+    app = make_app(workspace, [record_run(workspace)])
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_evaluate(pilot)
+        full = screen.window
+        await pilot.press("plus")
+        await pilot.pause()
+        assert screen.window.span == pytest.approx(full.span / 2)
+        plot = app.screen.query_one("#joint-plot-0", EvaluationPlot)
+        assert plot.data.x_range == (screen.window.start, screen.window.end)
+        await pilot.press("right")
+        assert screen.window.start > full.span / 4
+        await pilot.press("0")
+        assert screen.window == full
+        await pilot.press("z")
+        await pilot.pause()
+        field = app.screen.query_one("#answer")
+        field.value = ""
+        await pilot.press(*"1-2", "enter")
+        await pilot.pause()
+        assert (screen.window.start, screen.window.end) == (1.0, 2.0)
+        assert "t 1.00–2.00 s" in screen_text(app)
+
+
+async def test_summary_lists_figures_and_events(workspace):
+    run = record_run(workspace)
+    app = make_app(workspace, [run])
+    async with app.run_test(size=(80, 24)) as pilot:
+        await open_evaluate(pilot)
+        await pilot.press("s")
+        await pilot.pause()
+        table = app.screen.query_one(SummaryTable)
+        labels = [str(table.get_row_at(i)[0]) for i in range(table.row_count)]
+        assert labels[0] == "cycle time" and "path deviation max" in labels
+        assert f"{run.evaluation.cycle_time:.3f} s" == str(table.get_row_at(0)[1])
+        assert "cycle time" in screen_text(app)
+        events = app.screen.query_one(EventsTable)
+        assert len(events.rows_shown) == len(run.result.events)
+
+
+async def test_saturation_events_are_listed_with_their_line_and_jump_to_the_plot(workspace):
+    # 20 kg at full speed: the GOs (lines 4, 5) drive the actuators into their limits
+    (workspace.folder / "heavy.prg").write_text("PAYLOAD 20\nSPEED 100\nACCEL 100\nGO P1\nGO P3\n")
+    run = record_run(workspace, program="heavy.prg")
+    app = make_app(workspace, [run])
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_evaluate(pilot)
+        await pilot.press("s")
+        await pilot.pause()
+        events = app.screen.query_one(EventsTable)
+        kinds = {row.kind for row in events.rows_shown}
+        assert "saturation" in kinds
+        lines = {row.line for row in events.rows_shown if row.kind == "saturation"}
+        assert 5 in lines and lines <= {4, 5}             # the two GO lines
+        assert "clipped" in screen_text(app)
+        saturation = next(i for i, row in enumerate(events.rows_shown) if row.kind == "saturation")
+        events.focus()
+        events.move_cursor(row=saturation)
+        await pilot.press("enter")
+        await pilot.pause()
+        chosen = events.rows_shown[saturation]
+        assert screen.view == "joints" and screen.window.start <= chosen.time <= screen.window.end
+        assert screen.joint == chosen.joint - 1 and screen.quantity == "effort"
+        assert "limit ±" in screen_text(app)
+
+
+async def test_comparison_with_a_changed_controller_overlays_both_runs(workspace):
+    app = make_app(workspace, [record_run(workspace)])
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_evaluate(pilot)
+        screen.compare_with_controller(ControllerConfig(compensate_gravity=False))
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        assert len(app.session.runs) == 2
+        assert screen.run_index == 0 and screen.compare_index == 1
+        assert "no G" in app.session.runs[1].name
+        await pilot.press("3")
+        await pilot.pause()
+        shown = screen_text(app)
+        assert "actual A" in shown and "actual B" in shown
+        await pilot.press("s")
+        await pilot.pause()
+        table = app.screen.query_one(SummaryTable)
+        assert len(table.columns) == 4                       # figure, A, B, B - A
+        a, b = app.session.runs[0].evaluation, app.session.runs[1].evaluation
+        assert b.position_error_max[2] > a.position_error_max[2]   # gravity off: d3 sags more
+
+
+async def test_controller_key_opens_the_settings_and_cancel_runs_nothing(workspace):
+    app = make_app(workspace, [record_run(workspace)])
+    async with app.run_test(size=(80, 24)) as pilot:
+        await open_evaluate(pilot)
+        await pilot.press("c")
+        await pilot.pause()
+        assert type(app.screen).__name__ == "ControllerSettingsScreen"
+        await pilot.press("escape")
+        await pilot.pause()
+        assert isinstance(app.screen, EvaluateScreen) and len(app.session.runs) == 1
+
+
+async def test_export_writes_csv_json_and_svg_plots(workspace):
+    app = make_app(workspace, [record_run(workspace)])
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_evaluate(pilot)
+        await pilot.press("x")
+        for _ in range(50):
+            if len(screen.exported) == 4:
+                break
+            await pilot.pause(0.1)
+        names = sorted(p.name for p in screen.exported)
+        assert names == ["demo_1-joints.svg", "demo_1-world.svg", "demo_1.csv", "demo_1.json"]
+        folder = workspace.results_folder
+        assert json.loads((folder / "demo_1.json").read_text())["schema"] == "scara-tui/evaluation/1"
+        assert (folder / "demo_1.csv").read_text().startswith("t_s,segment,")
+        joints_svg = (folder / "demo_1-joints.svg").read_text()
+        world_svg = (folder / "demo_1-world.svg").read_text()
+        assert joints_svg.startswith("<svg") and "position" in joints_svg
+        assert "from&#160;above" in world_svg or "from above" in world_svg
+        assert screen.view == "joints"                       # back where the user was
+
+
+async def test_a_saved_run_shown_from_files_opens_in_evaluate(workspace):
+    from scara_tui.run_files import export_run
+
+    run = record_run(workspace)
+    _csv, json_path = export_run(run, workspace.results_folder)
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.pause()
+        await pilot.press("f6")
+        await pilot.pause()
+        files = app.screen
+        files.folder = "results"
+        files.refresh_list(keep=f"results/{json_path.name}")
+        await pilot.pause()
+        await pilot.press("s")
+        await pilot.pause()
+        assert isinstance(app.screen, EvaluateScreen)
+        assert len(app.session.runs) == 1 and "[saved]" in app.session.runs[0].name
+        assert "[saved]" in screen_text(app)
+
+
+async def test_new_runs_from_program_are_picked_up_and_can_be_chosen(workspace):
+    app = make_app(workspace, [record_run(workspace)])
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_evaluate(pilot)
+        await pilot.press("f1")
+        app.session.add_run(record_run(workspace, program="pick_place.prg"))
+        await pilot.press("f5")
+        await pilot.pause()
+        assert screen.run_index == 1
+        await pilot.press("r")
+        await pilot.pause()
+        await pilot.press("up", "enter")
+        await pilot.pause()
+        assert screen.run_index == 0
+        await pilot.press("b")
+        await pilot.pause()
+        await pilot.press("down", "down", "enter")       # (none), #1, #2
+        await pilot.pause()
+        assert screen.compare_index == 1
+
+
+async def test_ascii_mode_and_small_plots_still_render(workspace):
+    app = make_app(workspace, [record_run(workspace)])
+    async with app.run_test(size=(80, 24)) as pilot:
+        await open_evaluate(pilot)
+        await pilot.press("ctrl+t")
+        await pilot.pause()
+        await pilot.press("a")
+        await pilot.pause()
+        shown = screen_text(app)
+        assert "theta1 position [deg]" in shown
+        assert not any("\u2800" <= ch <= "\u28ff" for ch in shown)   # no Braille in ASCII mode
+        await pilot.resize_terminal(120, 40)
+        await pilot.pause()
+        assert "theta4 position [deg]" in screen_text(app)
