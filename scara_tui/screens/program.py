@@ -224,8 +224,7 @@ class ProgramScreen(Screen):
         if path is None:
             self.notify("No program: press o to pick one.", severity="warning")
             return
-        if path != self._listing_program:
-            self._load_listing()
+        self._load_listing()            # the file may have been edited since it was listed
         self._clear_diagnostic()
         self._log("info", f"run {path.name} ({describe_controller(self.controller)})")
         self._start("program")

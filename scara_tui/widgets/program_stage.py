@@ -1,8 +1,7 @@
 """The PROGRAM screen's 3D stage: the wireframe view of a run at the playback cursor, with the
 desired and actual tool traces, and the tool position in the frame's subtitle.
 
-Wraps the graphics helper's :class:`~scara_tui.widgets.view3d.WireframeView`; while that widget
-is not available, shows the joints and tool pose as text so the screen still works.
+Wraps the graphics helper's :class:`~scara_tui.widgets.view3d.WireframeView`.
 """
 
 from __future__ import annotations
@@ -12,22 +11,14 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from rich.text import Text
 from textual.app import ComposeResult
 from textual.containers import Container
-from textual.widgets import Static
 
 from ..engine.errors import ScaraError
 from ..engine.robot import Robot
+from ..engine.units import pose_to_human
 from ..graphics import load_workcell
-from ..engine.units import joints_to_human, pose_to_human
-
-try:  # the graphics helper's widget
-    from .view3d import WireframeView
-except ModuleNotFoundError as exc:  # pragma: no cover - only while the widget is being written
-    if exc.name != f"{__package__}.view3d":
-        raise
-    WireframeView = None  # type: ignore[assignment,misc]
+from .view3d import WireframeView
 
 
 def describe_pose(pose: ArrayLike) -> str:
@@ -42,13 +33,14 @@ class ProgramStage(Container):
     Parameters
     ----------
     robot : Robot
+    workcell_path : Path or None
+        The workspace's workcell file (None: the bundled workcell).
     ascii_mode : bool
     """
 
     DEFAULT_CSS = """
     ProgramStage { border: round $primary 60%; border-title-align: left;
                    border-subtitle-align: right; height: 1fr; }
-    ProgramStage > #stage-text { padding: 1 1; }
     """
 
     def __init__(self, robot: Robot, *, workcell_path: Path | None = None, ascii_mode: bool = False,
@@ -63,9 +55,6 @@ class ProgramStage(Container):
         self.trace_actual: NDArray[np.float64] = np.zeros((0, 3))
 
     def compose(self) -> ComposeResult:
-        if WireframeView is None:
-            yield Static(id="stage-text")
-            return
         try:
             workcell = load_workcell(self.workcell_path)
         except ScaraError as exc:
@@ -74,9 +63,8 @@ class ProgramStage(Container):
         yield WireframeView(self.robot, workcell, ascii_mode=self.ascii_mode, id="stage-view")
 
     @property
-    def view(self) -> Any:
-        """The WireframeView (None while it is not available)."""
-        return self.query_one("#stage-view") if WireframeView is not None else None
+    def view(self) -> WireframeView:
+        return self.query_one("#stage-view", WireframeView)
 
     def on_mount(self) -> None:
         self.border_title = "3D"
@@ -122,22 +110,6 @@ class ProgramStage(Container):
         if not self.is_mounted:
             return
         self.border_subtitle = describe_pose(self.robot.fk(self.q))
-        if WireframeView is None:
-            self._draw_text()
-            return
-        self._draw_view()
-
-    def _draw_text(self) -> None:
-        j1, j2, d3, j4 = joints_to_human(self.q)
-        text = Text()
-        text.append("3D view not available in this build\n\n", style="dim")
-        text.append(f"θ1 {j1:8.2f}°\nθ2 {j2:8.2f}°\nd3 {d3:8.2f} mm\nθ4 {j4:8.2f}°\n")
-        if len(self.trace_actual):
-            gap = np.linalg.norm(self.trace_desired[-1] - self.trace_actual[-1]) * 1000.0
-            text.append(f"\ntool error {gap:.3f} mm\n")
-        self.query_one("#stage-text", Static).update(text)
-
-    def _draw_view(self) -> None:
         view = self.view
         view.set_ascii(self.ascii_mode)
         view.set_configuration(self.q)

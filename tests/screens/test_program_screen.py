@@ -397,9 +397,7 @@ async def test_ascii_mode_reaches_the_listing_timeline_and_view(tmp_path):
         row = listing.current - 1 - listing.scroll_offset.y
         assert ">" in listing.render_line(row).text and "▶" not in listing.render_line(row).text
         assert screen.query_one(Timeline).ascii_mode
-        view = screen.query_one("#program-view").view
-        if view is not None:
-            assert view.ascii_mode
+        assert screen.query_one("#program-view").view.ascii_mode
 
 
 async def test_palette_commands_run_and_switch_the_controller(tmp_path):
