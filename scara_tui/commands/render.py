@@ -84,6 +84,7 @@ def render_text(args: argparse.Namespace) -> str:
         q = robot.ik(pose, hand=args.hand)
     elif args.q is not None:
         q = joints_from_human(parse_numbers("--q", args.q, 4))
+        _note_limits(robot, q)
     else:
         q = robot.home()
     overlays = Overlays(grid=not args.no_grid, axes=not args.no_grid, workcell=workcell is not None,
@@ -134,6 +135,19 @@ def parse_numbers(option: str, text: str, count: int) -> list[float]:
     if len(values) != count or not all(math.isfinite(v) for v in values):
         raise ArgumentProblem(f"{option} expects {count} finite numbers separated by commas, got {text!r}")
     return values
+
+
+def _note_limits(robot: object, q: object) -> None:
+    """A note on stderr for joints outside their limits (the frame is drawn anyway)."""
+    from ..engine.units import joints_to_human
+
+    names, units = ("θ1", "θ2", "d3", "θ4"), ("°", "°", " mm", "°")
+    value = joints_to_human(q)
+    low, high = joints_to_human(robot.q_lower), joints_to_human(robot.q_upper)  # type: ignore[attr-defined]
+    for j in range(4):
+        if not low[j] - 1e-9 <= value[j] <= high[j] + 1e-9:
+            print(f"note: {names[j]} = {value[j]:g}{units[j]} is outside its limits "
+                  f"{low[j]:g}..{high[j]:g}{units[j]} (drawn anyway)", file=sys.stderr)
 
 
 def _wants_colour() -> bool:

@@ -55,3 +55,10 @@ def test_mistakes_exit_2_with_a_message_and_no_traceback(argv, words, capsys):
     captured = capsys.readouterr()
     assert words in captured.err and "Traceback" not in captured.err
     assert captured.out == ""
+
+
+def test_joints_outside_their_limits_are_drawn_with_a_note(capsys):
+    assert main(["render", "--size", "20x6", "--q", "0,170,300,0"]) == exitcodes.OK
+    err = capsys.readouterr().err
+    assert "θ2 = 170° is outside its limits -145..145°" in err
+    assert "d3 = 300 mm is outside its limits 0..250 mm" in err
