@@ -7,9 +7,9 @@ Drawing: the frame is computed only when the scene, the camera or the size chang
 ``render_line``), and only the cells that changed are refreshed: for each changed row, the
 span from its first to its last changed cell. ``render_line`` hands out cached
 :class:`~textual.strip.Strip` objects. The Line API was chosen over ``render()`` returning
-Rich ``Text`` because it allows these partial refreshes and skips Rich's text layout; building
-the strips of a 200 x 60 frame takes about as long as rasterizing it (see
-``benchmarks/bench_render.py``), re-laying out a ``Text`` takes several times longer.
+Rich ``Text`` because it allows these partial refreshes and skips Rich's text layout: measured
+by ``benchmarks/bench_render.py`` at 200 x 60, the strips of every row take about as long as
+rendering the frame (~0.5 ms), while the same frame as a rendered ``Text`` takes ~6 ms.
 
 Keys (when focused): ←/→ orbit, ↑/↓ raise/lower the eye, +/- zoom (D), PgUp/PgDn move the eye
 away/closer (ρ), 1-4 the perspective/top/front/side views, 0 resets, b switches Braille/ASCII.
