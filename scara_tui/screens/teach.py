@@ -122,6 +122,7 @@ class TeachScreen(Screen):
         self._move_timer = None
         self.move_duration = MOVE_DURATION
         self._workcell_problem: str | None = None
+        self._under_dialog = False
 
     # ------------------------------------------------------------------ layout
     def compose(self) -> ComposeResult:
@@ -462,6 +463,9 @@ class TeachScreen(Screen):
         if self.points is None:
             return
         self.refresh_robot()
+        if self._under_dialog:            # back from one of our own dialogs, not from elsewhere
+            self._under_dialog = False
+            return
         self.check_disk()
 
     def check_disk(self) -> None:
@@ -496,6 +500,9 @@ class TeachScreen(Screen):
                               overwrite=False), chosen)
 
     def on_screen_suspend(self) -> None:
+        self._under_dialog = isinstance(self.app.screen, ModalScreen)
+        if self._under_dialog:
+            return
         self.action_stop(quiet=True)
         if self.points is not None and self.points.book.modified:
             self.app.notify(f"{self.points.name} has unsaved points (Ctrl+S in TEACH saves them).",

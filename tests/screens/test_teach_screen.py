@@ -378,3 +378,32 @@ def test_teach_snapshot_80x24(workspace, snap_compare):
     save_points(workspace / "points.yaml", {"P1": Point(350.0, 0.0, 300.0, 0.0, "right"),
                                             "pick": Point(300.0, -150.0, 150.0, 90.0, "left")})
     assert snap_compare(make_app(workspace), press=["f3", "_", "q", "m", "3", "a"], terminal_size=(80, 24))
+
+
+async def test_two_sessions_teaching_into_one_file_lose_nothing(workspace):
+    alice, bob = make_app(workspace), make_app(workspace)
+    path = workspace / "points.yaml"
+    async with alice.run_test(size=(80, 24)) as pa, bob.run_test(size=(80, 24)) as pb:
+        screen_a = await open_teach(alice, pa)
+        screen_b = await open_teach(bob, pb)
+        await pa.press("p", "enter")                 # Alice: P1 at home
+        await pa.pause()
+        await pa.press("ctrl+s")
+        await pa.pause()
+        await pb.press("5", "q", "p")                # Bob: his own P1, somewhere else
+        await pb.pause()
+        await pb.press("enter")
+        await pb.pause()
+        await pb.press("ctrl+s")
+        await pb.pause()
+        assert isinstance(bob.screen, MergeChoiceScreen)
+        await pb.press("m")
+        await pb.pause()
+        on_disk = load_points(path)
+        assert on_disk["P1"] == screen_b.points.book["P1"]          # Bob's kept under its name
+        assert on_disk["P1_theirs"] == screen_a.points.book["P1"]   # Alice's kept beside it
+        await pa.press("f1")
+        await pa.pause()
+        await pa.press("f3")                          # Alice comes back: reloaded, sees both
+        await pa.pause()
+        assert set(screen_a.points.book.names()) == {"P1", "P1_theirs"}

@@ -208,3 +208,25 @@ def test_view_snapshot_80x24(workspace, snap_compare):
 
 def test_four_view_snapshot_80x24(workspace, snap_compare):
     assert snap_compare(make_app(workspace), press=["f2", "_", "v", "_"], terminal_size=(80, 24))
+
+
+async def test_trace_shows_the_last_run(workspace):
+    from types import SimpleNamespace
+
+    from scara_tui.session import RunRecord
+
+    app = make_app(workspace)
+    s = np.linspace(0.0, 2 * math.pi, 200)
+    path = np.column_stack([0.40 + 0.1 * np.cos(s), 0.1 * np.sin(s), np.full_like(s, 0.15), np.zeros_like(s)])
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_view(app, pilot)
+        view = screen.active_view
+        without = view.text()
+        app.session.add_run(RunRecord("circle", None, SimpleNamespace(x_d=path, x=path + 0.002), None))
+        await pilot.press("f1", "f2")                # coming back picks up the new run
+        await pilot.pause()
+        with_trace = view.text()
+        assert with_trace != without
+        await pilot.press("r")                       # trace off
+        await pilot.pause()
+        assert view.text() == without
