@@ -8,6 +8,7 @@ NO_COLOR so desired, actual and the comparison can still be told apart.
 
 from __future__ import annotations
 
+import numpy as np
 from textual_plotext import PlotextPlot
 
 from ..evaluation_plots import ACTUAL, DESIRED, EFFORT, ERROR, LIMIT, OUTLINE, VIA, PlotData, Series
@@ -52,6 +53,19 @@ def square_ranges(x_range: tuple[float, float], y_range: tuple[float, float], co
     return (x0, x1), (y0, y1)
 
 
+def _visible(series: Series, x_range: tuple[float, float] | None,
+             y_range: tuple[float, float] | None) -> bool:
+    """Whether any point of ``series`` falls inside the plotted ranges."""
+    if series.x.size == 0:
+        return False
+    inside = np.isfinite(series.x) & np.isfinite(series.y)
+    if x_range is not None:
+        inside &= (series.x >= x_range[0]) & (series.x <= x_range[1])
+    if y_range is not None:
+        inside &= (series.y >= y_range[0]) & (series.y <= y_range[1])
+    return bool(inside.any())
+
+
 class EvaluationPlot(PlotextPlot):
     """One evaluation plot."""
 
@@ -90,9 +104,12 @@ class EvaluationPlot(PlotextPlot):
         rows = max(self.size.height - _FRAME_ROWS, 2)
         plain = self.ascii_mode or bool(getattr(self.app, "no_color", False))
         thinned = data.thinned(columns * 2)
+        x_range, y_range = data.x_range, data.y_range
+        if data.equal_aspect and x_range is not None and y_range is not None:
+            x_range, y_range = square_ranges(x_range, y_range, columns, rows)
         for series in thinned.series:
-            if series.x.size == 0:
-                continue
+            if not _visible(series, x_range, y_range):
+                continue        # (plotext's legend also fails on a labelled series it cannot show)
             marker, colour = series_style(series, plain)
             draw = plt.scatter if series.scatter else plt.plot
             draw(series.x.tolist(), series.y.tolist(), marker=marker, color=colour,
@@ -100,9 +117,6 @@ class EvaluationPlot(PlotextPlot):
         title = data.title + (f"  ({data.note})" if data.note else "")
         plt.title(title)
         plt.xlabel(data.x_label)
-        x_range, y_range = data.x_range, data.y_range
-        if data.equal_aspect and x_range is not None and y_range is not None:
-            x_range, y_range = square_ranges(x_range, y_range, columns, rows)
         if x_range is not None and x_range[1] > x_range[0]:
             plt.xlim(*x_range)
         if y_range is not None and y_range[1] > y_range[0]:
