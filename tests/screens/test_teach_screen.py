@@ -407,3 +407,51 @@ async def test_two_sessions_teaching_into_one_file_lose_nothing(workspace):
         await pa.press("f3")                          # Alice comes back: reloaded, sees both
         await pa.pause()
         assert set(screen_a.points.book.names()) == {"P1", "P1_theirs"}
+
+
+async def test_buttons_work_with_the_mouse(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        before = app.session.q.copy()
+        await pilot.click("#jog-0-plus")
+        await pilot.pause()
+        assert app.session.q[0] == pytest.approx(before[0] + math.radians(1.0))
+        await pilot.click("#jog-step")               # cycles the step: 1 -> 5
+        await pilot.click("#jog-mode")
+        await pilot.pause()
+        assert screen.mode == "world" and screen.step.value == 5.0
+        await pilot.click("#jog-2-minus")            # Z− 5 mm
+        await pilot.pause()
+        assert app.session.robot.fk(app.session.q)[2] == pytest.approx(0.355)
+
+
+@pytest.mark.parametrize("size", [(80, 24), (120, 40), (100, 30)])
+async def test_layout_fits_and_follows_resizes(workspace, size):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        await pilot.resize_terminal(*size)
+        await pilot.pause()
+        width, height = size
+        for widget in [*screen.query("JogPanel Button"), screen.query_one(PoseReadout)]:
+            region = widget.region
+            assert region.width > 0 and region.right <= width and region.bottom <= height - 1, widget
+        points = screen.query_one(PointList)
+        assert points.region.height >= 6 and points.region.bottom <= height - 1
+        view = screen.query_one("#teach-view")
+        assert view.region.width >= 30 and view.region.height >= 18
+
+
+async def test_ascii_mode_draws_the_bars_and_view_in_ascii(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        assert "├" in readout_text(screen)
+        await pilot.press("ctrl+t")
+        await pilot.pause()
+        assert app.session.ascii_mode
+        assert "├" not in readout_text(screen) and "|" in readout_text(screen)
+        view = screen.query_one("#teach-view")
+        assert view.ascii_mode
+        assert all(ord(ch) < 128 for ch in view.text())

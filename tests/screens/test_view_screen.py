@@ -230,3 +230,27 @@ async def test_trace_shows_the_last_run(workspace):
         await pilot.press("r")                       # trace off
         await pilot.pause()
         assert view.text() == without
+
+
+async def test_ascii_mode_reaches_every_view_and_the_toggles(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_view(app, pilot)
+        await pilot.press("ctrl+t")
+        await pilot.pause()
+        assert all(v.ascii_mode for v in screen.views)
+        assert all(ord(ch) < 128 for ch in screen.active_view.text())
+        label = str(screen.query_one("#toggle-grid").label)
+        assert label.startswith("[x] grid")
+
+
+async def test_view_follows_resizes(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_view(app, pilot)
+        await pilot.resize_terminal(120, 40)
+        await pilot.pause()
+        view = screen.active_view
+        assert view.region.width == 120 and view.region.height == 40 - 5
+        assert len(view.text().splitlines()) == 35
+        assert screen.query_one("#cam-D").region.bottom <= 40
