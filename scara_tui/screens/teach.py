@@ -18,19 +18,20 @@ from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
 from textual.markup import escape
 from textual.screen import ModalScreen, Screen
-from textual.widgets import Button, Footer, Header, Label, OptionList, Static
+from textual.widgets import Footer, Header, OptionList, Static
 
 from ..engine import ScaraError
 from ..teaching import (
-    STEPS, JogMode, MergeResult, axis_names, step_text, PointsChangedOnDisk, PointsFile, TeachError, interpolate_joints,
-    jog, point_from_q, q_for_point, switch_hand,
+    STEPS, JogMode, MergeResult, PointsChangedOnDisk, PointsFile, TeachError, axis_names,
+    interpolate_joints, jog, point_from_q, q_for_point, step_text, switch_hand,
 )
 from ..widgets.jog_panel import JOG_KEYS, JogPanel
 from ..widgets.point_list import PointList
 from ..widgets.readout import PoseReadout
-from .dialogs import ConfirmScreen, PromptScreen
 from ..widgets.robot_view import make_view, session_workcell, show_points, show_robot, view_set_ascii
 from ..widgets.view3d import WireframeView
+from .dialogs import ConfirmScreen, PromptScreen
+from .merge_choice import MergeChoiceScreen
 
 #: Duration (s) of an animated move to a taught point or to the other hand.
 MOVE_DURATION = 0.5
@@ -45,51 +46,6 @@ def _jog_bindings() -> list[Binding]:
         bindings.append(Binding(minus, f"jog({axis}, -1)", f"axis {axis + 1}−", show=False,
                                 id=f"teach.jog_{axis + 1}_minus"))
     return bindings
-
-
-class MergeChoiceScreen(ModalScreen[str]):
-    """The points file changed on disk: merge, reload, overwrite, or decide later.
-
-    Dismisses with ``"merge"``, ``"reload"``, ``"overwrite"`` or ``"cancel"``.
-    """
-
-    DEFAULT_CSS = """
-    MergeChoiceScreen { align: center middle; }
-    MergeChoiceScreen > Vertical { width: 70; max-width: 95%; height: auto; border: thick $warning;
-                                   background: $surface; padding: 1 2; }
-    MergeChoiceScreen Label { width: 100%; margin-bottom: 1; }
-    MergeChoiceScreen Horizontal { height: auto; }
-    MergeChoiceScreen Button { margin-right: 1; }
-    """
-    BINDINGS = [
-        Binding("m", "choose('merge')", "Merge", id="teach.merge.merge"),
-        Binding("r", "choose('reload')", "Reload", id="teach.merge.reload"),
-        Binding("o", "choose('overwrite')", "Overwrite", id="teach.merge.overwrite"),
-        Binding("escape", "choose('cancel')", "Cancel", id="teach.merge.cancel"),
-    ]
-
-    def __init__(self, question: str, overwrite: bool = True) -> None:
-        super().__init__()
-        self.question = question
-        self.allow_overwrite = overwrite
-
-    def compose(self) -> ComposeResult:
-        with Vertical():
-            yield Label(self.question, id="question")
-            with Horizontal():
-                yield Button("Merge (m)", variant="primary", id="merge", compact=True)
-                yield Button("Reload theirs (r)", id="reload", compact=True)
-                if self.allow_overwrite:
-                    yield Button("Overwrite (o)", variant="error", id="overwrite", compact=True)
-                yield Button("Cancel (esc)", id="cancel", compact=True)
-
-    def on_button_pressed(self, event: Button.Pressed) -> None:
-        self.dismiss(event.button.id or "cancel")
-
-    def action_choose(self, choice: str) -> None:
-        if choice == "overwrite" and not self.allow_overwrite:
-            return
-        self.dismiss(choice)
 
 
 class TeachScreen(Screen):

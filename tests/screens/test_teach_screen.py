@@ -10,7 +10,8 @@ import pytest
 from scara_tui.app import ScaraApp
 from scara_tui.language.points import Point, load_points, save_points
 from scara_tui.screens.dialogs import ConfirmScreen, PromptScreen
-from scara_tui.screens.teach import MergeChoiceScreen, TeachScreen
+from scara_tui.screens.merge_choice import MergeChoiceScreen
+from scara_tui.screens.teach import TeachScreen
 from scara_tui.session import Session
 from scara_tui.widgets.point_list import PointList
 from scara_tui.widgets.readout import PoseReadout
