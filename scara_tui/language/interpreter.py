@@ -718,9 +718,16 @@ class _Compilation:
         step = self.num(st.step, "STEP") if st.step is not None else 1.0
         if step == 0:
             raise self.fail(st.step or st, "STEP 0 would loop forever", "use a positive or negative STEP")
-        span = (stop - start) / step
-        iterations = 0 if span < -1e-9 else math.floor(span + 1e-9) + 1
+        span = (stop - start) / step   # may overflow to ±inf (never NaN: both are finite)
         remaining = self.limits.max_statements - self.statements
+        if span < -1e-9:
+            iterations = 0
+        elif span >= remaining:   # more than allowed, and maybe too many to count exactly
+            raise self.fail(st, f"FOR {st.var} runs {_loop_count(span)} times: more than the "
+                                f"{self.limits.max_statements} statements a program may execute",
+                            f"raise the bound with {OPTION_OF['max_statements']} if this is intended", length=3)
+        else:
+            iterations = math.floor(span + 1e-9) + 1
         if iterations * (len(st.body) + 1) > remaining:
             raise self.fail(st, f"FOR {st.var} runs {iterations} times: more than the "
                                 f"{self.limits.max_statements} statements a program may execute",
@@ -730,6 +737,15 @@ class _Compilation:
             self.block(st.body)
             self.count_statement(st)
         self.state.values[st.key] = (st.var, start + iterations * step)
+
+
+def _loop_count(span: float) -> str:
+    """How many times a loop spanning ``span`` steps runs, as a message says it."""
+    if not math.isfinite(span):
+        return "too many"
+    if span < 1e12:
+        return str(math.floor(span + 1e-9) + 1)
+    return f"about {span:.3g}"
 
 
 def _evaluate(expr: ast.Expr, env: _Compilation) -> Value:

@@ -317,3 +317,24 @@ def test_point_assignment_types_are_checked_at_their_use():
     assert d.line == 2 and "must be a point" in d.message
     d = error_of(P1 + "SPEED P1")
     assert "must be a number" in d.message
+
+
+@pytest.mark.parametrize("header", [
+    "FOR I = 0 TO 1E300 STEP 1E-300",   # finite bounds, the count overflows a float
+    "FOR I = -1E308 TO 1E308",          # the span itself overflows
+    "FOR I = 1E308 TO -1E308 STEP -1E-300",
+    "FOR I = 0 TO 1E300",               # a finite count with 301 digits
+])
+def test_loops_with_an_astronomical_count_are_refused_at_their_line(header):
+    d = error_of(f"A = 1\n{header}\n A = A + 1\nNEXT I")
+    assert d.line == 2 and d.column == 1
+    assert "runs" in d.message and "times" in d.message and "statements" in d.message
+    assert "--max-statements" in d.hint
+    assert len(d.message) < 160   # the count is not spelled out digit by digit
+
+
+@pytest.mark.parametrize("header", ["FOR I = 1E308 TO -1E308", "FOR I = -1E308 TO 1E308 STEP -1"])
+def test_a_loop_already_past_its_end_with_an_overflowing_span_runs_zero_times(header):
+    it = Interpreter(ROBOT)
+    it.execute_program(f"N = 0\n{header}\n N = N + 1\nNEXT I\nHOME", "t.prg")
+    assert it.variables["N"] == 0
