@@ -5,13 +5,15 @@
 * :class:`Fields` walks a mapping and turns a missing key, a wrong type or an out-of-range
   value into one clear error that names the file and the dotted key.
 * :func:`atomic_write_text` writes through a temporary file in the same folder and renames it
-  over the target, so a crash leaves the old file or the new one, never a truncated one.
+  over the target, so a crash leaves the old file or the new one, never a truncated one. It
+  writes through symbolic links (keeping them) and writes devices and pipes directly.
 """
 
 from __future__ import annotations
 
 import math
 import os
+import stat
 import tempfile
 from pathlib import Path
 from typing import Any
@@ -59,20 +61,39 @@ def load_yaml_file(path: str | os.PathLike[str]) -> Any:
 
 
 def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
-    """Write ``text`` to ``path`` atomically (temporary file, fsync, rename).
+    """Write ``text`` to ``path``: atomically (temporary file, fsync, rename) for regular files.
 
-    The file's permission bits are kept when it already exists.
+    * A symbolic link is written through: the file it points to gets the text (atomically,
+      its temporary file beside it) and the link itself is kept, even a dangling one.
+    * A target that exists but is not a regular file (a FIFO, a terminal, ``/dev/null``,
+      ``/dev/stdout``...) is opened and written directly: no temporary file, no rename, so the
+      device or pipe is never replaced by a regular file.
+    * The file's permission bits are kept when it already exists.
+
+    Raises
+    ------
+    OSError
+        When the target (or its folder) cannot be written; e.g. IsADirectoryError for a folder.
     """
-    target = Path(path)
-    folder = target.parent if str(target.parent) else Path(".")
+    try:
+        # follows every link, also the kernel's own (/dev/stdout -> /proc/self/fd/1 -> pipe:[…])
+        status = os.stat(path)
+    except FileNotFoundError:
+        status = None
+    if status is not None and not stat.S_ISREG(status.st_mode):
+        with open(path, "w", encoding="utf-8", newline="") as handle:
+            handle.write(text)
+        return
+    target = Path(os.path.realpath(path))
+    folder = target.parent
     fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="") as handle:
             handle.write(text)
             handle.flush()
             os.fsync(handle.fileno())
-        if target.exists():
-            os.chmod(tmp_name, target.stat().st_mode & 0o7777)
+        if status is not None:
+            os.chmod(tmp_name, status.st_mode & 0o7777)
         os.replace(tmp_name, target)
     except BaseException:
         try:
