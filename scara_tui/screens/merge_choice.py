@@ -40,10 +40,10 @@ class MergeChoiceScreen(ModalScreen[str]):
             yield Label(self.question, id="question")
             with Horizontal():
                 yield Button("Merge (m)", variant="primary", id="merge", compact=True)
-                yield Button("Reload theirs (r)", id="reload", compact=True)
+                yield Button("Reload (r)", id="reload", compact=True)
                 if self.allow_overwrite:
                     yield Button("Overwrite (o)", variant="error", id="overwrite", compact=True)
-                yield Button("Cancel (esc)", id="cancel", compact=True)
+                yield Button("Cancel (Esc)", id="cancel", compact=True)
 
     def on_button_pressed(self, event: Button.Pressed) -> None:
         self.dismiss(event.button.id or "cancel")
