@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import stat
 import tempfile
 from pathlib import Path
@@ -165,7 +166,8 @@ class Fields:
             return float(default)
         value = self.data[name]
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise self.error(name, f"expected a number, got {_kind(value)}")
+            hint = _yaml_number_hint(value)
+            raise self.error(name, f"expected a number, got {_kind(value)}{hint}")
         value = float(value)
         if not math.isfinite(value):
             raise self.error(name, "must be a finite number")
@@ -195,6 +197,25 @@ class Fields:
                 hint = _closest(str(name), allowed)
                 extra = f" (did you mean {hint}?)" if hint else ""
                 raise self.error(str(name), f"unknown key{extra}")
+
+
+_EXPONENT_NUMBER = re.compile(r"([+-]?)([0-9][0-9_]*)(?:\.([0-9_]*))?[eE]([+-]?)([0-9]+)")
+
+
+def _yaml_number_hint(value: Any) -> str:
+    """A hint for numbers YAML 1.1 reads as text: an exponent needs a point and a sign.
+
+    ``1e300``, ``1.5e3`` and ``2E5`` are strings to YAML 1.1 (PyYAML); ``1.0e+300`` is a number.
+    Returns "" when ``value`` is not such a number.
+    """
+    if not isinstance(value, str):
+        return ""
+    match = _EXPONENT_NUMBER.fullmatch(value.strip())
+    if match is None:
+        return ""
+    sign, whole, fraction, exp_sign, exponent = match.groups()
+    fixed = f"{sign}{whole}.{fraction or '0'}e{exp_sign or '+'}{exponent}"
+    return f" (YAML reads {value.strip()} as text: write it as {fixed})"
 
 
 def _kind(value: Any) -> str:

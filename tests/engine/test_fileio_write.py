@@ -1,4 +1,5 @@
-"""atomic_write_text: atomic for regular files, through symbolic links, direct to pipes and devices."""
+"""fileio: atomic_write_text (atomic for regular files, through symbolic links, direct to pipes and
+devices) and the hint for numbers YAML 1.1 reads as text."""
 
 from __future__ import annotations
 
@@ -6,8 +7,10 @@ import os
 import stat
 
 import pytest
+import yaml
 
-from scara_tui.engine.fileio import atomic_write_text
+from scara_tui.engine.errors import RobotFileError
+from scara_tui.engine.fileio import Fields, atomic_write_text
 
 
 def leftovers(folder):
@@ -91,3 +94,24 @@ def test_folder_target_is_refused_and_untouched(tmp_path):
     with pytest.raises(IsADirectoryError):
         atomic_write_text(folder, "text")
     assert folder.is_dir() and list(folder.iterdir()) == []
+
+
+@pytest.mark.parametrize("raw", ["1e300", "2E-5", "+3e2", "1.5e3", "-7.25E12", "1_000e3"])
+def test_exponent_yaml_reads_as_text_gets_a_hint_yaml_reads_as_the_number(raw):
+    data = yaml.safe_load(f"mass_kg: {raw}")
+    assert isinstance(data["mass_kg"], str)        # YAML 1.1 reads these as text
+    with pytest.raises(RobotFileError) as info:
+        Fields(data, "robot.yaml").number("mass_kg")
+    message = str(info.value)
+    assert "mass_kg" in message and "expected a number" in message
+    hinted = message.rsplit("write it as ", 1)[1].rstrip(")")
+    value = yaml.safe_load(f"mass_kg: {hinted}")["mass_kg"]
+    assert isinstance(value, float) and value == float(raw.replace("_", ""))
+    assert Fields({"mass_kg": value}, "robot.yaml").number("mass_kg") == value
+
+
+@pytest.mark.parametrize("raw", ["heavy", "1e", "e5", "1.2.3e4"])
+def test_other_text_gets_no_exponent_hint(raw):
+    with pytest.raises(RobotFileError) as info:
+        Fields({"mass_kg": raw}, "robot.yaml").number("mass_kg")
+    assert "expected a number" in str(info.value) and "write it as" not in str(info.value)
