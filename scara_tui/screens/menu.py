@@ -13,13 +13,16 @@ from textual.screen import Screen
 from textual.widgets import Footer, Header, OptionList, Static
 from textual.widgets.option_list import Option
 
+from ..widgets.robot_view import make_view, session_workcell, show_robot
+from ..widgets.view3d import WireframeView
+
 #: (mode, function key, letter, title, description) — the order of the seed's menu.
 MENU_ENTRIES = (
-    ("view", "f2", "v", "VIEW", "wireframe, camera θ φ ρ D"),
-    ("teach", "f3", "t", "TEACH", "jog the axes, record points"),
-    ("program", "f4", "p", "PROGRAM", "run, animate, commands"),
+    ("view", "f2", "v", "VIEW", "camera and wireframe"),
+    ("teach", "f3", "t", "TEACH", "jog, record points"),
+    ("program", "f4", "p", "PROGRAM", "run and animate"),
     ("evaluate", "f5", "e", "EVALUATE", "joint and world plots"),
-    ("files", "f6", "f", "FILES", "manage workspace files"),
+    ("files", "f6", "f", "FILES", "workspace files"),
     ("edit", "f7", "d", "EDIT", "edit a program"),
     ("quit", "f10", "q", "QUIT", "leave scara-tui"),
 )
@@ -40,12 +43,14 @@ class MenuScreen(Screen):
             with Vertical(id="menu-left"):
                 yield Static("MAIN MENU", id="menu-title")
                 yield OptionList(*[self._option(entry) for entry in MENU_ENTRIES], id="menu-options")
-            yield Static(id="menu-info")
+                yield Static(id="menu-info")
+            workcell, _problem = session_workcell(self.app.session)  # type: ignore[attr-defined]
+            yield make_view(self.app.session, id="menu-view", workcell=workcell)  # type: ignore[attr-defined]
         yield Footer()
 
     def _option(self, entry: tuple[str, str, str, str, str]) -> Option:
         mode, key, letter, title, description = entry
-        label = Text.assemble((f"{key.upper():>4} ", "bold"), (f"{title:<9}", "bold"),
+        label = Text.assemble((f"{key.upper():>3} ", "bold"), (f"{title:<9}", "bold"),
                               (f" {description}", "dim"))
         available = self.app.mode_available(mode) if hasattr(self.app, "mode_available") else True
         return Option(label, id=mode, disabled=not available)
@@ -56,6 +61,10 @@ class MenuScreen(Screen):
 
     def on_screen_resume(self) -> None:
         self.refresh_info()
+        show_robot(self.query_one("#menu-view", WireframeView), self.app.session)  # type: ignore[attr-defined]
+
+    def on_ascii_changed(self, ascii_mode: bool) -> None:
+        self.query_one("#menu-view", WireframeView).set_ascii(ascii_mode)
 
     def refresh_info(self) -> None:
         session = self.app.session  # type: ignore[attr-defined]
@@ -64,21 +73,19 @@ class MenuScreen(Screen):
         program = session.program.name if session.program else "(none)"
         lines = [
             ("Robot", robot.name),
-            ("Reach", f"{robot.inner_reach * 1000:.0f} – {robot.reach * 1000:.0f} mm"),
-            ("Stroke", f"z {robot.z_range[0] * 1000:.0f} – {robot.z_range[1] * 1000:.0f} mm"),
-            ("Workspace", str(session.workspace.folder)),
-            ("Programs", str(len(session.workspace.programs()))),
-            ("Program", program),
-            ("Runs", str(len(session.runs))),
-            ("Tool", f"X {pose[0] * 1000:.1f}  Y {pose[1] * 1000:.1f}  Z {pose[2] * 1000:.1f} mm"
-                     f"  R {math.degrees(pose[3]):.1f}°  ({session.hand} hand)"),
+            ("Reach", f"{robot.inner_reach * 1000:.0f}–{robot.reach * 1000:.0f} mm, "
+                      f"z {robot.z_range[0] * 1000:.0f}–{robot.z_range[1] * 1000:.0f} mm"),
+            ("Folder", str(session.workspace.folder)),
+            ("Program", f"{program} ({len(session.workspace.programs())} in folder, {len(session.runs)} runs)"),
+            ("Tool", f"{pose[0] * 1000:.0f} {pose[1] * 1000:.0f} {pose[2] * 1000:.0f} mm "
+                     f"{math.degrees(pose[3]):.0f}° {session.hand}"),
         ]
-        text = Text()
+        text = Text(no_wrap=True, overflow="ellipsis")
         for name, value in lines:
-            text.append(f"{name:<10}", style="bold")
+            text.append(f"{name:<8}", style="bold")
             text.append(f"{value}\n")
-        text.append("\nArrows + Enter, a function key or the letter to choose;\n"
-                    "Ctrl+P for every command.", style="dim")
+        hint = "F4, r: run the demo" if session.program else "F6: make a program"
+        text.append(f"{hint} · Ctrl+P: commands", style="dim")
         self.query_one("#menu-info", Static).update(text)
 
     def on_option_list_option_selected(self, event: OptionList.OptionSelected) -> None:
