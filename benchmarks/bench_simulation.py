@@ -87,14 +87,14 @@ def kernel_only(robots, configs, ref, dt: float) -> float:
     n, samples = len(robots), ref.t.size
     plant = np.stack([plant_row(r) for r in robots])
     ctrl = np.stack([control_row(r, c) for r, c in zip(robots, configs)])
-    out = [np.zeros((n, samples, 4)) for _ in range(3)]
+    out = [np.zeros((n, samples, 4)) for _ in range(4)]   # q, q̇, τ applied, τ commanded
     flags = np.zeros((n, samples, 4), dtype=np.int8)
 
     def go():
         state = np.concatenate([np.repeat(ref.q[:1], n, 0), np.repeat(ref.qd[:1], n, 0)], axis=1)
         diverged = np.full(n, -1, dtype=np.int64)
         integrate.run_steps(ref.q, ref.qd, ref.qdd, dt, plant, ctrl, state, 0, samples - 1,
-                            out[0], out[1], out[2], flags, diverged)
+                            out[0], out[1], out[2], out[3], flags, diverged)
 
     return best_of(go, 5)
 

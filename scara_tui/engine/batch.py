@@ -92,12 +92,14 @@ def _payload_steps(schedule: Sequence[tuple[float, float, float]], dt: float, st
 
 @dataclass(frozen=True)
 class RawRun:
-    """Kernel output: arrays (N, S+1, 4), flags, divergence sample per robot (-1 = none)."""
+    """Kernel output: arrays (N, S+1, 4) (tau applied, tau_cmd commanded), flags, divergence
+    sample per robot (-1 = none)."""
 
     ref: Reference
     q: NDArray[np.float64]
     qd: NDArray[np.float64]
     tau: NDArray[np.float64]
+    tau_cmd: NDArray[np.float64]
     over: NDArray[np.bool_]
     diverged: NDArray[np.int64]
     payload_events: tuple[Event, ...]
@@ -122,6 +124,7 @@ def run(plants: Sequence[Robot], configs: Sequence[ControllerConfig], ref: Refer
     out_q = np.empty((n, steps + 1, 4))
     out_v = np.empty((n, steps + 1, 4))
     out_tau = np.full((n, steps + 1, 4), np.nan)
+    out_cmd = np.full((n, steps + 1, 4), np.nan)
     flags = np.zeros((n, steps + 1, 4), dtype=np.int8)
     diverged = np.full(n, -1, dtype=np.int64)
     out_q[:, 0], out_v[:, 0] = q0, qd0
@@ -143,16 +146,16 @@ def run(plants: Sequence[Robot], configs: Sequence[ControllerConfig], ref: Refer
         if cancel is not None and cancel():
             raise SimulationCancelled(f"simulation cancelled at t = {ref.t[k0]:.3f} s", time=float(ref.t[k0]))
         integrate.run_steps(ref.q, ref.qd, ref.qdd, dt, plant, ctrl, state, k0, k1,
-                            out_q, out_v, out_tau, flags, diverged)
+                            out_q, out_v, out_tau, out_cmd, flags, diverged)
         if progress is not None:
             progress(k1 / steps)
         if np.all(diverged >= 0):
             break
-    integrate.final_effort(ref.q, ref.qd, ref.qdd, plant, ctrl, state, steps, out_tau, flags, diverged)
+    integrate.final_effort(ref.q, ref.qd, ref.qdd, plant, ctrl, state, steps, out_tau, out_cmd, flags, diverged)
     for i in np.flatnonzero(diverged >= 0):
         out_q[i, diverged[i] + 1:] = np.nan
         out_v[i, diverged[i] + 1:] = np.nan
-    return RawRun(ref, out_q, out_v, out_tau, flags.astype(bool), diverged, tuple(payload_events))
+    return RawRun(ref, out_q, out_v, out_tau, out_cmd, flags.astype(bool), diverged, tuple(payload_events))
 
 
 def divergence_message(raw: RawRun, i: int, robot: Robot) -> tuple[float, str]:
@@ -185,16 +188,16 @@ def row_result(raw: RawRun, i: int, robot: Robot, config: ControllerConfig, dt: 
     def own(series: NDArray[np.float64]) -> NDArray[np.float64]:
         return series[i] if series.shape[0] == 1 else series[i].copy()  # don't pin a whole batch
 
-    q, qd, tau = own(raw.q), own(raw.qd), own(raw.tau)
+    q, qd, tau, tau_cmd = own(raw.q), own(raw.qd), own(raw.tau), own(raw.tau_cmd)
     finite = np.all(np.isfinite(q), axis=1)
     events = list(raw.payload_events) + list(extra_events)
-    events += saturation_events(ref.t, raw.over[i], tau, robot.effort_max, ref.segment, config.saturate)
+    events += saturation_events(ref.t, raw.over[i], tau_cmd, robot.effort_max, ref.segment, config.saturate)
     events += limit_events(ref.t[finite], q[finite], robot.q_lower, robot.q_upper, ref.segment[finite])
     events.sort(key=lambda e: (e.time, e.kind, -1 if e.joint is None else e.joint))
     return SimulationResult(
         t=ref.t, q_d=ref.q, qd_d=ref.qd, qdd_d=ref.qdd, q=q, qd=qd, tau=tau,
         x_d=robot.fk(ref.q), x=robot.fk(q), segment=ref.segment, events=tuple(events),
-        robot=robot, controller=config, dt=dt)
+        robot=robot, controller=config, dt=dt, tau_cmd=tau_cmd)
 
 
 @dataclass(frozen=True, eq=False)
@@ -207,7 +210,9 @@ class BatchResult:
     q_d, qd_d, qdd_d : ndarray, shape (T, 4)
         The shared reference.
     q, qd, tau : ndarray, shape (N, T, 4)
-        Per robot (NaN after a robot's divergence).
+        Per robot (NaN after a robot's divergence); tau is the applied (clipped) effort.
+    tau_cmd : ndarray, shape (N, T, 4)
+        The commanded effort, before clipping.
     over_limit : ndarray of bool, shape (N, T, 4)
         Commanded effort beyond the actuator limit.
     diverged_at : ndarray, shape (N,)
@@ -224,6 +229,7 @@ class BatchResult:
     q: NDArray[np.float64]
     qd: NDArray[np.float64]
     tau: NDArray[np.float64]
+    tau_cmd: NDArray[np.float64]
     over_limit: NDArray[np.bool_]
     diverged_at: NDArray[np.float64]
     robots: tuple[Robot, ...]
@@ -283,5 +289,6 @@ def simulate_batch(robots: Robot | Sequence[Robot], trajectory: Any,
     raw = run(robot_list, config_list, ref, dt, start, rate, payload_schedule, progress, cancel)
     diverged_at = np.where(raw.diverged >= 0, ref.t[np.maximum(raw.diverged, 0)], np.nan)
     return BatchResult(
-        t=ref.t, q_d=ref.q, qd_d=ref.qd, qdd_d=ref.qdd, q=raw.q, qd=raw.qd, tau=raw.tau, over_limit=raw.over,
+        t=ref.t, q_d=ref.q, qd_d=ref.qd, qdd_d=ref.qdd, q=raw.q, qd=raw.qd, tau=raw.tau, tau_cmd=raw.tau_cmd,
+        over_limit=raw.over,
         diverged_at=diverged_at, robots=tuple(robot_list), controllers=tuple(config_list), dt=dt, _raw=raw)

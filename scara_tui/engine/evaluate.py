@@ -50,7 +50,11 @@ class Evaluation:
     cycle_time : float
         Duration of the run (s).
     peak_effort, effort_limit, peak_effort_pct : ndarray, shape (4,)
-        Largest applied |τ| (N·m, N·m, N, N·m), the actuator limits, and their ratio in %.
+        Largest commanded |τ| (before clipping: what the motion asked of the actuator)
+        (N·m, N·m, N, N·m), the actuator limits, and their ratio in % (over 100 when the
+        actuator saturated).
+    peak_applied_effort : ndarray, shape (4,)
+        Largest applied |τ| (after clipping; at most the limit when the controller clips).
     violations : tuple of Event
         Saturations, limit hits and divergence, in time order.
     result : SimulationResult
@@ -68,6 +72,7 @@ class Evaluation:
     peak_effort: NDArray[np.float64]
     effort_limit: NDArray[np.float64]
     peak_effort_pct: NDArray[np.float64]
+    peak_applied_effort: NDArray[np.float64]
     violations: tuple[Event, ...]
     result: SimulationResult
 
@@ -83,6 +88,7 @@ class Evaluation:
                 f"max_velocity_error_{unit}_s": float(self.velocity_error_max[j] * _SCALE[j]),
                 f"rms_velocity_error_{unit}_s": float(self.velocity_error_rms[j] * _SCALE[j]),
                 f"peak_{effort}_{eunit}": float(self.peak_effort[j]),
+                f"peak_applied_{effort}_{eunit}": float(self.peak_applied_effort[j]),
                 f"{effort}_limit_{eunit}": float(self.effort_limit[j]),
                 f"peak_{effort}_pct_of_limit": float(self.peak_effort_pct[j]),
             }
@@ -124,6 +130,7 @@ class Evaluation:
                 (f"{name}_error_{unit}", res.error[:, j] * scale),
                 (f"{name}_rate_desired_{unit}_s", res.qd_d[:, j] * scale), (f"{name}_rate_{unit}_s", res.qd[:, j] * scale),
                 (f"{name}_{effort}_{eunit}", res.tau[:, j]),
+                (f"{name}_{effort}_commanded_{eunit}", res.commanded_effort[:, j]),
             ]
         for prefix, pose in (("desired_", res.x_d), ("", res.x)):
             columns += [(f"{prefix}{axis}_mm", pose[:, i] * MM_PER_M) for i, axis in enumerate("xyz")]
@@ -151,7 +158,8 @@ def evaluate(result: SimulationResult) -> Evaluation:
     deviation = path_deviation(result)
     roll = np.abs(wrap_angle(result.x_d[:, 3] - result.x[:, 3]))
     limit = result.robot.effort_max
-    peak = np.max(np.abs(result.tau), axis=0)
+    peak = np.max(np.abs(result.commanded_effort), axis=0)
+    peak_applied = np.max(np.abs(result.tau), axis=0)
     with np.errstate(divide="ignore", invalid="ignore"):
         pct = np.where(limit > 0, 100.0 * peak / limit, np.inf)
     return Evaluation(
@@ -160,5 +168,5 @@ def evaluate(result: SimulationResult) -> Evaluation:
         path_deviation_max_mm=float(deviation.max() * MM_PER_M),
         path_deviation_rms_mm=float(_rms(deviation) * MM_PER_M),
         roll_deviation_max=float(roll.max()), cycle_time=float(result.t[-1] - result.t[0]),
-        peak_effort=peak, effort_limit=limit, peak_effort_pct=pct,
+        peak_effort=peak, effort_limit=limit, peak_effort_pct=pct, peak_applied_effort=peak_applied,
         violations=tuple(e for e in result.events if e.kind in VIOLATION_KINDS), result=result)

@@ -17,7 +17,8 @@ The kernel works on packed parameter rows, see :func:`scara_tui.engine.control.p
 :func:`scara_tui.engine.control.control_row` for their layout. Per step k (time t_k = k·dt):
 
 1. the controller computes τ_k from the state at t_k and the reference sampled at t_k;
-2. τ_k is clipped at the actuator limits (when the row says so) and flagged when over them;
+2. τ_k as commanded is recorded, then clipped at the actuator limits (when the row says so)
+   and flagged when over them;
 3. the plant H q̈ + h + G + friction = τ_k is integrated from t_k to t_k+1 by classic RK4
    with τ_k held constant (zero-order hold);
 4. the run of that robot stops (``diverged[n] = k + 1``) if the state is not finite or the
@@ -102,8 +103,9 @@ def _limit(t, j, p, c, flags, k, n):  # pragma: no cover - compiled
 
 
 @njit(cache=True, nogil=True)
-def final_effort(ref_q, ref_v, ref_a, plant, ctrl, state, k, out_tau, out_flag, diverged):  # pragma: no cover
-    """Controller output at sample k (the last one), without integrating."""
+def final_effort(ref_q, ref_v, ref_a, plant, ctrl, state, k, out_tau, out_cmd, out_flag,
+                 diverged):  # pragma: no cover - compiled
+    """Controller output at sample k (the last one), commanded and applied, without integrating."""
     for n in range(plant.shape[0]):
         if diverged[n] >= 0:
             continue
@@ -112,6 +114,7 @@ def final_effort(ref_q, ref_v, ref_a, plant, ctrl, state, k, out_tau, out_flag, 
         s = state[n]
         t1, t2, t3, t4 = _effort(s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7],
                                  ref_q[k], ref_v[k], ref_a[k], c)
+        out_cmd[n, k, 0], out_cmd[n, k, 1], out_cmd[n, k, 2], out_cmd[n, k, 3] = t1, t2, t3, t4
         out_tau[n, k, 0] = _limit(t1, 0, p, c, out_flag, k, n)
         out_tau[n, k, 1] = _limit(t2, 1, p, c, out_flag, k, n)
         out_tau[n, k, 2] = _limit(t3, 2, p, c, out_flag, k, n)
@@ -120,7 +123,7 @@ def final_effort(ref_q, ref_v, ref_a, plant, ctrl, state, k, out_tau, out_flag, 
 
 @njit(cache=True, nogil=True)
 def run_steps(ref_q, ref_v, ref_a, dt, plant, ctrl, state, k0, k1,
-              out_q, out_v, out_tau, out_flag, diverged):  # pragma: no cover - compiled
+              out_q, out_v, out_tau, out_cmd, out_flag, diverged):  # pragma: no cover - compiled
     """Advance every live robot from sample k0 to sample k1.
 
     Parameters
@@ -139,6 +142,8 @@ def run_steps(ref_q, ref_v, ref_a, dt, plant, ctrl, state, k0, k1,
         Written at samples k0+1..k1.
     out_tau : ndarray, shape (N, S+1, 4)
         Applied (clipped) effort, written at samples k0..k1-1.
+    out_cmd : ndarray, shape (N, S+1, 4)
+        Commanded effort (the control law's output before clipping), at samples k0..k1-1.
     out_flag : ndarray of int8, shape (N, S+1, 4)
         Set to 1 where the commanded effort exceeded the actuator limit.
     diverged : ndarray of int64, shape (N,)
@@ -156,6 +161,7 @@ def run_steps(ref_q, ref_v, ref_a, dt, plant, ctrl, state, k0, k1,
             q1, q2, q3, q4 = s[0], s[1], s[2], s[3]
             v1, v2, v3, v4 = s[4], s[5], s[6], s[7]
             t1, t2, t3, t4 = _effort(q1, q2, q3, q4, v1, v2, v3, v4, ref_q[k], ref_v[k], ref_a[k], c)
+            out_cmd[n, k, 0], out_cmd[n, k, 1], out_cmd[n, k, 2], out_cmd[n, k, 3] = t1, t2, t3, t4
             t1 = _limit(t1, 0, p, c, out_flag, k, n)
             t2 = _limit(t2, 1, p, c, out_flag, k, n)
             t3 = _limit(t3, 2, p, c, out_flag, k, n)
@@ -208,6 +214,7 @@ def warm_up() -> float:
     flags = np.zeros((1, 3, 4), dtype=np.int8)
     diverged = np.full(1, -1, dtype=np.int64)
     state = np.zeros((1, 8))
-    run_steps(ref, ref, ref, 1e-3, plant, ctrl, state, 0, 2, out, out.copy(), out.copy(), flags, diverged)
-    final_effort(ref, ref, ref, plant, ctrl, state, 2, out, flags, diverged)
+    tau, cmd = out.copy(), out.copy()
+    run_steps(ref, ref, ref, 1e-3, plant, ctrl, state, 0, 2, out, out.copy(), tau, cmd, flags, diverged)
+    final_effort(ref, ref, ref, plant, ctrl, state, 2, tau, cmd, flags, diverged)
     return time.perf_counter() - start

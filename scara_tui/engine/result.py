@@ -66,6 +66,10 @@ class SimulationResult:
         Simulated joints and rates.
     tau : ndarray, shape (N, 4)
         Effort applied from t[k] to t[k+1] (after clipping) (N·m, N·m, N, N·m).
+    tau_cmd : ndarray, shape (N, 4), or None
+        Effort the controller commanded at t[k], before clipping (equal to ``tau`` where the
+        actuator was not saturated). None for results rebuilt without it (then
+        :attr:`commanded_effort` is ``tau``).
     x_d, x : ndarray, shape (N, 4)
         Desired and actual tool pose (x, y, z, roll) (m, m, m, rad), by forward kinematics.
     segment : ndarray of int, shape (N,)
@@ -93,6 +97,12 @@ class SimulationResult:
     robot: "Robot"
     controller: "ControllerConfig"
     dt: float
+    tau_cmd: NDArray[np.float64] | None = None
+
+    @property
+    def commanded_effort(self) -> NDArray[np.float64]:
+        """Commanded effort before clipping, shape (N, 4): ``tau_cmd``, or ``tau`` without it."""
+        return self.tau if self.tau_cmd is None else self.tau_cmd
 
     @property
     def error(self) -> NDArray[np.float64]:
@@ -126,16 +136,18 @@ def episodes(active: NDArray[np.bool_]) -> list[tuple[int, int, int]]:
     return sorted(out)
 
 
-def saturation_events(t: NDArray[np.float64], over: NDArray[np.bool_], tau: NDArray[np.float64],
+def saturation_events(t: NDArray[np.float64], over: NDArray[np.bool_], tau_cmd: NDArray[np.float64],
                       limits: NDArray[np.float64], segment: NDArray[np.int64], clipped: bool) -> list[Event]:
-    """One event per episode of commanded effort beyond the limit, per joint."""
+    """One event per episode of commanded effort (``tau_cmd``, before clipping) beyond the limit,
+    per joint; the message gives the episode's peak commanded effort."""
     events = []
     for start, stop, j in episodes(over):
         what = "clipped at" if clipped else "over (not clipped)"
-        peak = float(np.max(np.abs(tau[start:stop, j])))
+        peak = float(np.max(np.abs(tau_cmd[start:stop, j])))
+        share = f", {100.0 * peak / limits[j]:.0f}% of the limit" if limits[j] > 0 else ""
         msg = (f"joint {j + 1} ({JOINT_NAMES[j]}) effort {what} its limit "
                f"{limits[j]:g} {EFFORT_UNITS[j]} from t = {t[start]:.3f} s to {t[stop - 1]:.3f} s"
-               f" (segment {int(segment[start])}, peak applied {peak:.3g} {EFFORT_UNITS[j]})")
+               f" (segment {int(segment[start])}, peak commanded {peak:.3g} {EFFORT_UNITS[j]}{share})")
         events.append(Event(float(t[start]), "saturation", j, msg, int(segment[start]), float(t[stop - 1])))
     return events
 

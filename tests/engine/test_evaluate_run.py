@@ -77,6 +77,8 @@ def test_write_json_and_csv(tmp_path):
     np.testing.assert_allclose(col["theta2_deg"], np.degrees(result.q[:, 1]), rtol=1e-8)
     np.testing.assert_allclose(col["d3_error_mm"], 1000 * (result.q_d[:, 2] - result.q[:, 2]), rtol=1e-8, atol=1e-9)
     np.testing.assert_allclose(col["d3_force_n"], result.tau[:, 2], rtol=1e-8)
+    # without a commanded series (a rebuilt result) the commanded column is the applied effort
+    np.testing.assert_allclose(col["d3_force_commanded_n"], result.tau[:, 2], rtol=1e-8)
     np.testing.assert_allclose(col["path_deviation_mm"], 5.0, rtol=1e-8)
     np.testing.assert_allclose(col["desired_x_mm"], 1000 * result.x_d[:, 0], rtol=1e-8)
 
@@ -106,9 +108,36 @@ def test_evaluation_of_a_saturating_run_lists_every_episode():
     ev = evaluate(result)
     saturations = [e for e in ev.violations if e.kind == "saturation" and e.joint == 0]
     assert len(saturations) >= 4
-    assert ev.peak_effort_pct[0] == pytest.approx(100.0)
-    assert ev.to_dict()["joints"]["j1"]["peak_torque_nm"] == pytest.approx(40.0)
+    # the peak is what the controller commanded, beyond the limit; the applied effort is clipped
+    commanded = np.abs(result.tau_cmd[:, 0]).max()
+    assert commanded > 40.0
+    assert ev.peak_effort[0] == pytest.approx(commanded)
+    assert ev.peak_effort_pct[0] == pytest.approx(100.0 * commanded / 40.0)
+    assert ev.peak_applied_effort[0] == pytest.approx(40.0)
+    j1 = ev.to_dict()["joints"]["j1"]
+    assert j1["peak_torque_nm"] == pytest.approx(commanded) and j1["peak_applied_torque_nm"] == pytest.approx(40.0)
+    assert j1["peak_torque_pct_of_limit"] > 100.0
+    # each saturation message quotes its episode's commanded peak, not the limit
+    for event in saturations:
+        inside = (result.t >= event.time) & (result.t <= event.end)
+        peak = np.abs(result.tau_cmd[inside, 0]).max()
+        assert peak > 40.0 and f"peak commanded {peak:.3g} N·m" in event.message
     # consistent with the series: path deviation from the run's own poses
     dev = np.linalg.norm(result.x[:, :3] - result.x_d[:, :3], axis=1)
     assert ev.path_deviation_max_mm == pytest.approx(1000 * dev.max())
     assert ev.path_deviation_max_mm > 1.0
+
+
+def test_csv_and_figures_use_the_commanded_series_when_present(tmp_path):
+    result, _ = synthetic_result()
+    commanded = result.tau.copy()
+    commanded[40, 0] = 3.0 * ROBOT.effort_max[0]      # asked for three times the limit
+    ev = evaluate(replace(result, tau_cmd=commanded))
+    assert ev.peak_effort_pct[0] == pytest.approx(300.0)
+    assert ev.peak_applied_effort[0] == pytest.approx(0.5 * ROBOT.effort_max[0])
+    ev.write_csv(tmp_path / "run.csv")
+    with open(tmp_path / "run.csv", newline="", encoding="utf-8") as handle:
+        rows = list(csv.reader(handle))
+    col = dict(zip(rows[0], np.array(rows[1:], dtype=float).T))
+    np.testing.assert_allclose(col["theta1_torque_commanded_nm"], commanded[:, 0], rtol=1e-8)
+    np.testing.assert_allclose(col["theta1_torque_nm"], result.tau[:, 0], rtol=1e-8)

@@ -55,6 +55,7 @@ def test_batch_rows_equal_single_runs():
         np.testing.assert_allclose(batch.q[i], single.q, rtol=1e-12, atol=1e-14)
         np.testing.assert_allclose(batch.qd[i], single.qd, rtol=1e-12, atol=1e-12)
         np.testing.assert_allclose(batch.tau[i], single.tau, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(batch.tau_cmd[i], single.tau_cmd, rtol=1e-12, atol=1e-12)
         row = batch.result(i)
         np.testing.assert_allclose(row.x, single.x, rtol=1e-12, atol=1e-14)
         assert [(e.kind, e.joint, e.time) for e in row.events] == [(e.kind, e.joint, e.time) for e in single.events]

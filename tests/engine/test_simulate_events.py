@@ -101,6 +101,24 @@ def test_saturation_clips_and_reports_one_event_per_episode():
     assert over and all("not clipped" in e.message for e in over)
 
 
+def test_commanded_effort_is_the_control_law_and_applied_is_its_clip():
+    """tau_cmd is eq. (6) on the recorded state; tau is tau_cmd clipped; flags where |tau_cmd| > limit."""
+    robot = weak_robot(40.0)
+    res = simulate(robot, FAST)
+    config = ControllerConfig()
+    expected = computed_torque(robot, config, res.q, res.qd, res.q_d, res.qd_d, res.qdd_d)
+    np.testing.assert_allclose(res.tau_cmd, expected, rtol=1e-12, atol=1e-10)
+    limit = robot.effort_max
+    np.testing.assert_array_equal(res.tau, np.clip(res.tau_cmd, -limit, limit))
+    assert np.abs(res.tau_cmd[:, 0]).max() > 40.0
+    sat = [e for e in res.events if e.kind == "saturation" and e.joint == 0]
+    over = episodes(np.abs(res.tau_cmd[:, :1]) > 40.0)
+    assert [(res.t[a], res.t[b - 1]) for a, b, _ in over] == [(e.time, e.end) for e in sat]
+    # unclipped, commanded and applied are the same series
+    free = simulate(robot, FAST, ControllerConfig(saturate=False))
+    np.testing.assert_array_equal(free.tau, free.tau_cmd)
+
+
 def test_limit_hits_are_reported_per_episode():
     # the reference pushes the quill 20 mm past its lowest point twice
     upper = ROBOT.q_upper[2]
