@@ -76,7 +76,7 @@ def evaluate(expr: ast.Expr, env: Environment) -> Value:
             return _point(expr, -value.x, -value.y, -value.z, -value.roll, value.hand)
         return -value
     if isinstance(expr, ast.Binary):
-        return _binary(expr, evaluate(expr.left, env), evaluate(expr.right, env))
+        return _chain(expr, env)
     if isinstance(expr, ast.Call):
         return _call(expr, env)
     if isinstance(expr, ast.WithHand):
@@ -96,6 +96,19 @@ def evaluate(expr: ast.Expr, env: Environment) -> Value:
     if isinstance(expr, ast.Text):
         raise EvaluationError(expr, "text is only allowed in PRINT and POINTS")
     raise EvaluationError(expr, "this cannot be evaluated")  # pragma: no cover
+
+
+def _chain(expr: ast.Binary, env: Environment) -> Value:
+    """A left-associative chain ``((a op b) op c) ...`` evaluated in a loop, not by recursion."""
+    spine: list[ast.Binary] = []
+    node: ast.Expr = expr
+    while isinstance(node, ast.Binary):
+        spine.append(node)
+        node = node.left
+    value = evaluate(node, env)
+    for operation in reversed(spine):
+        value = _binary(operation, value, evaluate(operation.right, env))
+    return value
 
 
 def number(expr: ast.Expr, env: Environment, what: str) -> float:

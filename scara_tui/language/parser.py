@@ -30,9 +30,12 @@ from .diagnostics import Diagnostic, ProgramError, closest
 from .lexer import tokenize
 from .tokens import AXES, FUNCTIONS, RESERVED, STATEMENTS, Kind, Token
 
-#: Deepest nesting of parentheses/operators in one expression, and of FOR loops.
+#: Deepest nesting of parentheses, signs, powers and calls in one expression, and of FOR loops.
 MAX_EXPRESSION_DEPTH = 60
 MAX_LOOP_DEPTH = 16
+#: Most operands (numbers, names, HERE, calls) in one expression, counting those inside its
+#: parentheses and function arguments: a long chain such as 1+1+1... is a deep tree too.
+MAX_EXPRESSION_OPERANDS = 256
 #: Stop collecting after this many syntax errors (binary files would give thousands).
 MAX_DIAGNOSTICS = 50
 
@@ -96,6 +99,7 @@ class _Parser:
         self.file = file
         self.diags = list(diags)
         self.depth = 0
+        self.operands = 0
 
     # ------------------------------------------------------------ utilities
     @property
@@ -346,6 +350,8 @@ class _Parser:
 
     # ----------------------------------------------------------- expressions
     def expression(self) -> ast.Expr:
+        if self.depth == 0:
+            self.operands = 0
         self.depth += 1
         try:
             if self.depth > MAX_EXPRESSION_DEPTH:
@@ -418,6 +424,11 @@ class _Parser:
 
     def _primary(self) -> ast.Expr:
         tok = self.tok
+        if tok.kind in (Kind.NUMBER, Kind.NAME):
+            self.operands += 1
+            if self.operands > MAX_EXPRESSION_OPERANDS:
+                raise self.fail(tok, f"expression has more than {MAX_EXPRESSION_OPERANDS} operands",
+                                "split it with a variable: A = the first part, then A = A + the rest")
         if tok.kind is Kind.NUMBER:
             self.advance()
             return ast.Number(tok.line, tok.column, float(tok.value))  # type: ignore[arg-type]

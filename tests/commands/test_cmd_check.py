@@ -103,3 +103,11 @@ def test_progress_bar_only_on_a_terminal():
     assert pipe.getvalue() == ""
     shown = tty.getvalue()
     assert " 25%" in shown and "100%" in shown and shown.endswith("\r")
+
+
+def test_a_thousand_term_expression_is_a_located_program_error(capsys, tmp_path):
+    path = tmp_path / "long.prg"
+    path.write_text("HOME\nA = 1" + "+1" * 1000 + "\n")
+    code, _, err = check(capsys, path)
+    assert code == exitcodes.PROGRAM_ERROR, err
+    assert f"{path}:2:" in err and "operands" in err and "internal error" not in err

@@ -45,3 +45,10 @@ def test_the_examples_run_in_order():
 @pytest.mark.parametrize("block", re.findall(r"```text\n(.*?)```", DOC, flags=re.S)[:1])
 def test_the_points_statement_example_parses(block):
     parse(block, "docs/language.md")
+
+
+def test_the_documented_expression_bounds_are_the_parsers():
+    from scara_tui.language.parser import MAX_EXPRESSION_DEPTH, MAX_EXPRESSION_OPERANDS
+
+    assert f"at most {MAX_EXPRESSION_OPERANDS} operands" in DOC
+    assert f"at most {MAX_EXPRESSION_DEPTH} deep" in " ".join(DOC.split())
