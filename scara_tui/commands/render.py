@@ -71,7 +71,7 @@ def render_text(args: argparse.Namespace) -> str:
     import numpy as np
 
     from ..engine import load_robot
-    from ..graphics import Camera, Overlays, Renderer, Scene, load_workcell, preset
+    from ..graphics import Camera, Overlays, Renderer, Scene, fit_camera, load_workcell, preset
     from ..graphics.layers import SGR
 
     cols, rows = parse_size(args.size)
@@ -94,9 +94,13 @@ def render_text(args: argparse.Namespace) -> str:
     if unknown:
         raise ArgumentProblem(f"--highlight: no part called {unknown[0]!r}; choose from {', '.join(scene.part_names)}")
     scene.set_highlight(args.highlight)
+    mode = "ascii" if args.ascii else "braille"
+    renderer = Renderer(args.cell_aspect)
     camera = preset(args.view) if args.view else Camera()
-    camera = Camera.from_human(args.theta, args.phi, args.rho, args.D, base=camera)
-    frame = Renderer(args.cell_aspect).render_scene(scene, camera, cols, rows, "ascii" if args.ascii else "braille")
+    camera = Camera.from_human(args.theta, args.phi, base=camera)
+    camera = fit_camera(camera, scene.bounds(), renderer.viewport(cols, rows, mode))
+    camera = Camera.from_human(rho_mm=args.rho, D=args.D, base=camera)
+    frame = renderer.render_scene(scene, camera, cols, rows, mode)
     colour = args.color if args.color is not None else _wants_colour()
     if not colour:
         return frame.text()

@@ -14,6 +14,7 @@ Quick use::
 """
 
 from .camera import PRESETS, Camera, CameraError, preset
+from .framing import fit_camera, workspace_bounds
 from .layers import Layer
 from .projection import Viewport, seed_matrix, view_matrix
 from .raster import Frame
@@ -25,5 +26,6 @@ from .workcell import Workcell, WorkcellObject, load_workcell
 __all__ = [
     "Camera", "CameraError", "Frame", "Geometry", "Layer", "Overlays", "PRESETS", "ROBOT_PARTS",
     "Renderer", "RobotDrawing", "Scene", "Viewport", "Workcell", "WorkcellObject", "default_scene",
-    "load_workcell", "preset", "project_geometry", "render_frame", "seed_matrix", "view_matrix",
+    "fit_camera", "load_workcell", "preset", "project_geometry", "render_frame", "seed_matrix", "view_matrix",
+    "workspace_bounds",
 ]

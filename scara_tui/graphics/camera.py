@@ -12,8 +12,8 @@ Conventions (what a person expects, not the seed's raw angles):
   terminal's size: it is measured in units of half the viewport's smaller side, so ``D = 1``
   is a 90° field of view across that side. Larger D zooms in. (The seed's D is in pixels:
   ``D_seed = D · 240`` on its 640 x 480 VGA screen.)
-* ``target`` (m) — the point the eye looks at. The seed looks at the world origin; a target a
-  little above the floor keeps the robot in the middle of the view.
+* ``target`` (m) — the point the eye looks at. The seed looks at the world origin; the centre
+  of the robot's workspace keeps it in the middle of the view (see :mod:`.framing`).
 * ``projection`` — ``"perspective"`` (the seed's) or ``"orthographic"`` (CAD views; the scale
   is that of the perspective view at the target's distance, ``D/ρ``, so switching keeps size).
 """
@@ -37,7 +37,9 @@ PROJECTIONS: tuple[str, ...] = ("perspective", "orthographic")
 RHO_RANGE = (0.05, 100.0)       # m
 D_RANGE = (0.05, 200.0)
 
-DEFAULT_TARGET = (0.15, 0.0, 0.2)
+#: The default camera frames the bundled robot and workcell (as :func:`~scara_tui.graphics.fit_camera`
+#: does at any size); the views fit themselves to the robot and workcell they show.
+DEFAULT_TARGET = (0.08, -0.03, 0.28)
 
 
 class CameraError(ScaraError):
@@ -56,9 +58,9 @@ class Camera:
     """
 
     theta: float = math.radians(-50.0)
-    phi: float = math.radians(25.0)
-    rho: float = 2.2
-    D: float = 2.6
+    phi: float = math.radians(35.0)
+    rho: float = 2.96
+    D: float = 3.7
     projection: Projection = "perspective"
     target: tuple[float, float, float] = DEFAULT_TARGET
 
@@ -108,7 +110,7 @@ class Camera:
                 "rho_mm": self.rho * 1000.0, "D": self.D, "projection": self.projection}
 
     def describe(self) -> str:
-        """One line such as ``θ -50.0°  φ 25.0°  ρ 2200 mm  D 2.60  perspective``."""
+        """One line such as ``θ -50.0°  φ 35.0°  ρ 2960 mm  D 3.70  perspective``."""
         return (f"θ {math.degrees(self.theta):.1f}°  φ {math.degrees(self.phi):.1f}°  "
                 f"ρ {self.rho * 1000.0:.0f} mm  D {self.D:.2f}  {self.projection}")
 
@@ -164,7 +166,7 @@ class Camera:
 #: The classic four views of CAD. Orthographic ones keep the world's z up on the screen
 #: (top view: x right, y up).
 PRESETS: dict[str, dict[str, object]] = {
-    "persp": {"theta": math.radians(-50.0), "phi": math.radians(25.0), "projection": "perspective"},
+    "persp": {"theta": math.radians(-50.0), "phi": math.radians(35.0), "projection": "perspective"},
     "top": {"theta": math.radians(-90.0), "phi": math.radians(90.0), "projection": "orthographic"},
     "front": {"theta": math.radians(-90.0), "phi": 0.0, "projection": "orthographic"},
     "side": {"theta": 0.0, "phi": 0.0, "projection": "orthographic"},
@@ -172,7 +174,10 @@ PRESETS: dict[str, dict[str, object]] = {
 
 
 def preset(name: str, base: Camera | None = None) -> Camera:
-    """One of :data:`PRESETS` ("persp", "top", "front", "side"), keeping ``base``'s ρ, D, target."""
+    """One of :data:`PRESETS` ("persp", "top", "front", "side"), keeping ``base``'s ρ, D, target.
+
+    The views fit the result to the workspace (:func:`~scara_tui.graphics.fit_camera`).
+    """
     if name not in PRESETS:
         raise CameraError(f"camera: unknown view {name!r}; choose one of {', '.join(PRESETS)}")
     return (base or Camera()).with_(**PRESETS[name])

@@ -15,6 +15,8 @@ from typing import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
+from .layers import ASCII_FIXED, DOTTED_MASK, RANK
+
 #: Braille dot bits by (row 0-3, column 0-1) inside a cell (Unicode U+2800 block).
 BRAILLE_BITS = np.array([[0x01, 0x08], [0x02, 0x10], [0x04, 0x20], [0x40, 0x80]], dtype=np.uint8)
 BRAILLE_BASE = 0x2800
@@ -43,6 +45,30 @@ def _ascii_table() -> NDArray[np.uint32]:
 
 
 ASCII_TABLE = _ascii_table()
+#: Direction bit -> index 0-4 (H, V, /, \\, point) for counting dots per direction.
+_DIRECTION_INDEX = np.zeros(32, dtype=np.int32)
+_DIRECTION_INDEX[[_H, _V, _SLASH, _BACK, _POINT]] = np.arange(5)
+_DIRECTION_CODES = np.array([ord(c) for c in "-|/\\."], dtype=np.uint32)
+
+
+def _ascii_codes(counts: NDArray[np.int64]) -> NDArray[np.uint32]:
+    """A character per cell from its dots' counts per direction (cells, 5).
+
+    The direction with most dots wins, so a line touching another keeps its own character;
+    only a plain crossing of ``-`` and ``|`` (or of ``/`` and ``\\``) with no other direction
+    gives ``+`` (or ``X``). A point shows only in a cell with no line.
+    """
+    lines = counts[:, :4]
+    best = np.argmax(lines, axis=1)
+    codes = _DIRECTION_CODES[best]
+    present = lines > 0
+    any_line = present.any(axis=1)
+    plus = present[:, 0] & present[:, 1] & ~present[:, 2] & ~present[:, 3]
+    cross = present[:, 2] & present[:, 3] & ~present[:, 0] & ~present[:, 1]
+    codes[plus] = ord("+")
+    codes[cross] = ord("X")
+    codes[~any_line] = np.where(counts[~any_line, 4] > 0, ord("."), SPACE)
+    return codes
 
 
 @dataclass(frozen=True)
@@ -250,11 +276,16 @@ def rasterize_braille(screen: NDArray[np.float64], layer: NDArray[np.uint8], col
         # dot grid gives 8·cell + bit number, so packing the bytes yields the patterns.
         slot = _cell_index(iy, ix, 2 * cols, work)
         np.take(work.slot_table(cols, rows), slot, out=slot, mode="clip")
+        cell = work.get("cell8", slot.size, np.int32)
+        np.right_shift(slot, 3, out=cell)
+        dot_layers = _dot_layers(layer, segment, work)
+        flat_layers = frame.layers.reshape(ncell)
+        np.maximum.at(flat_layers, cell, dot_layers)
+        keep = _visible_dots(ix, iy, segment, screen, dot_layers, flat_layers[cell], work)
         dots = np.zeros(ncell * 8, dtype=np.uint8)
-        dots[slot] = 1
+        dots[slot[keep] if keep is not None else slot] = 1
         frame.codes.reshape(ncell)[:] = BRAILLE_CODES[np.packbits(dots, bitorder="little")]
-        slot >>= 3
-        np.maximum.at(frame.layers.reshape(ncell), slot, _dot_layers(layer, segment, work))
+        flat_layers[frame.codes.reshape(ncell) == SPACE] = 0
     _place_labels(frame, labels, 2.0, 4.0)
     return frame
 
@@ -275,8 +306,9 @@ def rasterize_ascii(screen: NDArray[np.float64], layer: NDArray[np.uint8], cols:
                     work: Workspace | None = None) -> Frame:
     """ASCII frame (one dot per cell) whose characters follow each line's direction.
 
-    Each cell shows only the segments of its winning layer; crossing directions give ``+``
-    (or ``X`` for ``/`` over ``\\``).
+    Each cell shows only the segments of its winning layer, with the character of the direction
+    most of its dots follow (see :func:`_ascii_codes`); some layers use one fixed character
+    (:data:`~scara_tui.graphics.layers.ASCII_FIXED`: the grid is drawn with dots).
     """
     frame = empty_frame(cols, rows)
     if cols <= 0 or rows <= 0:
@@ -291,16 +323,29 @@ def rasterize_ascii(screen: NDArray[np.float64], layer: NDArray[np.uint8], cols:
         flat_layers = frame.layers.reshape(ncell)
         dot_layers = _dot_layers(layer, segment, work)
         np.maximum.at(flat_layers, cell, dot_layers)
-        direction = ascii_directions(screen, dot_width, dot_height)[segment]
+        direction = _DIRECTION_INDEX[ascii_directions(screen, dot_width, dot_height)][segment]
         winner = flat_layers[cell] == dot_layers
-        mask = np.zeros(ncell, dtype=np.uint8)
-        for bit in (_H, _V, _SLASH, _BACK, _POINT):
-            present = np.zeros(ncell, dtype=bool)
-            present[cell[winner & (direction == bit)]] = True
-            mask |= present.astype(np.uint8) * np.uint8(bit)
-        frame.codes.reshape(ncell)[:] = ASCII_TABLE[mask]
+        counts = np.bincount(cell[winner] * 5 + direction[winner], minlength=ncell * 5).reshape(ncell, 5)
+        frame.codes.reshape(ncell)[:] = _ascii_codes(counts)
+        for fixed_layer, char in ASCII_FIXED.items():
+            frame.codes.reshape(ncell)[flat_layers == fixed_layer] = ord(char)
     _place_labels(frame, labels, 1.0, 1.0)
     return frame
+
+
+def _visible_dots(ix: NDArray[np.int32], iy: NDArray[np.int32], segment: NDArray[np.int32],
+                  screen: NDArray[np.float64], dot_layers: NDArray[np.uint8], winners: NDArray[np.uint8],
+                  work: Workspace) -> NDArray[np.bool_] | None:
+    """Which dots are drawn (None: all): not those of a layer ranked below its cell's winner
+    (:data:`~scara_tui.graphics.layers.RANK`), nor every other dot of a dotted layer."""
+    keep = work.get("keep", ix.size, np.bool_)
+    np.greater_equal(RANK[dot_layers], RANK[winners], out=keep)
+    seg_layers_dotted = DOTTED_MASK[dot_layers]
+    if seg_layers_dotted.any():
+        x_major = np.abs(screen[:, 2] - screen[:, 0]) >= np.abs(screen[:, 3] - screen[:, 1])
+        along = np.where(x_major[segment], ix, iy)
+        keep &= ~(seg_layers_dotted & (along & 1).astype(bool))
+    return None if keep.all() else keep
 
 
 def _cell_index(row: NDArray[np.int32], col: NDArray[np.int32], cols: int, work: Workspace) -> NDArray[np.int32]:

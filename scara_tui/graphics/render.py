@@ -15,7 +15,7 @@ from .camera import Camera
 from .clipping import clip_near, clip_rectangle
 from .projection import DEFAULT_CELL_ASPECT, NEAR, Viewport, eye_to_screen, view_matrix
 from .raster import Frame, Label, Workspace, empty_frame, rasterize_ascii, rasterize_braille
-from .scene import Scene, SceneLabel
+from .scene import Detail, Scene, SceneLabel
 from .shapes import Geometry
 
 Mode = Literal["braille", "ascii"]
@@ -214,8 +214,10 @@ class Renderer:
         return rasterize_ascii(screen, layers, cols, rows, placed, vp.dot_width, vp.dot_height, work=self._work)
 
     def render_scene(self, scene: Scene, camera: Camera, cols: int, rows: int, mode: Mode = "braille") -> Frame:
-        """A frame of the scene's geometry and labels."""
-        return self.render(scene.parts(), camera, cols, rows, mode, scene.labels())
+        """A frame of the scene's geometry and labels, the robot's detail chosen for the picture's
+        scale (:meth:`~scara_tui.graphics.scene.Detail.for_view`)."""
+        detail = Detail.for_view(camera, self.viewport(max(int(cols), 0), max(int(rows), 0), mode))
+        return self.render(scene.parts(detail), camera, cols, rows, mode, scene.labels())
 
 
 def _place(labels: Sequence[SceneLabel], camera: Camera, vp: Viewport) -> list[Label]:

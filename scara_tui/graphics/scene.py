@@ -18,7 +18,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..engine.robot import Robot
+from .camera import Camera
+from .projection import Viewport
 from . import shapes
+from .framing import workspace_bounds
 from .layers import Layer
 from .shapes import Geometry
 from .workcell import Workcell
@@ -49,6 +52,42 @@ class RobotProportions:
                    quill_length=stroke + 2 * thickness + 0.04 * scale, flange_radius=0.10 * scale)
 
 
+@dataclass(frozen=True)
+class Detail:
+    """How much of the robot to draw, chosen from the picture's scale.
+
+    Attributes
+    ----------
+    coarse : bool
+        Simplified bodies for small pictures: links as one flat outline with a hub at the
+        elbow, the base column and the quill as their two silhouette lines, a long roll mark.
+    azimuth : float
+        The eye's azimuth θ (rad), rounded to :data:`AZIMUTH_STEP`, for the silhouettes.
+    """
+
+    coarse: bool = False
+    azimuth: float = 0.0
+
+    @classmethod
+    def for_view(cls, camera: "Camera", viewport: "Viewport") -> "Detail":
+        """The detail for a camera and viewport: coarse when a dot is over :data:`COARSE_DOT` m
+        at the target's distance."""
+        if viewport.width <= 0 or viewport.height <= 0:
+            return FULL_DETAIL
+        metres_per_unit = camera.rho / (camera.D * viewport.focal_unit)
+        dot = metres_per_unit * max(viewport.dot_width, viewport.dot_height)
+        if dot <= COARSE_DOT:
+            return FULL_DETAIL
+        return cls(True, round(camera.theta / AZIMUTH_STEP) * AZIMUTH_STEP)
+
+
+#: Dot size (m) above which the robot is drawn coarse.
+COARSE_DOT = 0.008
+#: The silhouettes of coarse cylinders follow the eye's azimuth in steps of this (rad).
+AZIMUTH_STEP = math.radians(5.0)
+FULL_DETAIL = Detail()
+
+
 class RobotDrawing:
     """The robot's wire frame, built once per robot and placed at any configuration.
 
@@ -74,21 +113,42 @@ class RobotDrawing:
             verticals=_stadium_verticals(10))
         self._quill = shapes.cylinder(p.quill_radius, p.quill_length, Layer.ROBOT, n=12, verticals=4)
         self._tool = shapes.merge(_tool_shapes(robot.tool_length, p))
+        # coarse bodies (the silhouettes are added per azimuth)
+        self._base_coarse = shapes.merge([shapes.circle(p.base_radius, Layer.ROBOT, n=16, z=0.0),
+                                          shapes.circle(p.base_radius, Layer.ROBOT, n=16, z=d1)])
+        self._link1_coarse = _flat_outline(
+            shapes.stadium_outline(robot.link1, p.link1_radius, p.link2_radius * 1.1, n=5), 0.5 * t)
+        self._link2_coarse = shapes.merge([
+            _flat_outline(shapes.stadium_outline(robot.link2, p.link2_radius, p.quill_radius * 2.2, n=5), 1.5 * t),
+            shapes.circle(0.45 * p.link2_radius, Layer.ROBOT, n=8, z=2 * t),
+        ])
+        self._tool_coarse = shapes.merge(_tool_shapes(robot.tool_length, p, coarse_mark=robot.link2))
 
-    def parts(self, q: ArrayLike) -> dict[str, Geometry]:
+    def parts(self, q: ArrayLike, detail: Detail = FULL_DETAIL) -> dict[str, Geometry]:
         """The robot's bodies at joints ``q`` (4,) (rad, rad, m, rad), in world coordinates."""
         frames = self.robot.link_frames(np.asarray(q, dtype=float))
         f1, f2, f4 = frames[1], frames[2], frames[4]
         link1_frame = f1 @ shapes.translation(-self.robot.link1, 0.0, 0.0)
         link2_frame = f2 @ shapes.translation(-self.robot.link2, 0.0, 0.0)
         quill_frame = f2 @ shapes.translation(0.0, 0.0, -float(q[2]))
-        tool = self._tool.transformed(f4)
+        if detail.coarse:
+            p = self.proportions
+            side = np.array([-math.sin(detail.azimuth), math.cos(detail.azimuth), 0.0])
+            quill_axis = quill_frame[:3, 3]
+            return {
+                "base": shapes.merge([self._base_coarse, _silhouettes(np.zeros(3), side * p.base_radius,
+                                                                      self.robot.base_height)]),
+                "link1": self._link1_coarse.transformed(link1_frame),
+                "link2": self._link2_coarse.transformed(link2_frame),
+                "quill": _silhouettes(quill_axis, side * p.quill_radius, p.quill_length),
+                "tool": self._tool_coarse.transformed(f4),
+            }
         return {
             "base": self._base,
             "link1": self._link1.transformed(link1_frame),
             "link2": self._link2.transformed(link2_frame),
             "quill": self._quill.transformed(quill_frame),
-            "tool": tool,
+            "tool": self._tool.transformed(f4),
         }
 
     def joint_axes(self, q: ArrayLike, layer: int = Layer.JOINT_AXES) -> Geometry:
@@ -102,16 +162,35 @@ class RobotDrawing:
         return Geometry.from_edges(pts, [[0, 1], [2, 3], [4, 5]], layer)
 
 
+def _flat_outline(outline: NDArray[np.float64], z: float) -> Geometry:
+    xy = np.asarray(outline, dtype=float)
+    return Geometry.polyline(np.column_stack([xy, np.full(len(xy), z)]), Layer.ROBOT, closed=True)
+
+
+def _silhouettes(bottom: NDArray[np.float64], offset: NDArray[np.float64], height: float) -> Geometry:
+    """The two vertical silhouette lines of a cylinder standing on ``bottom`` (3,)."""
+    up = np.array([0.0, 0.0, height])
+    pts = [bottom + offset, bottom + offset + up, bottom - offset, bottom - offset + up]
+    return Geometry.from_edges(pts, [[0, 1], [2, 3]], Layer.ROBOT)
+
+
 def _stadium_verticals(n: int) -> list[int]:
     # The outline's points 0 and n-1 are the start disc's sides, n and 2n-1 the end disc's.
     return [0, n - 1, n, 2 * n - 1, n // 2, n + n // 2]
 
 
-def _tool_shapes(d4: float, p: RobotProportions) -> tuple[Geometry, Geometry]:
-    """The tool in the TCP frame (its z axis points down, so the flange is at z = -d4)."""
+def _tool_shapes(d4: float, p: RobotProportions, coarse_mark: float | None = None) -> tuple[Geometry, Geometry]:
+    """The tool in the TCP frame (its z axis points down, so the flange is at z = -d4).
+
+    ``coarse_mark``: draw the coarse tool (a flat flange ring) with a roll mark 0.4 times this
+    length (m), so it shows beyond link 2's outline in a small picture.
+    """
     r = p.flange_radius
-    disc = shapes.cylinder(r, 0.012, Layer.ROBOT, n=12, verticals=4).transformed(
-        shapes.translation(0.0, 0.0, -d4))
+    if coarse_mark is None:
+        disc = shapes.cylinder(r, 0.012, Layer.ROBOT, n=12, verticals=4)
+    else:
+        disc = shapes.circle(r, Layer.ROBOT, n=8)
+    disc = disc.transformed(shapes.translation(0.0, 0.0, -d4))
     grip = min(0.035, 0.6 * d4)
     jaw = 0.6 * r
     pts = np.array([
@@ -122,7 +201,12 @@ def _tool_shapes(d4: float, p: RobotProportions) -> tuple[Geometry, Geometry]:
     tool = shapes.merge([disc, Geometry.from_edges(pts, [[0, 1], [2, 3], [2, 4], [3, 5]], Layer.ROBOT)])
     # The roll mark: an arrow on the flange along +x, beyond the disc.
     z = -d4 + 0.006
-    mark_pts = np.array([(0.0, 0.0, z), (r * 1.9, 0.0, z), (r * 1.5, r * 0.3, z), (r * 1.5, -r * 0.3, z)])
+    if coarse_mark is None:
+        mark_pts = np.array([(0.0, 0.0, z), (r * 1.9, 0.0, z), (r * 1.5, r * 0.3, z), (r * 1.5, -r * 0.3, z)])
+    else:
+        tip = max(1.9 * r, 0.4 * coarse_mark)
+        head = 0.08 * tip
+        mark_pts = np.array([(0.0, 0.0, z), (tip, 0.0, z), (tip - 2 * head, head, z), (tip - 2 * head, -head, z)])
     mark = Geometry.from_edges(mark_pts, [[0, 1], [1, 2], [1, 3]], Layer.TOOL)
     return tool, mark
 
@@ -165,7 +249,8 @@ class Scene:
     grid_spacing : float
         Floor grid pitch (m).
     grid_extent : float, optional
-        Half-width of the floor grid (m); default just beyond the reach, rounded to the pitch.
+        Half-width of the floor grid (m); default the reach rounded up to the pitch, so the grid
+        (drawn dotted and dim, see :mod:`.layers`) covers the reach square and no more.
     """
 
     def __init__(self, robot: Robot, workcell: Workcell | None = None, q: ArrayLike | None = None, *,
@@ -176,7 +261,7 @@ class Scene:
         self.workcell = workcell
         self.overlays = overlays
         self.q = np.array(robot.home() if q is None else q, dtype=float).reshape(4)
-        extent = grid_extent if grid_extent is not None else math.ceil((robot.reach + 0.15) / grid_spacing) * grid_spacing
+        extent = grid_extent if grid_extent is not None else math.ceil(robot.reach / grid_spacing - 1e-9) * grid_spacing
         self._grid = shapes.floor_grid(extent, grid_spacing, Layer.GRID)
         axis = 0.3 * extent + 0.1
         self._axes = shapes.merge([
@@ -191,10 +276,12 @@ class Scene:
         self._traces = Geometry.empty()
         self._vias: tuple[tuple[str, tuple[float, float, float]], ...] = ()
         self._highlight: frozenset[str] = frozenset()
+        self._detail = FULL_DETAIL
         self._robot_parts = self.drawing.parts(self.q)
         self._cache: list[Geometry] | None = None
         self._static = Geometry.empty()
         self._static_key: object = None
+        self._bounds: NDArray[np.float64] | None = None
         self.version = 0
 
     # ------------------------------------------------------------ state
@@ -210,7 +297,7 @@ class Scene:
         if np.array_equal(q, self.q):
             return
         self.q = q.copy()
-        self._robot_parts = self.drawing.parts(self.q)
+        self._robot_parts = self.drawing.parts(self.q, self._detail)
         self._changed()
 
     def set_trace(self, desired: ArrayLike | None = None, actual: ArrayLike | None = None) -> None:
@@ -260,6 +347,13 @@ class Scene:
         return ROBOT_PARTS + tuple(self._workcell_parts)
 
     # ------------------------------------------------------------ output
+    def bounds(self) -> NDArray[np.float64]:
+        """Points (K, 3) in m the view should frame: the reach cylinder and the workcell
+        (see :func:`scara_tui.graphics.framing.workspace_bounds`)."""
+        if self._bounds is None:
+            self._bounds = workspace_bounds(self.robot, self.workcell)
+        return self._bounds
+
     def tcp(self) -> NDArray[np.float64]:
         """The tool centre point (3,) in m."""
         return self.robot.fk(self.q)[:3]
@@ -272,11 +366,23 @@ class Scene:
             shapes.circle(self.robot.inner_reach, Layer.WORKSPACE, n=36, z=z),
         ])
 
-    def parts(self) -> list[Geometry]:
+    @property
+    def detail(self) -> Detail:
+        """The robot's level of detail of the last :meth:`parts` call."""
+        return self._detail
+
+    def parts(self, detail: Detail | None = None) -> list[Geometry]:
         """The drawing in two pieces: everything but the traces (highlighted parts last), and the
         traces. The renderer projects the pieces without merging them, so a moving robot does
         not copy a long trace every frame.
+
+        ``detail`` (default: as last time, initially full) chooses the robot's bodies; the
+        renderer passes :meth:`Detail.for_view`.
         """
+        if detail is not None and detail != self._detail:
+            self._detail = detail
+            self._robot_parts = self.drawing.parts(self.q, detail)
+            self._cache = None
         if self._cache is not None:
             return self._cache
         ov = self.overlays
@@ -308,9 +414,9 @@ class Scene:
             self._cache.append(self._traces)
         return self._cache
 
-    def geometry(self) -> Geometry:
+    def geometry(self, detail: Detail | None = None) -> Geometry:
         """Everything drawn, as one geometry (the traces as chains)."""
-        return shapes.merge(self.parts())
+        return shapes.merge(self.parts(detail))
 
     def labels(self) -> list[SceneLabel]:
         """Text to draw: via point names."""

@@ -11,8 +11,14 @@ Rich ``Text`` because it allows these partial refreshes and skips Rich's text la
 by ``benchmarks/bench_render.py`` at 200 x 60, the strips of every row take about as long as
 rendering the frame (~0.5 ms), while the same frame as a rendered ``Text`` takes ~6 ms.
 
+Framing: the camera's target, ρ and D are fitted to the robot's workspace (reach circle and
+workcell, :func:`~scara_tui.graphics.fit_camera`) at the widget's size when it is first laid
+out, again after a resize as long as nobody zoomed, dollied or typed a camera since, and by
+every preset; the camera's direction (θ, φ) and projection are kept.
+
 Keys (when focused): ←/→ orbit, ↑/↓ raise/lower the eye, +/- zoom (D), PgUp/PgDn move the eye
-away/closer (ρ), 1-4 the perspective/top/front/side views, 0 resets, b switches Braille/ASCII.
+away/closer (ρ), 1-4 the perspective/top/front/side views, 0 resets (the starting direction,
+fitted), b switches Braille/ASCII.
 Mouse: drag to orbit (right/left turns, down raises the eye), wheel to zoom.
 """
 
@@ -33,7 +39,7 @@ from textual.strip import Strip
 from textual.widget import Widget
 
 from ..engine.robot import Robot
-from ..graphics import Camera, CameraError, Overlays, Renderer, Scene, load_workcell, preset
+from ..graphics import Camera, CameraError, Overlays, Renderer, Scene, fit_camera, load_workcell, preset
 from ..graphics.layers import STYLES
 from ..graphics.raster import Frame, changed_spans
 from ..graphics.workcell import Workcell
@@ -61,6 +67,9 @@ class WireframeView(Widget, can_focus=True):
         Which optional parts to draw.
     cell_aspect : float
         A terminal cell's height over its width, so circles stay round.
+    fit : bool
+        Fit the camera's target, ρ and D to the workspace at the first layout and after
+        resizes (see the module docstring); False keeps ``camera`` exactly as given.
     """
 
     DEFAULT_CSS = """
@@ -99,8 +108,8 @@ class WireframeView(Widget, can_focus=True):
 
     def __init__(self, robot: Robot | None = None, workcell: Workcell | None | object = _DEFAULT, *,
                  camera: Camera | None = None, ascii_mode: bool = False, overlays: Overlays = Overlays(),
-                 cell_aspect: float = 2.0, name: str | None = None, id: str | None = None,
-                 classes: str | None = None) -> None:
+                 cell_aspect: float = 2.0, fit: bool = True, name: str | None = None,
+                 id: str | None = None, classes: str | None = None) -> None:
         super().__init__(name=name, id=id, classes=classes)
         if robot is None:
             from ..engine import load_robot
@@ -109,6 +118,9 @@ class WireframeView(Widget, can_focus=True):
         self._scene = Scene(robot, cell, overlays=overlays)  # type: ignore[arg-type]
         self._camera = camera or Camera()
         self._home_camera = self._camera
+        self._auto_fit = bool(fit)
+        self._fit_pending = bool(fit)
+        self._fitted: Camera | None = None
         self._ascii = bool(ascii_mode)
         self._renderer = Renderer(cell_aspect)
         self._frame: Frame | None = None
@@ -162,12 +174,14 @@ class WireframeView(Widget, can_focus=True):
     def set_robot(self, robot: Robot) -> None:
         """Draw another robot (keeps the workcell, overlays and traces' absence)."""
         self._scene = Scene(robot, self._scene.workcell, overlays=self._scene.overlays)
+        self._refit_if_fitted()
         self._invalidate()
 
     def set_workcell(self, workcell: Workcell | None) -> None:
         scene = Scene(self._scene.robot, workcell, self._scene.q, overlays=self._scene.overlays)
         scene.set_highlight(self._scene.highlight)
         self._scene = scene
+        self._refit_if_fitted()
         self._invalidate()
 
     def set_trace(self, desired: ArrayLike | None = None, actual: ArrayLike | None = None) -> None:
@@ -227,8 +241,33 @@ class WireframeView(Widget, can_focus=True):
         self.set_camera(self._camera.zoom(factor))
 
     def set_preset(self, name: str) -> None:
-        """One of the views "persp", "top", "front", "side"."""
-        self.set_camera(preset(name, self._camera))
+        """One of the views "persp", "top", "front", "side", fitted to the workspace."""
+        self._set_fitted(preset(name, self._camera))
+
+    def fit_to_workspace(self) -> None:
+        """Keep the camera's direction and projection; fit its target, ρ and D to the workspace
+        (reach circle and workcell) at the widget's size (at the first layout if not yet known)."""
+        self._set_fitted(self._camera)
+
+    def _set_fitted(self, camera: Camera) -> None:
+        width, height = self.size.width, self.size.height
+        if not self.is_mounted or width <= 0 or height <= 0:
+            self._fit_pending = True
+            self.set_camera(camera)
+            return
+        self._fit_pending = False
+        viewport = self._renderer.viewport(width, height, "ascii" if self._ascii else "braille")
+        self._fitted = fit_camera(camera, self._scene.bounds(), viewport)
+        self.set_camera(self._fitted)
+
+    def _still_fitted(self) -> bool:
+        """True while the camera's zoom is the last fit's (only turned since, or never fitted)."""
+        fitted, cam = self._fitted, self._camera
+        return fitted is not None and (cam.rho, cam.D, cam.target) == (fitted.rho, fitted.D, fitted.target)
+
+    def _refit_if_fitted(self) -> None:
+        if self._fit_pending or (self._auto_fit and self._still_fitted()):
+            self._set_fitted(self._camera)
 
     # ------------------------------------------------------------------ actions
     def action_orbit(self, sign: int) -> None:
@@ -247,7 +286,10 @@ class WireframeView(Widget, can_focus=True):
         self.set_preset(name)
 
     def action_reset_camera(self) -> None:
-        self.set_camera(self._home_camera)
+        if self._auto_fit:
+            self._set_fitted(self._home_camera)
+        else:
+            self.set_camera(self._home_camera)
 
     def action_toggle_ascii(self) -> None:
         self.set_ascii(not self._ascii)
@@ -286,9 +328,11 @@ class WireframeView(Widget, can_focus=True):
 
     # ------------------------------------------------------------------ drawing
     def on_mount(self) -> None:
+        self._refit_if_fitted()
         self._invalidate(full=True)
 
     def on_resize(self, event: events.Resize) -> None:
+        self._refit_if_fitted()
         self._invalidate(full=True)
 
     def notify_style_update(self) -> None:

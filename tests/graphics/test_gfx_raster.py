@@ -8,6 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from scara_tui.graphics import Layer
+from scara_tui.graphics.layers import DOTTED, DOTTED_MASK, RANK
 from scara_tui.graphics.raster import (BRAILLE_BASE, Label, changed_spans, line_dots, rasterize_ascii,
                                        rasterize_braille)
 
@@ -71,13 +72,36 @@ def test_each_dot_sets_its_unicode_braille_bit(row, col, bit):
 
 def test_a_full_row_of_dots_makes_full_cells():
     frame = rasterize_braille(np.array([[0.0, y + 0.5, 7.99, y + 0.5] for y in range(4)]),
-                              np.full(4, Layer.GRID, np.uint8), 4, 1)
+                              np.full(4, Layer.WORKCELL, np.uint8), 4, 1)
     assert frame.lines() == ["⣿⣿⣿⣿"]
+
+
+def test_a_dotted_layer_draws_every_other_dot_along_the_major_axis():
+    horizontal = rasterize_braille(np.array([[0.0, 0.5, 7.99, 0.5]]), np.array([Layer.GRID], np.uint8), 4, 1)
+    assert horizontal.lines() == ["⠁⠁⠁⠁"]             # the left column's top dot of each cell
+    vertical = rasterize_braille(np.array([[0.5, 0.0, 0.5, 7.99]]), np.array([Layer.GRID], np.uint8), 1, 2)
+    assert vertical.lines() == ["⠅", "⠅"]             # rows 0 and 2 of each cell
+    # a steep diagonal thins along y, so it keeps one dot in two, evenly
+    steep = rasterize_braille(np.array([[0.5, 0.0, 3.5, 15.99]]), np.array([Layer.GRID], np.uint8), 2, 4)
+    dots = sum(bin(c - BRAILLE_BASE).count("1") for c in steep.codes.ravel() if c != 0x20)
+    assert dots == 8
+    assert set(DOTTED) == {Layer.GRID} and not DOTTED_MASK[[Layer.ROBOT, Layer.WORKCELL]].any()
+
+
+@pytest.mark.parametrize("low, high", [(Layer.GRID, Layer.ROBOT), (Layer.AXIS_X, Layer.WORKCELL),
+                                       (Layer.WORKCELL, Layer.TOOL), (Layer.GRID, Layer.TRACE_ACTUAL)])
+def test_a_lower_ranked_layer_gives_up_its_dots_in_a_higher_ranked_cell(low, high):
+    # two dots of the same cell, and a third dot of the low layer in the next cell
+    screen = np.array([[0.5, 0.5, 0.5, 0.5], [1.5, 3.5, 1.5, 3.5], [2.5, 0.5, 2.5, 0.5]])
+    frame = rasterize_braille(screen, np.array([high, low, low], np.uint8), 2, 1)
+    assert RANK[low] < RANK[high]
+    assert frame.codes[0, 0] == BRAILLE_BASE + 0x01 and frame.layers[0, 0] == high
+    assert frame.codes[0, 1] == BRAILLE_BASE + 0x01 and frame.layers[0, 1] == low
 
 
 def test_overlapping_layers_take_the_highest_priority_and_merge_dots():
     screen = np.array([[0.5, 0.5, 0.5, 0.5], [1.5, 3.5, 1.5, 3.5]])
-    for order in ([Layer.HIGHLIGHT, Layer.GRID], [Layer.GRID, Layer.HIGHLIGHT]):
+    for order in ([Layer.HIGHLIGHT, Layer.ROBOT], [Layer.ROBOT, Layer.HIGHLIGHT]):
         frame = rasterize_braille(screen, np.array(order, np.uint8), 2, 1)
         assert frame.layers[0, 0] == Layer.HIGHLIGHT
         assert frame.codes[0, 0] == BRAILLE_BASE + 0x01 + 0x80
@@ -122,9 +146,24 @@ def test_ascii_crossings_and_layer_winner():
     frame = _ascii((0.5, 5.5, 10.5, 0.5), (0.5, 0.5, 10.5, 5.5))
     assert "X" in frame.text()
     # a lower layer's direction does not spoil the winner's character
-    frame = _ascii((0.5, 2.5, 11.5, 2.5), (5.5, 0.5, 5.5, 5.5), layers=[Layer.GRID, Layer.HIGHLIGHT])
+    frame = _ascii((0.5, 2.5, 11.5, 2.5), (5.5, 0.5, 5.5, 5.5), layers=[Layer.WORKCELL, Layer.HIGHLIGHT])
     assert frame.lines()[2][5] == "|" and frame.layers[2, 5] == Layer.HIGHLIGHT
-    assert frame.lines()[2][4] == "-" and frame.layers[2, 4] == Layer.GRID
+    assert frame.lines()[2][4] == "-" and frame.layers[2, 4] == Layer.WORKCELL
+
+
+def test_ascii_grid_is_dots_and_never_covers_a_line():
+    frame = _ascii((0.5, 2.5, 11.5, 2.5), (0.5, 0.5, 10.5, 5.5), (5.5, 0.5, 5.5, 5.5),
+                   layers=[Layer.GRID, Layer.GRID, Layer.ROBOT])
+    grid_cells = frame.layers == Layer.GRID
+    assert grid_cells.sum() > 10 and set(frame.codes[grid_cells].tolist()) == {ord(".")}
+    assert set(frame.codes[frame.layers == Layer.ROBOT].tolist()) == {ord("|")}
+
+
+def test_ascii_cell_takes_the_direction_most_of_its_dots_follow():
+    # a long horizontal line and a short diagonal ending in it: the shared cell stays "-"
+    frame = _ascii((0.5, 2.5, 11.5, 2.5), (3.5, 0.5, 5.5, 2.5), (5.5, 2.6, 5.5, 2.6), cols=12, rows=6)
+    row = frame.lines()[2]
+    assert row[5] == "-" and set(row.strip()) == {"-"}
 
 
 def test_ascii_line_is_continuous_cell_by_cell():

@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from scara_tui.graphics import (Camera, Geometry, Layer, Overlays, Renderer, RobotDrawing, Scene, Viewport,
                                 default_scene, load_workcell, preset, project_geometry)
 from scara_tui.graphics.raster import line_dots
+from scara_tui.graphics.scene import FULL_DETAIL, Detail
 
 configs = st.tuples(st.floats(-2.3, 2.3), st.floats(-2.5, 2.5), st.floats(0.0, 0.25), st.floats(-6.0, 6.0))
 
@@ -21,11 +22,14 @@ def _layer_points(geometry: Geometry, layer: int) -> np.ndarray:
     return g.vertices[np.unique(g.edges[g.layers == layer])]
 
 
+details = st.one_of(st.just(FULL_DETAIL), st.floats(-math.pi, math.pi).map(lambda a: Detail(True, a)))
+
+
 @settings(max_examples=60, deadline=None)
-@given(configs)
-def test_the_drawn_tool_tip_and_quill_follow_the_kinematics(robot, q):
+@given(configs, details)
+def test_the_drawn_tool_tip_and_quill_follow_the_kinematics(robot, q, detail):
     q = np.array(q)
-    parts = RobotDrawing(robot).parts(q)
+    parts = RobotDrawing(robot).parts(q, detail)
     x, y, z, roll = robot.fk(q)
     tool = parts["tool"].vertices
     # the finger tips are at the TCP's height, centred on the quill axis
@@ -43,11 +47,11 @@ def test_the_drawn_tool_tip_and_quill_follow_the_kinematics(robot, q):
 
 
 @settings(max_examples=40, deadline=None)
-@given(configs)
-def test_link_bodies_surround_their_joint_axes(robot, q):
+@given(configs, details)
+def test_link_bodies_surround_their_joint_axes(robot, q, detail):
     q = np.array(q)
     frames = robot.link_frames(q)
-    parts = RobotDrawing(robot).parts(q)
+    parts = RobotDrawing(robot).parts(q, detail)
     for name, a, b in (("link1", frames[0], frames[1]), ("link2", frames[1], frames[2])):
         v = parts[name].vertices
         for f in (a, b):
@@ -58,6 +62,31 @@ def test_link_bodies_surround_their_joint_axes(robot, q):
     base = parts["base"].vertices
     assert base[:, 2].min() == 0.0 and base[:, 2].max() == pytest.approx(robot.base_height)
     np.testing.assert_allclose(base[:, :2].mean(axis=0), 0.0, atol=1e-12)
+
+
+def test_small_pictures_draw_the_coarse_robot_with_fewer_edges(robot):
+    scene = Scene(robot, load_workcell())
+    renderer = Renderer()
+    small = Detail.for_view(Camera(), renderer.viewport(44, 17))
+    large = Detail.for_view(Camera(), renderer.viewport(400, 120))
+    assert small.coarse and not large.coarse
+    assert Detail.for_view(Camera(), renderer.viewport(0, 0)) == FULL_DETAIL
+    full, coarse = (RobotDrawing(robot).parts(robot.home(), d) for d in (large, small))
+    for name in ("base", "link1", "link2", "quill"):
+        assert len(coarse[name].edges) < len(full[name].edges), name
+    # the coarse silhouettes of the base face the eye: perpendicular to the line of sight
+    cam = Camera(theta=0.7)
+    side = RobotDrawing(robot).parts(robot.home(), Detail.for_view(cam, renderer.viewport(44, 17)))
+    verticals = side["base"].vertices[side["base"].edges]
+    verticals = verticals[np.isclose(verticals[:, 0, 2], 0.0) & np.isclose(verticals[:, 1, 2], robot.base_height)]
+    assert len(verticals) == 2
+    feet = verticals[:, 0, :2]
+    np.testing.assert_allclose(feet @ [math.cos(0.7), math.sin(0.7)], 0.0, atol=0.05 * np.abs(feet).max())
+    # the renderer picks the detail; the scene keeps it until another one is asked for
+    renderer.render_scene(scene, Camera(), 44, 17)
+    assert scene.detail.coarse
+    renderer.render_scene(scene, Camera(), 400, 120)
+    assert not scene.detail.coarse
 
 
 def test_moving_the_robot_changes_the_version_and_the_frame(robot):

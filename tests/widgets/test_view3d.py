@@ -9,7 +9,7 @@ import pytest
 from textual import events
 from textual.app import App, ComposeResult
 
-from scara_tui.graphics import Camera, CameraError, Layer, Renderer, preset
+from scara_tui.graphics import Camera, CameraError, Layer, Renderer, fit_camera, preset
 from scara_tui.widgets.view3d import WireframeView
 
 
@@ -59,7 +59,8 @@ async def test_keys_move_the_camera_and_post_messages(robot):
         await pilot.press("0")
         assert view.camera == start
         await pilot.pause()
-        assert len(app.cameras) == 7 and app.cameras[-1] == start   # one message per move
+        # the first message is the fit at the first layout, then one per move
+        assert len(app.cameras) == 8 and app.cameras[0] == start and app.cameras[-1] == start
 
 
 async def test_mouse_drag_orbits_and_wheel_zooms(robot):
@@ -127,6 +128,61 @@ async def test_a_small_motion_refreshes_only_the_changed_cells(robot):
         view.set_configuration(robot.home())
         await pilot.pause()
         assert view.frames_drawn == drawn + 2
+
+
+def _extent(frame, layers):
+    rows, cols = np.nonzero(np.isin(frame.layers, layers))
+    return rows.min(), rows.max(), cols.min(), cols.max()
+
+
+@pytest.mark.parametrize("size", [(72, 18), (44, 17), (30, 20)])
+async def test_the_view_fits_the_workspace_at_its_size(robot, size):
+    app = ViewApp(robot=robot)
+    async with app.run_test(size=size) as pilot:
+        await pilot.pause()
+        view = app.query_one(WireframeView)
+        cols, rows = size
+        drawn = [Layer.ROBOT, Layer.TOOL, Layer.WORKCELL, Layer.GRID, Layer.AXIS_X, Layer.AXIS_Y]
+        top, bottom, left, right = _extent(view.frame, drawn)
+        # the workspace spans most of the limiting side and stays inside the frame
+        assert max((bottom - top + 1) / rows, (right - left + 1) / cols) >= 0.75
+        assert top >= 0 and left >= 0 and bottom < rows and right < cols
+        assert app.cameras and app.cameras[0] == view.camera
+
+
+async def test_resizes_refit_until_the_user_zooms_and_presets_always_fit(robot):
+    app = ViewApp(robot=robot)
+    async with app.run_test(size=(72, 18)) as pilot:
+        await pilot.pause()
+        view = app.query_one(WireframeView)
+        wide = view.camera
+        await pilot.resize_terminal(40, 30)
+        await pilot.pause()
+        tall = view.camera
+        assert tall != wide and tall == fit_camera(wide, view.scene.bounds(), Renderer().viewport(40, 30))
+        view.focus()
+        await pilot.press("plus")
+        zoomed = view.camera
+        await pilot.resize_terminal(72, 18)
+        await pilot.pause()
+        assert view.camera == zoomed                     # a zoom the user chose is kept
+        await pilot.press("2")
+        top = view.camera
+        assert top.projection == "orthographic" and top.D != zoomed.D
+        await pilot.press("0")                           # reset: the start direction, fitted
+        assert view.camera == wide
+
+
+async def test_fit_false_keeps_the_given_camera(robot):
+    given = Camera(rho=1.0, D=1.0)
+    app = ViewApp(robot=robot, camera=given, fit=False)
+    async with app.run_test(size=(60, 20)) as pilot:
+        await pilot.pause()
+        view = app.query_one(WireframeView)
+        assert view.camera == given and app.cameras == []
+        view.focus()
+        await pilot.press("right", "0")
+        assert view.camera == given
 
 
 async def test_default_robot_and_no_workcell():
