@@ -51,23 +51,32 @@ _DIRECTION_INDEX[[_H, _V, _SLASH, _BACK, _POINT]] = np.arange(5)
 _DIRECTION_CODES = np.array([ord(c) for c in "-|/\\."], dtype=np.uint32)
 
 
+def _special_codes() -> NDArray[np.uint32]:
+    # By the 4-bit set of line directions present (H 1, V 2, / 4, \\ 8): "+" for H and V
+    # alone, "X" for / and \\ alone, 0 for "take the majority".
+    table = np.zeros(16, dtype=np.uint32)
+    table[1 | 2] = ord("+")
+    table[4 | 8] = ord("X")
+    return table
+
+
+_SPECIAL_CODES = _special_codes()
+_BIT_WEIGHTS = np.array([1, 2, 4, 8], dtype=np.int64)
+
+
 def _ascii_codes(counts: NDArray[np.int64]) -> NDArray[np.uint32]:
-    """A character per cell from its dots' counts per direction (cells, 5).
+    """A character per cell from its dots' counts per direction (cells, 5: H, V, /, \\, point).
 
     The direction with most dots wins, so a line touching another keeps its own character;
     only a plain crossing of ``-`` and ``|`` (or of ``/`` and ``\\``) with no other direction
     gives ``+`` (or ``X``). A point shows only in a cell with no line.
     """
     lines = counts[:, :4]
-    best = np.argmax(lines, axis=1)
-    codes = _DIRECTION_CODES[best]
-    present = lines > 0
-    any_line = present.any(axis=1)
-    plus = present[:, 0] & present[:, 1] & ~present[:, 2] & ~present[:, 3]
-    cross = present[:, 2] & present[:, 3] & ~present[:, 0] & ~present[:, 1]
-    codes[plus] = ord("+")
-    codes[cross] = ord("X")
-    codes[~any_line] = np.where(counts[~any_line, 4] > 0, ord("."), SPACE)
+    present = (lines > 0).astype(np.int64) @ _BIT_WEIGHTS
+    codes = _DIRECTION_CODES[np.argmax(lines, axis=1)]
+    special = _SPECIAL_CODES[present]
+    np.copyto(codes, special, where=special > 0)
+    codes[present == 0] = np.where(counts[present == 0, 4] > 0, ord("."), SPACE)
     return codes
 
 
@@ -326,7 +335,8 @@ def rasterize_ascii(screen: NDArray[np.float64], layer: NDArray[np.uint8], cols:
         direction = _DIRECTION_INDEX[ascii_directions(screen, dot_width, dot_height)][segment]
         winner = flat_layers[cell] == dot_layers
         counts = np.bincount(cell[winner] * 5 + direction[winner], minlength=ncell * 5).reshape(ncell, 5)
-        frame.codes.reshape(ncell)[:] = _ascii_codes(counts)
+        touched = np.flatnonzero(flat_layers)
+        frame.codes.reshape(ncell)[touched] = _ascii_codes(counts[touched])
         for fixed_layer, char in ASCII_FIXED.items():
             frame.codes.reshape(ncell)[flat_layers == fixed_layer] = ord(char)
     _place_labels(frame, labels, 1.0, 1.0)
