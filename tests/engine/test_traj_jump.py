@@ -122,3 +122,25 @@ def test_refusals():
         jump_move(ROBOT, q0, [0.3, 0.3, 0.15, 0.0], clearance_z=float("nan"))
     with pytest.raises(MotionArgumentError, match="fraction"):
         jump_move(ROBOT, q0, [0.3, 0.3, 0.15, 0.0], clearance_z=0.3, speed_fraction=0)
+
+
+def test_joint_space_acceleration_check_refuses_what_the_robot_cannot_do():
+    """A gate motion planned for a robot with 4x the acceleration limits is refused for ROBOT."""
+    from dataclasses import replace
+    from scara_tui.engine.trajectory import Trajectory
+    from scara_tui.engine.trajectory.checks import check_joint_accelerations
+    brisk = replace(ROBOT, joints=tuple(replace(j, max_acceleration=4 * j.max_acceleration) for j in ROBOT.joints))
+    q0 = ROBOT.ik([0.4, -0.2, 0.15, 0.0])
+    fast = jump_move(brisk, q0, [0.3, 0.3, 0.15, 1.0], clearance_z=0.25, label="line 7")
+    check_joint_accelerations(fast, what="jump move")              # fine for the robot it is for
+    borrowed = Trajectory(ROBOT, fast.path, fast.segments)
+    with pytest.raises(PlanningError, match="acceleration") as info:
+        check_joint_accelerations(borrowed, what="jump move")
+    err = info.value
+    # it names the first moment the joint accelerates beyond its limit: before, all is within
+    times = check_times(borrowed.duration, borrowed.path.breaks)
+    before = borrowed.sample(times[times < err.time - 1e-9]).qdd
+    assert np.all(np.abs(before) <= ROBOT.qdd_max * (1 + 1e-6))
+    after = borrowed.sample([err.time + 1e-6]).qdd[0]
+    assert err.joint is not None and abs(after[err.joint]) > ROBOT.qdd_max[err.joint]
+    assert "line 7" in str(err) and f"t = {err.time:.3f} s" in str(err)

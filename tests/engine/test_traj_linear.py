@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import re
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -201,8 +203,9 @@ def test_refuses_a_path_through_the_stretched_out_singularity():
     ok = linear_path(ROBOT, [p0, p0 + (p1 - p0) * 0.5], speed=0.02)
     assert np.all(ROBOT.singularity_measure(ok.sample(np.linspace(0, ok.duration, 200)).q)
                   >= SINGULARITY_THRESHOLD)
-    # faster, the joint rates blow up before the threshold is reached: both are named
-    with pytest.raises(PlanningError, match=r"joint 2 \(θ2\) speed .* later, .* singularity") as info:
+    # faster, the joint rates and accelerations blow up before the threshold is reached: both
+    # the first limit passed and the singularity are named
+    with pytest.raises(PlanningError, match=r"joint 2 \(θ2\) (speed|acceleration) .* later, .* singularity") as info:
         linear_path(ROBOT, [p0, p1], speed=0.1)
     assert info.value.joint == 1
 
@@ -234,14 +237,96 @@ def test_refuses_a_path_below_the_stroke():
 
 
 def test_refuses_joint_speed_over_the_limit():
-    p0 = np.array([0.4, 0.0, 0.3, 0.0])
-    with pytest.raises(PlanningError, match=r"joint 4 \(θ4\) speed") as info:
-        linear_path(ROBOT, [p0, p0 + [0, 0, 0, 3.0]], roll_speed=2 * ROBOT.qd_max[3],
-                    roll_accel=10 * ROBOT.qdd_max[3])
-    assert info.value.joint == 3
+    # within the quill's acceleration limit, but the stroke is long enough to pass its speed limit
+    accel = 0.99 * ROBOT.qdd_max[2]
     with pytest.raises(PlanningError, match=r"joint 3 \(d3\) speed") as info:
-        linear_path(ROBOT, [[0.4, 0.0, 0.35, 0.0], [0.4, 0.0, 0.12, 0.0]], speed=2.0, accel=50.0)
+        linear_path(ROBOT, [[0.4, 0.0, 0.35, 0.0], [0.4, 0.0, 0.12, 0.0]], speed=2.0, accel=accel)
     assert info.value.joint == 2
+
+
+def relaxed(factor):
+    """The robot with every joint's speed and acceleration limit multiplied by ``factor``."""
+    return replace(ROBOT, joints=tuple(replace(j, max_velocity=j.max_velocity * factor,
+                                               max_acceleration=j.max_acceleration * factor)
+                                       for j in ROBOT.joints))
+
+
+#: ROBOT's default roll limits, given explicitly so that a relaxed robot plans the same path
+ROLL = {"roll_speed": 0.5 * ROBOT.qd_max[3], "roll_accel": 0.5 * ROBOT.qdd_max[3]}
+
+
+def reported_acceleration(message):
+    """The acceleration (SI) quoted in a refusal: '... acceleration 8185.1°/s² exceeds ...'."""
+    match = re.search(r"acceleration ([0-9.]+) ?(°|mm)/s² exceeds", message)
+    value = float(match.group(1))
+    return value / 1000.0 if match.group(2) == "mm" else math.radians(value)
+
+
+def test_refuses_joint_acceleration_over_the_limit():
+    """SPEEDS 500 / ACCELS 50000 / GO XY(350,0,200,0) / MOVE XY(350,60,200,0): θ1 needs ~7x its limit."""
+    poses = [[0.35, 0.0, 0.2, 0.0], [0.35, 0.06, 0.2, 0.0]]
+    with pytest.raises(PlanningError, match=r"joint 1 \(θ1\) acceleration") as info:
+        linear_path(ROBOT, poses, speed=0.5, accel=50.0, label="line 4", **ROLL)
+    err = info.value
+    message = str(err)
+    assert err.joint == 0 and err.time is not None and f"t = {err.time:.3f} s" in message
+    assert "line 4" in message and "x=350.0 mm" in message and "ACCELS" in message
+    # the same path planned for a robot with looser limits: its q̈ there is what was reported
+    loose = linear_path(relaxed(100.0), poses, speed=0.5, accel=50.0, **ROLL)
+    qdd = loose.sample([err.time]).qdd[0]
+    assert abs(qdd[0]) > ROBOT.qdd_max[0]
+    assert reported_acceleration(message) == pytest.approx(abs(qdd[0]), rel=1e-3)
+    # ... and it is the derivative of the joint rates (q̈ = J⁻¹(ẍ − J̇q̇) is not a formula slip)
+    h = 1e-6
+    rates = loose.sample([err.time + h, err.time + 2 * h]).qd
+    assert (rates[1, 0] - rates[0, 0]) / h == pytest.approx(qdd[0], rel=1e-3)
+    # gentler, the same line plans
+    assert linear_path(ROBOT, poses, speed=0.5, accel=3.0).duration > 0
+
+
+def test_acceleration_refusal_names_the_cause_and_its_advice_works():
+    # a fast line passing the base: the arm's turning (J̇q̇, from the speed) needs the acceleration
+    line = [[0.2, -0.45, 0.2, 0.0], [0.2, 0.45, 0.2, 0.0]]
+    with pytest.raises(PlanningError, match="acceleration") as info:
+        linear_path(ROBOT, line, speed=1.2, accel=5.0, **ROLL)
+    assert "tool's speed" in str(info.value) and "SPEEDS" in str(info.value)
+    with pytest.raises(PlanningError, match="tool's speed"):       # a gentler start does not help
+        linear_path(ROBOT, line, speed=1.2, accel=5.0 / 4, **ROLL)
+    assert linear_path(ROBOT, line, speed=0.7, accel=5.0, **ROLL).duration > 0   # a lower speed does
+    # the same line accelerating harder: now the tool's acceleration is the cause
+    with pytest.raises(PlanningError, match="tool's acceleration") as info:
+        linear_path(ROBOT, line, speed=1.2, accel=8.0, **ROLL)
+    assert "ACCELS" in str(info.value)
+    with pytest.raises(PlanningError, match="tool's acceleration"):   # a lower speed does not help
+        linear_path(ROBOT, line, speed=0.7, accel=8.0, **ROLL)
+    # at the start of a hard-accelerating line the rates are zero: it is the tool's acceleration
+    with pytest.raises(PlanningError, match="acceleration") as info:
+        linear_path(ROBOT, [[0.35, 0.0, 0.2, 0.0], [0.35, 0.06, 0.2, 0.0]], speed=0.5, accel=50.0)
+    assert "tool's acceleration" in str(info.value)
+    # a roll too brisk for joint 4
+    p0 = np.array([0.4, 0.0, 0.3, 0.0])
+    with pytest.raises(PlanningError, match=r"joint 4 \(θ4\) acceleration") as info:
+        linear_path(ROBOT, [p0, p0 + [0, 0, 0, 3.0]], roll_accel=10 * ROBOT.qdd_max[3])
+    assert info.value.joint == 3 and info.value.time == pytest.approx(0.0)
+
+
+@settings(max_examples=50, deadline=None)
+@given(via_lists, st.floats(0.05, 1.5), st.floats(0.5, 30.0))
+def test_planned_paths_respect_the_joint_acceleration_limits(poses, speed, accel):
+    assume(distinct(poses))
+    try:
+        traj = linear_path(ROBOT, poses, speed=speed, accel=accel, **ROLL)
+    except PlanningError as err:
+        if "acceleration" not in str(err):
+            return
+        # a refusal for acceleration is real: the looser robot's q̈ there is over the limit
+        loose = linear_path(relaxed(1000.0), poses, speed=speed, accel=accel, **ROLL)
+        qdd = loose.sample([err.time]).qdd[0]
+        assert abs(qdd[err.joint]) > ROBOT.qdd_max[err.joint]
+        return
+    s = traj.sample(np.linspace(0.0, traj.duration, 4001))
+    # the check samples every millisecond: allow for a peak between two of its samples
+    assert np.all(np.abs(s.qdd) <= ROBOT.qdd_max * 1.01)
 
 
 def test_refuses_a_hand_flip_and_a_wrong_start():

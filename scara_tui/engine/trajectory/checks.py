@@ -1,4 +1,5 @@
-"""Feasibility checks of planned motions: workspace, singularities, joint position and speed.
+"""Feasibility checks of planned motions: workspace, singularities, joint position, speed and
+acceleration.
 
 Checks sample the motion densely (every :data:`CHECK_STEP` s plus every piece boundary) in one
 vectorised evaluation (one inverse-kinematics call over the whole path), and raise
@@ -19,7 +20,7 @@ from ..kinematics import wrap_angle
 
 if TYPE_CHECKING:
     from ..robot import Robot
-    from .base import Trajectory
+    from .base import Sample, Trajectory
 
 #: A Cartesian path is refused where |sin θ2| (``Robot.singularity_measure``) drops below this:
 #: within about 2.9° of the stretched-out (θ2 = 0) or folded (θ2 = ±180°) arm, where J is
@@ -39,6 +40,7 @@ _WORKSPACE = {
 }
 _POSITION_TOL = 1e-9
 _SPEED_TOL = 1e-6
+_ACCEL_TOL = 1e-6
 
 
 def describe_pose(pose: NDArray[np.float64]) -> str:
@@ -47,9 +49,9 @@ def describe_pose(pose: NDArray[np.float64]) -> str:
             f"z={pose[2] * 1000:.1f} mm, roll={math.degrees(float(wrap_angle(pose[3]))):.1f}°)")
 
 
-def describe_joint_value(joint: int, value: float, rate: bool = False) -> str:
-    """A joint value (or rate) in mm or degrees with its unit."""
-    unit = ("mm" if joint == 2 else "°") + ("/s" if rate else "")
+def describe_joint_value(joint: int, value: float, rate: bool = False, accel: bool = False) -> str:
+    """A joint value (or rate, or acceleration) in mm or degrees with its unit."""
+    unit = ("mm" if joint == 2 else "°") + ("/s²" if accel else "/s" if rate else "")
     scale = 1000.0 if joint == 2 else math.degrees(1.0)
     return f"{value * scale:.1f} {unit}" if joint == 2 else f"{value * scale:.1f}{unit}"
 
@@ -101,6 +103,10 @@ def check_trajectory(trajectory: "Trajectory", *, what: str, label: object = Non
         Also refuse singularities (|sin θ2| < :data:`SINGULARITY_THRESHOLD`), hand flips (θ2
         changing sign) and θ1 wrapping through ±180° — for paths planned in world coordinates.
 
+    Joint speeds and accelerations are checked against ``robot.qd_max`` and ``robot.qdd_max``
+    (on a world-space path q̈ = J⁻¹(ẍ − J̇q̇) grows with both the tool's acceleration and,
+    through J̇q̇, its speed).
+
     Raises
     ------
     PlanningError
@@ -108,8 +114,8 @@ def check_trajectory(trajectory: "Trajectory", *, what: str, label: object = Non
     """
     robot = trajectory.robot
     times = check_times(trajectory.duration, trajectory.path.breaks)
-    sample, codes = trajectory._evaluate(times, accelerations=False)
-    q, qd = sample.q, sample.qd
+    sample, codes = trajectory._evaluate(times)
+    q, qd, qdd = sample.q, sample.qd, sample.qdd
     found: list[tuple[int, int | None, str]] = []
 
     def first(mask: NDArray[np.bool_]) -> int | None:
@@ -170,6 +176,19 @@ def check_trajectory(trajectory: "Trajectory", *, what: str, label: object = Non
             detail += f"; later, at t = {times[structural[0]]:.3f} s, {structural[2]}"
         found.append((i, j, detail))
 
+    qdd_max = robot.qdd_max
+    # "not (a <= b)" also catches a NaN acceleration
+    hard = ~(np.abs(qdd) <= qdd_max * (1.0 + _ACCEL_TOL) + 1e-12) & valid[:, None]
+    i = first(np.any(hard, axis=1))
+    if i is not None:
+        j = int(np.flatnonzero(hard[i])[0])
+        detail = (f"{_joint(j)} acceleration {describe_joint_value(j, abs(qdd[i, j]), accel=True)} "
+                  f"exceeds its limit {describe_joint_value(j, qdd_max[j], accel=True)}"
+                  f"{_acceleration_cause(robot, sample, i, j)}")
+        if structural is not None and structural[0] > i:
+            detail += f"; later, at t = {times[structural[0]]:.3f} s, {structural[2]}"
+        found.append((i, j, detail))
+
     if found:
         i, j, detail = min(found, key=lambda f: f[0])
         t = float(times[i])
@@ -177,3 +196,55 @@ def check_trajectory(trajectory: "Trajectory", *, what: str, label: object = Non
             label = trajectory.segments[int(sample.segment[i])].label
         raise PlanningError(f"{_prefix(what, label)}: at t = {t:.3f} s, "
                             f"{describe_pose(sample.pose[i])}: {detail}", time=t, joint=j)
+
+
+def _acceleration_cause(robot: "Robot", sample: "Sample", i: int, j: int) -> str:
+    """Which of the tool's acceleration and its speed makes joint j's q̈ too large at sample i.
+
+    On a world-space path q̈ = J⁻¹ẍ − J⁻¹J̇q̇: the first part scales with the tool's
+    acceleration, the second with the square of its speed.
+    """
+    from .base import _solve
+    q, qd = sample.q[i:i + 1], sample.qd[i:i + 1]
+    jac = robot.jacobian(q)
+    from_accel = float(_solve(jac, sample.pose_dd[i:i + 1])[0, j])
+    from_speed = float(-_solve(jac, np.einsum("nij,nj->ni", robot.jacobian_dot(q, qd), qd))[0, j])
+    if not (math.isfinite(from_accel) and math.isfinite(from_speed)):
+        return ": lower the tool's acceleration (ACCELS) or speed (SPEEDS) on this path"
+    if abs(from_speed) > abs(from_accel):
+        return (": most of it comes from the tool's speed (the arm turning): lower the path's speed "
+                "(SPEEDS), or its acceleration (ACCELS)")
+    return (": most of it comes from the tool's acceleration: lower the path's acceleration (ACCELS), "
+            "or its speed (SPEEDS)")
+
+
+def check_joint_accelerations(trajectory: "Trajectory", *, what: str, label: object = None) -> None:
+    """Refuse a joint-space motion whose joint accelerations exceed ``robot.qdd_max``.
+
+    A joint-space piece is a quadratic in time, so its q̈ is constant: each piece is checked
+    exactly, without sampling. World-space pieces are left to :func:`check_trajectory`.
+
+    Raises
+    ------
+    PlanningError
+        For the earliest piece over a limit, naming its start time, pose and joint.
+    """
+    robot = trajectory.robot
+    path = trajectory.path
+    qdd = 2.0 * path.coef[:, 2]
+    qdd_max = robot.qdd_max
+    hard = ~(np.abs(qdd) <= qdd_max * (1.0 + _ACCEL_TOL) + 1e-12) & ~trajectory._world[:, None]
+    pieces = np.flatnonzero(np.any(hard, axis=1))
+    if pieces.size == 0:
+        return
+    k = int(pieces[0])
+    j = int(np.flatnonzero(hard[k])[0])
+    t = float(path.breaks[k])
+    sample = trajectory.sample([t])
+    if label is None:
+        label = trajectory.segments[int(sample.segment[0])].label
+    raise PlanningError(
+        f"{_prefix(what, label)}: at t = {t:.3f} s, {describe_pose(sample.pose[0])}: {_joint(j)} acceleration "
+        f"{describe_joint_value(j, abs(qdd[k, j]), accel=True)} exceeds its limit "
+        f"{describe_joint_value(j, qdd_max[j], accel=True)}: lower the acceleration (ACCEL)",
+        time=t, joint=j)

@@ -25,7 +25,7 @@ from numpy.typing import ArrayLike
 
 from ..errors import PlanningError, UnreachableError
 from .base import Segment, Trajectory
-from .checks import check_within_limits, describe_pose
+from .checks import check_joint_accelerations, check_within_limits, describe_pose
 from .errors import MotionArgumentError
 from .joint import check_fraction, check_joints, synchronised_profile
 from .lspb import Piecewise, fastest_trapezoid, join, merge
@@ -125,4 +125,6 @@ def jump_move(robot: "Robot", q_start: ArrayLike, pose_goal: ArrayLike, *, hand:
                      descent.piecewise(d3_clear)])
     total = t_descent + descent.duration
     path = merge([(vertical, 0.0, [2]), (across, t_across, _HORIZONTAL)], 4, total)
-    return Trajectory(robot, path, [Segment(0.0, path.duration, "jump", label)])
+    traj = Trajectory(robot, path, [Segment(0.0, path.duration, "jump", label)])
+    check_joint_accelerations(traj, what=what, label=label)
+    return traj
