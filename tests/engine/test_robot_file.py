@@ -131,4 +131,9 @@ def test_mutating_any_key_is_valid_or_a_located_error(keys, value):
     try:
         robot_from_mapping(mutated(keys, value), "m.yaml")
     except RobotFileError as exc:
-        assert exc.key.startswith(keys[0])
+        if keys[:2] in (("geometry", "link1_mm"), ("geometry", "link2_mm")) and "centre of mass" in exc.message:
+            # a shortened link can leave its (unchanged) centre of mass beyond its end: the error
+            # names that centre of mass
+            assert exc.key == f"links.{keys[1].removesuffix('_mm')}.com_mm" and "length" in exc.message
+        else:
+            assert exc.key.startswith(keys[0])
