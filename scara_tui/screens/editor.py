@@ -39,6 +39,7 @@ class EditorScreen(Screen):
     """The editor of the workspace's programs and text files."""
 
     CSS_PATH = "editor.tcss"
+    AUTO_FOCUS = "#edit-text"
     BINDINGS = [
         Binding("ctrl+s", "save", "Save", id="edit.save"),
         Binding("f8", "check", "Check", id="edit.check"),

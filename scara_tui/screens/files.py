@@ -39,6 +39,7 @@ class FilesScreen(Screen):
     """The file manager."""
 
     CSS_PATH = "files.tcss"
+    AUTO_FOCUS = "#files-table"
     BINDINGS = [
         Binding("enter", "open", "Open", id="files.open"),
         Binding("n", "new", "New", id="files.new"),

@@ -1,0 +1,248 @@
+"""Driving a real terminal for the end-to-end tests: tmux (send-keys, capture-pane) and a
+throwaway OpenSSH server on a loopback port. Not a test module."""
+
+from __future__ import annotations
+
+import os
+import re
+import shlex
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+import uuid
+from collections.abc import Callable
+from pathlib import Path
+
+import pytest
+
+#: How long to wait for something to appear on the screen (s).
+SCREEN_TIMEOUT = 20.0
+EXIT_MARK = "[scara-tui e2e: command exited "
+
+UTF8_ENV = {"LANG": "C.UTF-8", "LC_ALL": "C.UTF-8"}
+
+
+def require_tool(name: str, *candidates: str) -> str:
+    """The path of a tool, or skip the test saying why."""
+    for candidate in (name, *candidates):
+        found = shutil.which(candidate) or (candidate if os.path.isabs(candidate) and os.access(candidate, os.X_OK) else None)
+        if found:
+            return found
+    pytest.skip(f"{name} is not installed (.ci/run installs it with apt-get: tmux, openssh-server, "
+                f"openssh-client); this end-to-end test needs it")
+
+
+def app_command(workspace: Path) -> list[str]:
+    """The real application on ``workspace``, run by this test's interpreter."""
+    return [sys.executable, "-m", "scara_tui", str(workspace)]
+
+
+class Tmux:
+    """One tmux session on a private server socket, 80 x 24 by default.
+
+    Parameters
+    ----------
+    command : list of str
+        What runs in the pane; when it ends the pane prints ``EXIT_MARK<code>]`` and stays.
+    """
+
+    def __init__(self, command: list[str], width: int = 80, height: int = 24,
+                 env: dict[str, str] | None = None) -> None:
+        self.tmux = require_tool("tmux")
+        self.socket = f"scara-e2e-{uuid.uuid4().hex[:10]}"
+        self.name = "e2e"
+        self.env = {**os.environ, **UTF8_ENV, **(env or {})}
+        self.env.pop("TMUX", None)
+        shell_line = f"{shlex.join(command)}; echo \"{EXIT_MARK}$?]\"; sleep 3600"
+        self._run("new-session", "-d", "-s", self.name, "-x", str(width), "-y", str(height),
+                  "sh", "-c", shell_line)
+        self._run("set-option", "-t", self.name, "status", "off")
+
+    def _run(self, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+        return subprocess.run([self.tmux, "-u", "-L", self.socket, *args], env=self.env, check=check,
+                              capture_output=True, text=True, timeout=30)
+
+    def keys(self, *keys: str) -> None:
+        """Press keys by tmux name (``F2``, ``C-s``, ``Enter``, ``Escape``, ``Down``...)."""
+        for key in keys:
+            self._run("send-keys", "-t", self.name, key)
+
+    def type(self, text: str) -> None:
+        """Type literal text."""
+        self._run("send-keys", "-t", self.name, "-l", text)
+
+    def screen(self) -> str:
+        """The pane's text now."""
+        return self._run("capture-pane", "-p", "-t", self.name).stdout
+
+    def wait_for(self, expected: str | re.Pattern[str] | Callable[[str], bool],
+                 timeout: float = SCREEN_TIMEOUT, what: str | None = None) -> str:
+        """Poll the screen until ``expected`` (text, regex or predicate) shows; returns the screen.
+
+        Fails the test with the last screen when it does not show within ``timeout`` seconds.
+        """
+        if isinstance(expected, str):
+            test = lambda screen: expected in screen  # noqa: E731
+        elif isinstance(expected, re.Pattern):
+            test = lambda screen: expected.search(screen) is not None  # noqa: E731
+        else:
+            test = expected
+        deadline = time.monotonic() + timeout
+        screen = ""
+        while time.monotonic() < deadline:
+            screen = self.screen()
+            if test(screen):
+                return screen
+            time.sleep(0.1)
+        pytest.fail(f"waited {timeout:.0f} s for {what or expected!r}; the screen shows:\n{screen}")
+
+    def exit_code(self, timeout: float = SCREEN_TIMEOUT) -> int:
+        """Wait for the pane's command to end; its exit status."""
+        screen = self.wait_for(EXIT_MARK, timeout, "the command to end")
+        return int(screen.split(EXIT_MARK, 1)[1].split("]", 1)[0])
+
+    def kill(self) -> None:
+        self._run("kill-server", check=False)
+
+
+def free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
+        sock.bind(("127.0.0.1", 0))
+        return int(sock.getsockname()[1])
+
+
+class SshServer:
+    """An OpenSSH server on 127.0.0.1 with a throwaway host key that lets this user in with a
+    throwaway key; everything lives in ``folder``."""
+
+    def __init__(self, folder: Path) -> None:
+        self.sshd = require_tool("sshd", "/usr/sbin/sshd")
+        self.ssh = require_tool("ssh")
+        keygen = require_tool("ssh-keygen")
+        self.folder = folder
+        folder.mkdir(parents=True, exist_ok=True)
+        self.host_key = folder / "host_ed25519"
+        self.user_key = folder / "user_ed25519"
+        for key in (self.host_key, self.user_key):
+            subprocess.run([keygen, "-q", "-t", "ed25519", "-N", "", "-f", str(key)], check=True,
+                           capture_output=True, timeout=30)
+        (folder / "authorized_keys").write_text(Path(f"{self.user_key}.pub").read_text())
+        self.port = free_port()
+        self.user = _user_name()
+        self.log = folder / "sshd.log"
+        config = folder / "sshd_config"
+        config.write_text("\n".join([
+            f"Port {self.port}", "ListenAddress 127.0.0.1", f"HostKey {self.host_key}",
+            f"PidFile {folder / 'sshd.pid'}", f"AuthorizedKeysFile {folder / 'authorized_keys'}",
+            "StrictModes no", "UsePAM no", "PubkeyAuthentication yes", "PasswordAuthentication no",
+            "KbdInteractiveAuthentication no", "PermitRootLogin yes", "PrintMotd no", "PrintLastLog no",
+            "AcceptEnv LANG LC_*", "ClientAliveInterval 0", "LogLevel VERBOSE", "",
+        ]))
+        _privilege_separation_folder()
+        self.process = subprocess.Popen([self.sshd, "-D", "-e", "-f", str(config)],
+                                        stdout=subprocess.DEVNULL, stderr=open(self.log, "w"))
+        self._wait_until_listening()
+
+    def _wait_until_listening(self, timeout: float = 15.0) -> None:
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if self.process.poll() is not None:
+                pytest.fail(f"sshd stopped at once: {self.log.read_text()[-2000:]}")
+            try:
+                with socket.create_connection(("127.0.0.1", self.port), timeout=0.5):
+                    return
+            except OSError:
+                time.sleep(0.1)
+        pytest.fail(f"sshd did not listen on port {self.port}: {self.log.read_text()[-2000:]}")
+
+    def client_command(self, remote: list[str], pid_file: Path) -> list[str]:
+        """``ssh -t`` running ``remote`` on this server; the client's pid is written to ``pid_file``."""
+        ssh = [self.ssh, "-t", "-F", "/dev/null", "-i", str(self.user_key), "-p", str(self.port),
+               "-o", "StrictHostKeyChecking=no", "-o", "UserKnownHostsFile=/dev/null",
+               "-o", "IdentitiesOnly=yes", "-o", "BatchMode=yes", "-o", "LogLevel=ERROR",
+               "-o", "ServerAliveInterval=0", f"{self.user}@127.0.0.1", shlex.join(remote)]
+        return ["sh", "-c", f"echo $$ > {shlex.quote(str(pid_file))}; exec {shlex.join(ssh)}"]
+
+    def stop(self) -> None:
+        if self.process.poll() is None:
+            self.process.terminate()
+            try:
+                self.process.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+                self.process.wait(timeout=10)
+
+
+def _user_name() -> str:
+    import pwd
+
+    return pwd.getpwuid(os.getuid()).pw_name
+
+
+def _privilege_separation_folder() -> None:
+    """sshd (as root) refuses to start without its privilege separation folder /run/sshd,
+    which the distribution's service unit normally creates; make it when it is missing."""
+    folder = Path("/run/sshd")
+    if os.getuid() != 0 or folder.is_dir():
+        return
+    try:
+        folder.mkdir(mode=0o755, parents=True)
+    except OSError as exc:
+        pytest.skip(f"sshd needs {folder} and it cannot be created: {exc.strerror}")
+
+
+def remote_app_command(workspace: Path, pid_file: Path) -> list[str]:
+    """What the SSH session runs: the app with the environment it needs, its pid recorded."""
+    python = sys.executable
+    path = f"{Path(python).parent}:/usr/local/bin:/usr/bin:/bin"
+    inner = (f"echo $$ > {shlex.quote(str(pid_file))}; cd {shlex.quote(str(workspace))}; "
+             f"exec env PATH={shlex.quote(path)} LANG=C.UTF-8 LC_ALL=C.UTF-8 "
+             f"TERM=\"${{TERM:-xterm-256color}}\" "
+             f"{shlex.join([python, '-m', 'scara_tui', str(workspace)])}")
+    return ["sh", "-c", inner]
+
+
+def process_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return True
+    return state != "Z"
+
+
+def wait_gone(pid: int, timeout: float = SCREEN_TIMEOUT) -> bool:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if not process_alive(pid):
+            return True
+        time.sleep(0.1)
+    return False
+
+
+def read_pid(path: Path, timeout: float = SCREEN_TIMEOUT) -> int:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        try:
+            text = path.read_text().strip()
+        except OSError:
+            text = ""
+        if text:
+            return int(text)
+        time.sleep(0.05)
+    pytest.fail(f"no pid written to {path}")
+
+
+def kill(pid: int, sig: int = signal.SIGKILL) -> None:
+    try:
+        os.kill(pid, sig)
+    except ProcessLookupError:
+        pass
