@@ -103,6 +103,7 @@ class RawRun:
     over: NDArray[np.bool_]
     diverged: NDArray[np.int64]
     payload_events: tuple[Event, ...]
+    payload_steps: tuple[tuple[int, float, float], ...] = ()   # (sample, mass kg, izz kg·m²) applied
 
 
 def run(plants: Sequence[Robot], configs: Sequence[ControllerConfig], ref: Reference, dt: float,
@@ -133,9 +134,11 @@ def run(plants: Sequence[Robot], configs: Sequence[ControllerConfig], ref: Refer
     bounds = sorted({0, steps, *range(0, steps, CHUNK_STEPS), *(k for k, *_ in changes)})
     pending = list(changes)
     payload_events = []
+    payload_steps = []
     for k0, k1 in zip(bounds[:-1], bounds[1:]):
         while pending and pending[0][0] <= k0:
             _, when, mass, izz = pending.pop(0)
+            payload_steps.append((k0, mass, izz))
             plants = [r.with_payload(mass, izz) for r in plants]
             plant = np.stack([plant_row(r) for r in plants])
             ctrl = np.stack([control_row(r, c) for r, c in zip(plants, configs)])
@@ -155,17 +158,29 @@ def run(plants: Sequence[Robot], configs: Sequence[ControllerConfig], ref: Refer
     for i in np.flatnonzero(diverged >= 0):
         out_q[i, diverged[i] + 1:] = np.nan
         out_v[i, diverged[i] + 1:] = np.nan
-    return RawRun(ref, out_q, out_v, out_tau, out_cmd, flags.astype(bool), diverged, tuple(payload_events))
+    return RawRun(ref, out_q, out_v, out_tau, out_cmd, flags.astype(bool), diverged, tuple(payload_events),
+                  tuple(payload_steps))
+
+
+#: How long (s) before a divergence a saturated actuator counts as its cause.
+SATURATION_WINDOW = 0.05
 
 
 def divergence_message(raw: RawRun, i: int, robot: Robot) -> tuple[float, str]:
-    """(time, message) of robot i's divergence: which joint and by how much."""
+    """(time, message) of robot i's divergence: which joint, by how much, and what to do.
+
+    When an actuator was clipped at its limit just before (within :data:`SATURATION_WINDOW`),
+    or the quill's static load exceeds its force limit, the advice names that actuator;
+    otherwise it suggests the gains, the speed or the step.
+    """
     k = int(raw.diverged[i])
     t = float(raw.ref.t[k])
     q, qd = raw.q[i, k], raw.qd[i, k]
     seg = int(raw.ref.segment[k])
+    head = f"simulation diverged at t = {t:.3f} s (segment {seg})"
+    cause = _actuator_cause(raw, i, _plant_at(raw, robot, k), k)
     if not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
-        return t, f"simulation diverged at t = {t:.3f} s (segment {seg}): the state is no longer finite"
+        return t, f"{head}: the state is no longer finite" + (f"; {cause}" if cause else "")
     pos_bound, vel_bound = divergence_bounds(robot)
     pos_err = np.abs(raw.ref.q[k] - q) / pos_bound
     vel_err = np.abs(raw.ref.qd[k] - qd) / vel_bound
@@ -177,8 +192,51 @@ def divergence_message(raw: RawRun, i: int, robot: Robot) -> tuple[float, str]:
     else:
         what = (f"velocity error {abs(raw.ref.qd[k, j] - qd[j]) * scale:.1f} {unit}/s exceeds 10x the rated "
                 f"speed ({vel_bound[j] * scale:.1f} {unit}/s)")
-    return t, (f"simulation diverged at t = {t:.3f} s (segment {seg}): joint {j + 1} ({JOINT_NAMES[j]}) {what}; "
-               "lower the gains or the speed, or use a smaller dt")
+    advice = cause or "lower the gains or the speed, or use a smaller dt"
+    return t, f"{head}: joint {j + 1} ({JOINT_NAMES[j]}) {what}; {advice}"
+
+
+def _plant_at(raw: RawRun, robot: Robot, k: int) -> Robot:
+    """Robot i's plant at sample k: its payload as the schedule had set it by then."""
+    for step, mass, izz in reversed(raw.payload_steps):
+        if step <= k:
+            return robot.with_payload(mass, izz)
+    return robot
+
+
+def _actuator_cause(raw: RawRun, i: int, plant: Robot, k: int) -> str | None:
+    """Why robot i diverged at sample k if an actuator could not give what was asked, else None.
+
+    An actuator gave way when it was clipped for most of the last :data:`SATURATION_WINDOW`
+    (at least 10 samples) always on the same side; clipping that flips between the two limits
+    is the sampled loop going unstable (gains, step), not a weak actuator.
+    """
+    from .dynamics import lumped_parameters
+    from .result import EFFORT_UNITS
+
+    dt = float(raw.ref.t[1] - raw.ref.t[0]) if raw.ref.t.size > 1 else 1e-3
+    start = max(0, k - max(10, int(round(SATURATION_WINDOW / dt))))
+    applied, commanded = raw.tau[i, start:k], raw.tau_cmd[i, start:k]
+    clipped = raw.over[i, start:k] & (applied != commanded)
+    limit = plant.effort_max
+    weight = lumped_parameters(plant).weight
+    if weight > limit[2] and np.any(clipped[:, 2]):
+        return (f"joint 3 ({JOINT_NAMES[2]}) saturated at {limit[2]:g} {EFFORT_UNITS[2]}: the load "
+                f"({weight:.0f} {EFFORT_UNITS[2]}, {plant.payload.mass:g} kg payload) exceeds the actuator "
+                "— reduce the payload")
+    candidates = []
+    for j in range(4):
+        signs = np.sign(commanded[clipped[:, j], j])
+        if 2 * signs.size >= max(1, k - start) and np.all(signs == signs[0]):
+            candidates.append((signs.size, j))
+    if not candidates:
+        return None
+    _, j = max(candidates)
+    peak = float(np.max(np.abs(commanded[clipped[:, j], j])))
+    unit = EFFORT_UNITS[j]
+    return (f"joint {j + 1} ({JOINT_NAMES[j]}) saturated at {limit[j]:g} {unit} just before "
+            f"(commanded up to {peak:.3g} {unit}): the actuator cannot give what the motion asks — "
+            "slow the motion down (lower its speed and acceleration) or reduce the payload")
 
 
 def row_result(raw: RawRun, i: int, robot: Robot, config: ControllerConfig, dt: float,

@@ -142,6 +142,76 @@ def test_diverging_run_stops_with_time():
     assert "diverged" in str(info.value)
 
 
+def overweight_payload():
+    """A payload whose weight, with the quill and tool, is 60 N more than the quill's force limit."""
+    own = ROBOT.quill_inertia.mass + ROBOT.tool_inertia.mass
+    return (ROBOT.effort_max[2] + 60.0) / ROBOT.gravity - own
+
+
+def go_and_hold(robot):
+    from scara_tui.engine.trajectory import dwell, joint_move
+    q1 = robot.ik([0.35, 0.0, 0.2, 0.0])
+    return joint_move(robot, robot.home(), q1).then(dwell(q1, 2.0, robot=robot))
+
+
+@pytest.mark.parametrize("scheduled", [False, True])
+def test_divergence_from_a_load_beyond_the_quill_names_the_actuator(scheduled):
+    mass = overweight_payload()
+    if scheduled:      # picked up on the way: the plant at the divergence is the one to judge
+        robot, schedule = ROBOT, [(0.3, mass, 0.0)]
+    else:
+        robot, schedule = ROBOT.with_payload(mass, 0.0), []
+    with pytest.raises(SimulationError) as info:
+        simulate(robot, go_and_hold(robot), payload_schedule=schedule)
+    message = str(info.value)
+    weight = ROBOT.gravity * (ROBOT.quill_inertia.mass + ROBOT.tool_inertia.mass + mass)
+    assert f"joint 3 (d3) saturated at {ROBOT.effort_max[2]:g} N" in message
+    assert f"the load ({weight:.0f} N" in message and "reduce the payload" in message
+    assert "gains" not in message and info.value.time > (0.3 if scheduled else 0.0)
+    # the actuator is the cause: unclipped, or with a payload it can hold, the run does not diverge
+    simulate(robot, go_and_hold(robot), ControllerConfig(saturate=False), payload_schedule=schedule)
+    light = ROBOT.effort_max[2] * 0.9 / ROBOT.gravity - ROBOT.quill_inertia.mass - ROBOT.tool_inertia.mass
+    simulate(ROBOT.with_payload(light, 0.0), go_and_hold(ROBOT))
+
+
+def test_unstable_loop_that_saturates_both_ways_still_blames_the_gains_or_step():
+    # ω·dt = 4: the sampled loop is unstable; the clipped efforts flip between the limits
+    with pytest.raises(SimulationError) as info:
+        simulate(ROBOT, GENTLE, ControllerConfig(), dt=0.05)
+    assert "smaller dt" in str(info.value) and "payload" not in str(info.value)
+
+
+def hand_built_divergence(effort):
+    """A RawRun of one robot whose joint 1 applied ``effort`` (clipped at ±40 N·m) until sample 60."""
+    from scara_tui.engine.batch import Reference, RawRun
+    robot = weak_robot(40.0)
+    n = 101
+    t = np.arange(n) * 1e-3
+    ref_q = np.tile(CENTRE, (n, 1))
+    q = ref_q.copy()
+    q[60, 0] += 1.5 * (robot.q_upper[0] - robot.q_lower[0])     # beyond the whole travel
+    tau_cmd = np.zeros((1, n, 4))
+    tau_cmd[0, :60, 0] = effort
+    tau = np.clip(tau_cmd, -robot.effort_max, robot.effort_max)
+    ref = Reference(t, ref_q, np.zeros((n, 4)), np.zeros((n, 4)), np.zeros(n, dtype=np.int64))
+    raw = RawRun(ref, q[None], np.zeros((1, n, 4)), tau, tau_cmd, np.abs(tau_cmd) > robot.effort_max,
+                 np.array([60]), ())
+    return raw, robot
+
+
+def test_divergence_after_one_sided_saturation_names_the_actuator():
+    from scara_tui.engine.batch import divergence_message
+    raw, robot = hand_built_divergence(np.linspace(50.0, 90.0, 60))
+    time, message = divergence_message(raw, 0, robot)
+    assert time == pytest.approx(0.06)
+    assert "joint 1 (θ1) saturated at 40 N·m" in message and "commanded up to 90 N·m" in message
+    assert "gains" not in message
+    # flipping between the limits is an unstable loop, not a weak actuator
+    raw, robot = hand_built_divergence(np.where(np.arange(60) % 2 == 0, 90.0, -90.0))
+    _, message = divergence_message(raw, 0, robot)
+    assert "saturated" not in message and "lower the gains" in message
+
+
 def test_payload_schedule_changes_plant_and_known_model():
     """Picking up 3 kg at t = 0.5 s: a known payload is compensated, an unknown one is not."""
     still = SineReference(CENTRE, np.zeros(4), 0.0, 1.5)
