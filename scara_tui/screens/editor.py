@@ -208,7 +208,7 @@ class EditorScreen(Screen):
         if self.session.program != self.path:
             self.session.program = self.path
             self.app.update_titles()  # type: ignore[attr-defined]
-        self._offer_recovery()
+        self.call_after_refresh(self._offer_recovery)
         self._update_status()
 
     def _offer_recovery(self) -> None:

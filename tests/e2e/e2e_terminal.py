@@ -56,7 +56,10 @@ class Tmux:
         self.name = "e2e"
         self.env = {**os.environ, **UTF8_ENV, **(env or {})}
         self.env.pop("TMUX", None)
-        shell_line = f"{shlex.join(command)}; echo \"{EXIT_MARK}$?]\"; sleep 3600"
+        # After the command (even one killed with the terminal still in the application's
+        # alternate screen), restore the normal screen and line wrap, then print the status.
+        shell_line = (f"{shlex.join(command)}; code=$?; printf '\\033[?1049l\\033[?7h\\033[0m\\n'; "
+                      f"echo \"{EXIT_MARK}$code]\"; sleep 3600")
         self._run("new-session", "-d", "-s", self.name, "-x", str(width), "-y", str(height),
                   "sh", "-c", shell_line)
         self._run("set-option", "-t", self.name, "status", "off")
