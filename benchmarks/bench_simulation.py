@@ -99,6 +99,29 @@ def kernel_only(robots, configs, ref, dt: float) -> float:
     return best_of(go, 5)
 
 
+def memory_of_a_long_run(robot, joint_move) -> None:
+    """Peak traced memory (numpy's allocations) of GO + DELAY 1000 s at dt = 1 ms (1e6 samples)."""
+    import tracemalloc
+
+    from scara_tui.engine import simulate
+    from scara_tui.engine.batch import sample_reference
+    from scara_tui.engine.trajectory import dwell
+
+    q1 = robot.ik([0.35, 0.1, 0.2, 0.0])
+    long = joint_move(robot, robot.home(), q1).then(dwell(q1, 1000.0, robot=robot))
+    print(f"memory, GO + DELAY 1000 ({long.duration:.0f} s at dt = 1 ms):")
+    for label, job in (("sample_reference", lambda: sample_reference(long, 1e-3)),
+                       ("simulate (whole run)", lambda: simulate(robot, long))):
+        tracemalloc.start()
+        start = time.perf_counter()
+        kept = job()
+        elapsed = time.perf_counter() - start
+        held, peak = tracemalloc.get_traced_memory()
+        tracemalloc.stop()
+        del kept
+        print(f"  {label:<22s} peak {peak / 1e6:6.0f} MB, result {held / 1e6:6.0f} MB, {elapsed:.2f} s")
+
+
 def main() -> None:
     from scara_tui.engine import ControllerConfig, integrate, load_robot, simulate, simulate_batch
     from scara_tui.engine.batch import sample_reference
@@ -137,6 +160,8 @@ def main() -> None:
         demo = best_of(plan_and_simulate, 5)
         print(f"demo motion (linear path through 3 vias + joint move, {result.duration:.2f} s): "
               f"plan + simulate {demo * 1e3:.1f} ms -> {result.duration / demo:.0f}x real time")
+
+        memory_of_a_long_run(robot, joint_move)
 
     n, seconds = 1000, 1.0
     robots = [robot.with_payload(m, 0.002 * m) for m in np.linspace(0.0, 3.0, n)]

@@ -42,10 +42,32 @@ class Reference:
     segment: NDArray[np.int64]
 
 
-def sample_reference(trajectory: Any, dt: float) -> Reference:
+#: Samples per chunk when sampling the reference (between chunks: progress and cancel).
+REFERENCE_CHUNK = 20_000
+#: Measured costs (µs, 2-core development machine) of sampling one reference time
+#: (Trajectory.sample_joints, mixed pieces) and of one robot-step of the kernel; they split the
+#: progress bar between sampling and stepping.
+SAMPLE_COST_US = 0.7
+STEP_COST_US = 0.35
+
+
+def sample_reference(trajectory: Any, dt: float, *, progress: Callable[[float], None] | None = None,
+                     cancel: Callable[[], bool] | None = None) -> Reference:
     """Sample ``trajectory`` (anything with ``.duration`` and ``.sample(t)``) every ``dt`` s.
 
-    The grid runs from 0 to the first multiple of dt at or after the duration.
+    The grid runs from 0 to the first multiple of dt at or after the duration. It is sampled in
+    chunks of :data:`REFERENCE_CHUNK` times, through ``trajectory.sample_joints(t)`` when it
+    has one (joints only: far less memory than ``sample``), else ``trajectory.sample(t)``.
+
+    Parameters
+    ----------
+    trajectory : object
+    dt : float
+        s.
+    progress : callable(fraction), optional
+        Called after each chunk with the fraction sampled (0..1].
+    cancel : callable() -> bool, optional
+        Polled before each chunk; True raises :class:`SimulationCancelled`.
     """
     if not (isinstance(dt, (int, float)) and math.isfinite(dt) and 0.0 < dt <= 0.1):
         raise SimulationError(f"time step dt must be in (0, 0.1] s, got {dt!r}")
@@ -53,18 +75,50 @@ def sample_reference(trajectory: Any, dt: float) -> Reference:
     if not (math.isfinite(duration) and duration >= 0.0):
         raise SimulationError(f"trajectory duration must be finite and non-negative, got {duration!r} s")
     steps = max(1, math.ceil(duration / dt - 1e-9))
+    if (steps + 1) * 4 > MAX_RECORDED_VALUES:
+        raise SimulationError(f"{steps + 1} samples is too much to record; use a larger dt or a shorter motion")
     t = np.arange(steps + 1) * dt
-    sample = trajectory.sample(t)
-    arrays = [np.ascontiguousarray(np.asarray(getattr(sample, name), dtype=float)) for name in ("q", "qd", "qdd")]
-    for name, arr in zip(("q", "qd", "qdd"), arrays):
-        if arr.shape != (t.size, 4):
-            raise SimulationError(f"trajectory sample {name!r} has shape {arr.shape}, expected {(t.size, 4)}")
-        if not np.all(np.isfinite(arr)):
-            bad = int(np.argmax(~np.all(np.isfinite(arr), axis=1)))
+    n = t.size
+    names = ("q", "qd", "qdd")
+    arrays = [np.empty((n, 4)) for _ in names]
+    segment = np.zeros(n, dtype=np.int64)
+    sampler = getattr(trajectory, "sample_joints", None) or trajectory.sample
+    for start in range(0, n, REFERENCE_CHUNK):
+        if cancel is not None and cancel():
+            raise SimulationCancelled(f"simulation cancelled while sampling the motion, at t = {t[start]:.3f} s",
+                                      time=float(t[start]))
+        part = slice(start, min(start + REFERENCE_CHUNK, n))
+        sample = sampler(t[part])
+        size = part.stop - part.start
+        for name, out in zip(names, arrays):
+            arr = np.asarray(getattr(sample, name), dtype=float)
+            if arr.shape != (size, 4):
+                raise SimulationError(f"trajectory sample {name!r} has shape {arr.shape}, expected {(size, 4)}")
+            out[part] = arr
+        seg = getattr(sample, "segment", None)
+        if seg is not None:
+            segment[part] = seg
+        if progress is not None:
+            progress(part.stop / n)
+    for name, arr in zip(names, arrays):
+        finite = np.isfinite(arr).all(axis=1)
+        if not finite.all():
+            bad = int(np.argmin(finite))
             raise SimulationError(f"trajectory sample {name!r} is not finite at t = {t[bad]:.3f} s", time=float(t[bad]))
-    segment = getattr(sample, "segment", None)
-    segment = np.zeros(t.size, dtype=np.int64) if segment is None else np.asarray(segment, dtype=np.int64)
     return Reference(t, arrays[0], arrays[1], arrays[2], segment)
+
+
+def progress_split(progress: Callable[[float], None] | None, robots: int
+                   ) -> tuple[Callable[[float], None] | None, Callable[[float], None] | None]:
+    """``progress`` for the sampling and for the stepping, each mapped onto its share of 0..1.
+
+    The shares follow the measured costs (:data:`SAMPLE_COST_US`, :data:`STEP_COST_US`), so
+    the bar moves at an even pace through both.
+    """
+    if progress is None:
+        return None, None
+    share = SAMPLE_COST_US / (SAMPLE_COST_US + robots * STEP_COST_US)
+    return (lambda f: progress(share * f)), (lambda f: progress(share + (1.0 - share) * f))
 
 
 def _as_rows(value: ArrayLike | None, default: NDArray[np.float64], n: int, name: str) -> NDArray[np.float64]:
@@ -341,10 +395,11 @@ def simulate_batch(robots: Robot | Sequence[Robot], trajectory: Any,
                               f"and controllers ({len(config_list)}), or one of either")
     robot_list = robot_list * (n // len(robot_list))
     config_list = config_list * (n // len(config_list))
-    ref = sample_reference(trajectory, dt)
+    sampling, stepping = progress_split(progress, n)
+    ref = sample_reference(trajectory, dt, progress=sampling, cancel=cancel)
     start = _as_rows(q0, ref.q[0], n, "q0")
     rate = _as_rows(qd0, ref.qd[0], n, "qd0")
-    raw = run(robot_list, config_list, ref, dt, start, rate, payload_schedule, progress, cancel)
+    raw = run(robot_list, config_list, ref, dt, start, rate, payload_schedule, stepping, cancel)
     diverged_at = np.where(raw.diverged >= 0, ref.t[np.maximum(raw.diverged, 0)], np.nan)
     return BatchResult(
         t=ref.t, q_d=ref.q, qd_d=ref.qd, qdd_d=ref.qdd, q=raw.q, qd=raw.qd, tau=raw.tau, tau_cmd=raw.tau_cmd,

@@ -12,7 +12,8 @@ from typing import Any, Callable, Sequence
 
 from numpy.typing import ArrayLike
 
-from .batch import SimulationCancelled, divergence_message, row_result, run, sample_reference, _as_rows
+from .batch import (SimulationCancelled, _as_rows, divergence_message, progress_split, row_result, run,
+                    sample_reference)
 from .control import ControllerConfig
 from .errors import SimulationError
 from .result import SimulationResult
@@ -36,7 +37,7 @@ def simulate(robot: Robot, trajectory: Any, controller: ControllerConfig = Contr
         Anything with ``.duration`` (s) and ``.sample(t)`` returning an object with ``q``,
         ``qd``, ``qdd`` of shape (len(t), 4) (and optionally ``segment``), e.g. a
         :class:`scara_tui.engine.trajectory.Trajectory`. It is sampled once at t_k = k·dt,
-        k = 0..ceil(duration/dt).
+        k = 0..ceil(duration/dt), in chunks (through ``.sample_joints(t)`` when it has one).
     controller : ControllerConfig
     dt : float
         Integration and control step (s), default 1 ms.
@@ -46,9 +47,10 @@ def simulate(robot: Robot, trajectory: Any, controller: ControllerConfig = Contr
         Payload changes of the plant (and of the controller's model when it knows the payload),
         taking effect at the first sample at or after ``time``.
     progress : callable(fraction), optional
-        Called every few hundred steps with the fraction done (0..1].
+        Called while the reference is sampled and every few hundred steps with the fraction
+        done (0..1], increasing.
     cancel : callable() -> bool, optional
-        Polled as often; returning True raises :class:`SimulationCancelled`.
+        Polled as often (also while sampling); returning True raises :class:`SimulationCancelled`.
 
     Returns
     -------
@@ -62,10 +64,11 @@ def simulate(robot: Robot, trajectory: Any, controller: ControllerConfig = Contr
     SimulationCancelled
         When ``cancel`` returned True.
     """
-    ref = sample_reference(trajectory, dt)
+    sampling, stepping = progress_split(progress, 1)
+    ref = sample_reference(trajectory, dt, progress=sampling, cancel=cancel)
     start = _as_rows(q0, ref.q[0], 1, "q0")
     rate = _as_rows(qd0, ref.qd[0], 1, "qd0")
-    raw = run([robot], [controller], ref, dt, start, rate, payload_schedule, progress, cancel)
+    raw = run([robot], [controller], ref, dt, start, rate, payload_schedule, stepping, cancel)
     if raw.diverged[0] >= 0:
         time, message = divergence_message(raw, 0, robot)
         raise SimulationError(message, time=time)

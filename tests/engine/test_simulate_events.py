@@ -246,6 +246,62 @@ def test_progress_and_cancel():
     assert 0.0 < info.value.time < GENTLE.duration
 
 
+def long_hold(seconds):
+    """GO to a pose, then DELAY ``seconds``: a planned trajectory, mostly one dwell piece."""
+    from scara_tui.engine.trajectory import dwell, joint_move
+    q1 = ROBOT.ik([0.35, 0.1, 0.2, 0.0])
+    return joint_move(ROBOT, ROBOT.home(), q1).then(dwell(q1, seconds, robot=ROBOT))
+
+
+def sampling_overhead(seconds):
+    """(peak memory of sampling long_hold(seconds) at 1 ms minus its output, the reference) in bytes."""
+    import tracemalloc
+    from scara_tui.engine.batch import sample_reference
+    trajectory = long_hold(seconds)
+    tracemalloc.start()
+    try:
+        ref = sample_reference(trajectory, 1e-3)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    output = ref.t.nbytes + ref.q.nbytes + ref.qd.nbytes + ref.qdd.nbytes + ref.segment.nbytes
+    return peak - output, ref, trajectory
+
+
+def test_sampling_memory_beyond_the_output_does_not_grow_with_the_length():
+    short, _, _ = sampling_overhead(60.0)
+    long, ref, trajectory = sampling_overhead(240.0)
+    # chunked: the temporaries are those of one chunk (Trajectory.sample for the whole grid
+    # would hold poses and (N, 4, 4) Jacobians: ~500 bytes more per sample)
+    assert long < 1.25 * short + 1e6
+    # and it is the trajectory's own sampling
+    check = np.linspace(0, ref.t.size - 1, 500).astype(int)
+    np.testing.assert_allclose(ref.qdd[check], trajectory.sample(ref.t[check]).qdd, rtol=1e-12, atol=1e-12)
+    np.testing.assert_array_equal(ref.segment[check], trajectory.sample(ref.t[check]).segment)
+
+
+def test_sampling_reports_progress_and_can_be_cancelled():
+    from scara_tui.engine.batch import REFERENCE_CHUNK, sample_reference
+    trajectory = long_hold(100.0)
+    seen = []
+    ref = sample_reference(trajectory, 1e-3, progress=seen.append)
+    assert len(seen) == -(-ref.t.size // REFERENCE_CHUNK) and seen == sorted(seen) and seen[-1] == 1.0
+    calls = []
+
+    def cancel():
+        calls.append(1)
+        return len(calls) == 3
+
+    with pytest.raises(SimulationCancelled) as info:
+        simulate(ROBOT, trajectory, cancel=cancel)
+    assert info.value.time == pytest.approx(2 * REFERENCE_CHUNK * 1e-3)
+    assert "sampling" in str(info.value)
+    # the whole run's progress covers sampling and stepping, in order, up to 1
+    seen = []
+    simulate(ROBOT, long_hold(30.0), progress=seen.append)
+    assert seen == sorted(seen) and seen[-1] == 1.0 and 0.0 < seen[0] < 0.5
+
+
 @pytest.mark.parametrize("kwargs", [{"dt": 0.0}, {"dt": -1e-3}, {"dt": float("nan")}, {"q0": [0, 0, 0]},
                                     {"qd0": [0, 0, np.inf, 0]}, {"payload_schedule": [(0.1, -1.0, 0.0)]},
                                     {"payload_schedule": [(0.1, 1.0)]}])

@@ -144,3 +144,32 @@ def test_different_robot_is_refused():
     with pytest.raises(PlanningError, match="different robot"):
         a.then(b)
     assert isinstance(a.then(joint_move(ROBOT, HOME + 0.1, HOME)), Trajectory)
+
+
+LEFT = linear_path(ROBOT, [[0.3, -0.2, 0.25, 0.0], [0.35, 0.1, 0.2, 1.0]], hand="left")
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.lists(st.floats(-1.0, WHOLE.duration + 1.0), min_size=1, max_size=60), st.integers(1, 50))
+def test_sample_joints_equals_sample_in_any_chunking(times, chunk):
+    from scara_tui.engine.trajectory import base
+    t = np.array(times + list(WHOLE.path.breaks))       # also exactly at every piece boundary
+    full = WHOLE.sample(t)
+    old, base.JOINT_CHUNK = base.JOINT_CHUNK, chunk
+    try:
+        joints = WHOLE.sample_joints(t)
+        left = LEFT.sample_joints(np.linspace(0, LEFT.duration, 101))
+    finally:
+        base.JOINT_CHUNK = old
+    for name in ("q", "qd", "qdd"):
+        np.testing.assert_allclose(getattr(joints, name), getattr(full, name), rtol=1e-12, atol=1e-12)
+    np.testing.assert_array_equal(joints.segment, full.segment)
+    expected = LEFT.sample(np.linspace(0, LEFT.duration, 101))
+    np.testing.assert_allclose(left.q, expected.q, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(left.qdd, expected.qdd, rtol=1e-12, atol=1e-12)
+    assert np.all(left.q[:, 1] < 0)                      # the left hand's joints
+
+
+def test_sample_joints_refuses_bad_times():
+    with pytest.raises(MotionArgumentError):
+        WHOLE.sample_joints([0.0, float("nan")])

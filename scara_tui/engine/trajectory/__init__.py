@@ -9,6 +9,7 @@ Public API::
     dwell(q, duration, *, robot, label=None)
     concatenate(trajectories) / Trajectory.then(other)
     Trajectory.sample(t) -> Sample (t, q, qd, qdd, pose, pose_d, pose_dd, segment)
+    Trajectory.sample_joints(t) -> JointSample (q, qd, qdd, segment): joints only, little memory
 
 All SI units (m, rad, s). Errors a user can cause raise
 :class:`~scara_tui.engine.errors.PlanningError` (bad arguments: its subclass
@@ -16,7 +17,7 @@ All SI units (m, rad, s). Errors a user can cause raise
 """
 
 from ..errors import PlanningError
-from .base import CONTINUITY_TOL, Sample, Segment, Trajectory, concatenate, dwell
+from .base import CONTINUITY_TOL, JointSample, Sample, Segment, Trajectory, concatenate, dwell
 from .cartesian import linear_path
 from .checks import SINGULARITY_THRESHOLD
 from .errors import MotionArgumentError
@@ -24,7 +25,7 @@ from .joint import joint_move, joint_move_time
 from .jump import DEFAULT_ARCH, jump_move
 
 __all__ = [
-    "CONTINUITY_TOL", "DEFAULT_ARCH", "MotionArgumentError", "PlanningError", "SINGULARITY_THRESHOLD", "Sample",
+    "CONTINUITY_TOL", "DEFAULT_ARCH", "JointSample", "MotionArgumentError", "PlanningError", "SINGULARITY_THRESHOLD", "Sample",
     "Segment", "Trajectory", "concatenate", "dwell", "joint_move", "joint_move_time",
     "jump_move", "linear_path",
 ]

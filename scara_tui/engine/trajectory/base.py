@@ -60,6 +60,28 @@ class Sample:
 
 
 @dataclass(frozen=True)
+class JointSample:
+    """Only the joints of a trajectory sampled at N times (what a simulation needs).
+
+    Attributes
+    ----------
+    q, qd, qdd : ndarray (N, 4)
+        Desired joints (rad, rad, m, rad), their rates and accelerations.
+    segment : ndarray of int (N,)
+        Index into :attr:`Trajectory.segments` of each time's segment.
+    """
+
+    q: NDArray[np.float64]
+    qd: NDArray[np.float64]
+    qdd: NDArray[np.float64]
+    segment: NDArray[np.intp]
+
+
+#: Samples per chunk of :meth:`Trajectory.sample_joints` (bounds its (N, 4, 4) temporaries).
+JOINT_CHUNK = 20_000
+
+
+@dataclass(frozen=True)
 class Segment:
     """A labelled stretch of a trajectory.
 
@@ -226,31 +248,61 @@ class Trajectory:
             else:
                 pose_dd[sel] = np.nan
         if np.any(world):
-            hands = self._hand[idx]
-            for sign, name in ((1, "right"), (-1, "left")):
-                sel = world & (hands == sign)
-                if not np.any(sel):
-                    continue
-                if np.all(sel):
-                    sel = slice(None)
+            for sel, name in self._world_groups(world, idx):
                 x, xd, xdd = value[sel], rate[sel], accel[sel]
-                qw, code = robot.ik_mask(x, name)
-                qw[:, 0] += self._t1_offset[idx[sel]]
-                qw[:, 3] = qw[:, 0] + qw[:, 1] - x[:, 3]
-                jac = robot.jacobian(qw)
-                qdw = _solve(jac, xd)
-                if accelerations:
-                    jdot = robot.jacobian_dot(qw, qdw)
-                    qdd[sel] = _solve(jac, xdd - np.einsum("nij,nj->ni", jdot, qdw))
-                else:
-                    qdd[sel] = np.nan
-                q[sel], qd[sel] = qw, qdw
+                q[sel], qd[sel], qdd[sel], codes[sel] = _world_joints(
+                    robot, x, xd, xdd, name, self._t1_offset[idx[sel]], accelerations)
                 pose[sel], pose_d[sel], pose_dd[sel] = x, xd, xdd
-                codes[sel] = code
-        segment = np.searchsorted(self._segment_starts, tc, side="right") - 1
-        segment = np.clip(segment, 0, len(self._segments) - 1)
-        sample = Sample(t, q, qd, qdd, pose, pose_d, pose_dd, segment)
+        sample = Sample(t, q, qd, qdd, pose, pose_d, pose_dd, self._segment_of(tc))
         return sample, codes
+
+    def _world_groups(self, world: NDArray[np.bool_], idx: NDArray[np.intp]):
+        """(selection, hand name) of the world-space samples of each hand."""
+        hands = self._hand[idx]
+        for sign, name in ((1, "right"), (-1, "left")):
+            sel = world & (hands == sign)
+            if not np.any(sel):
+                continue
+            yield (slice(None) if np.all(sel) else sel), name
+
+    def _segment_of(self, tc: NDArray[np.float64]) -> NDArray[np.intp]:
+        segment = np.searchsorted(self._segment_starts, tc, side="right") - 1
+        return np.clip(segment, 0, len(self._segments) - 1)
+
+    def sample_joints(self, t: ArrayLike) -> JointSample:
+        """Desired joints, rates and accelerations only (no poses), at times ``t``.
+
+        The same values as :meth:`sample` gives, at a fraction of its memory: joint-space
+        pieces need no kinematics at all, and world-space pieces are converted in chunks of
+        :data:`JOINT_CHUNK` samples so the Jacobians' (N, 4, 4) temporaries stay small.
+
+        Parameters
+        ----------
+        t : array_like, shape (N,)
+            Times (s); clipped to [0, duration].
+
+        Returns
+        -------
+        JointSample
+        """
+        t = np.atleast_1d(np.asarray(t, dtype=float)).ravel()
+        if not np.all(np.isfinite(t)):
+            raise MotionArgumentError("sample times must be finite")
+        n = t.size
+        q, qd, qdd = np.empty((n, 4)), np.empty((n, 4)), np.empty((n, 4))
+        for start in range(0, n, JOINT_CHUNK):
+            part = slice(start, min(start + JOINT_CHUNK, n))
+            tp = t[part]
+            idx, _ = self._path.locate(np.clip(tp, 0.0, self.duration))
+            value, rate, accel = self._path.evaluate(tp)
+            world = self._world[idx]
+            q[part], qd[part], qdd[part] = value, rate, accel
+            if np.any(world):
+                qp, qdp, qddp = q[part], qd[part], qdd[part]
+                for sel, name in self._world_groups(world, idx):
+                    qp[sel], qdp[sel], qddp[sel], _ = _world_joints(
+                        self._robot, value[sel], rate[sel], accel[sel], name, self._t1_offset[idx[sel]], True)
+        return JointSample(q, qd, qdd, self._segment_of(np.clip(t, 0.0, self.duration)))
 
     # ------------------------------------------------------------- concatenation
     def then(self, other: "Trajectory") -> "Trajectory":
@@ -266,6 +318,26 @@ class Trajectory:
 
 
 _OFF_BLOCK = np.array([[0, 0, 1, 1], [0, 0, 1, 1], [1, 1, 0, 1], [0, 0, 1, 0]], bool)
+
+
+def _world_joints(robot: "Robot", x: NDArray[np.float64], xd: NDArray[np.float64], xdd: NDArray[np.float64],
+                  hand: str, theta1_offset: NDArray[np.float64], accelerations: bool
+                  ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.int8]]:
+    """Joints of world-space samples: q by inverse kinematics, q̇ = J⁻¹ẋ, q̈ = J⁻¹(ẍ − J̇q̇).
+
+    Returns q, q̇, q̈ (N, 4) (q̈ NaN unless ``accelerations``) and the IK reason codes (N,).
+    """
+    qw, code = robot.ik_mask(x, hand)
+    qw[:, 0] += theta1_offset
+    qw[:, 3] = qw[:, 0] + qw[:, 1] - x[:, 3]
+    jac = robot.jacobian(qw)
+    qdw = _solve(jac, xd)
+    if accelerations:
+        jdot = robot.jacobian_dot(qw, qdw)
+        qddw = _solve(jac, xdd - np.einsum("nij,nj->ni", jdot, qdw))
+    else:
+        qddw = np.full_like(qdw, np.nan)
+    return qw, qdw, qddw, code
 
 
 def _solve(jac: NDArray[np.float64], rhs: NDArray[np.float64]) -> NDArray[np.float64]:
