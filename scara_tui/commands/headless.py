@@ -6,17 +6,19 @@ from __future__ import annotations
 
 import argparse
 import os
+import stat
 import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TextIO
 
 from ..engine import Robot, load_robot
-from ..engine.errors import ScaraError
+from ..engine.errors import RobotFileError, ScaraError
 from ..language.diagnostics import Diagnostic, ProgramError, format_diagnostic
 from ..language.interpreter import Interpreter
 from ..language.limits import Limits
 from ..language.points import load_points
+from ..language.source_files import UnreadableFile, read_bounded
 
 #: The robot file a workspace folder may hold (as the application looks for it).
 ROBOT_FILE = "robot.yaml"
@@ -142,24 +144,15 @@ class LoadedProgram:
 
 
 def read_program(path: Path, name: str) -> str:
-    """The program's text; a missing, binary or huge file is a ProgramError at its first bad line."""
+    """The program's text; a missing, binary or huge file, or one that is not a regular file
+    (a device, a FIFO), is a ProgramError (at its first bad line when there is one)."""
     def fail(message: str, line: int = 0, column: int = 0, hint: str | None = None) -> ProgramError:
         return ProgramError([Diagnostic(name, line, column, message, hint)])
 
     try:
-        size = path.stat().st_size
-        if path.is_dir():
-            raise fail("is a folder, not a program file")
-        if size > MAX_PROGRAM_BYTES:
-            raise fail(f"the file is {size} bytes; a program may be at most {MAX_PROGRAM_BYTES} bytes",
-                       hint="is this a program file?")
-        data = path.read_bytes()
-    except FileNotFoundError:
-        raise fail("file not found") from None
-    except PermissionError:
-        raise fail("permission denied") from None
-    except OSError as exc:
-        raise fail(f"cannot be read: {exc.strerror or exc}") from None
+        data = read_bounded(path, MAX_PROGRAM_BYTES, "a program")
+    except UnreadableFile as exc:
+        raise fail(exc.message, hint=exc.hint) from None
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -184,9 +177,11 @@ def load_program(program: str, robot_file: str | None, points_file: str | None,
     text = read_program(path, program)
     folder = path.resolve().parent
     if robot_file is not None:
+        _require_regular_file(robot_file)
         robot = load_robot(robot_file)
         robot_source = robot_file
-    elif (folder / ROBOT_FILE).is_file():
+    elif (folder / ROBOT_FILE).exists():
+        _require_regular_file(folder / ROBOT_FILE)
         robot = load_robot(folder / ROBOT_FILE)
         robot_source = str(path.parent / ROBOT_FILE) if str(path.parent) != "." else ROBOT_FILE
     else:
@@ -199,13 +194,23 @@ def load_program(program: str, robot_file: str | None, points_file: str | None,
     else:
         interp = Interpreter(robot, folder=folder, limits=limits)
         default = folder / "points.yaml"
-        if default.is_file():
+        if default.exists():
             # A malformed default points file is an error of this run, not a silent "no points".
             load_points(default)
             points_source = str(path.parent / "points.yaml") if str(path.parent) != "." else "points.yaml"
         else:
             points_source = "none"
     return LoadedProgram(path, program, text, robot, interp, robot_source, points_source)
+
+
+def _require_regular_file(path: str | Path) -> None:
+    """Refuse a robot file that is a device or a FIFO before the YAML loader reads it."""
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
+        return  # the loader reports a missing or unreadable file in its own words
+    if not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
+        raise RobotFileError(str(path), "", "is not a regular file (a device, a FIFO or a socket)")
 
 
 def report_error(out: Output, exc: ScaraError) -> None:

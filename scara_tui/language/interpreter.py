@@ -252,7 +252,7 @@ class Interpreter:
                        payload=(self.robot.payload.mass, self.robot.payload.izz))
         if self._given_points is not None:
             self._define_points(state, self._given_points, self._given_source or "points")
-        elif self.folder is not None and (self.folder / DEFAULT_POINTS_FILE).is_file():
+        elif self.folder is not None and (self.folder / DEFAULT_POINTS_FILE).exists():
             try:
                 loaded = load_points(self.folder / DEFAULT_POINTS_FILE)
             except ScaraError as exc:

@@ -31,12 +31,15 @@ import yaml
 from numpy.typing import ArrayLike, NDArray
 
 from ..engine.errors import RobotFileError
-from ..engine.fileio import Fields, atomic_write_text, load_yaml_file, load_yaml_text
+from ..engine.fileio import Fields, atomic_write_text, load_yaml_text
+from .source_files import UnreadableFile, read_bounded
 from .tokens import RESERVED
 
 Hand = Literal["right", "left"]
 FORMAT = "scara-points/1"
 DEFAULT_POINTS_FILE = "points.yaml"
+#: Largest points file read (bytes): some 30 000 points, far more than anyone teaches.
+MAX_POINTS_BYTES = 2_000_000
 
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 _HEADER = "# scara-tui points: x, y, z in mm, roll in degrees, hand right|left\n"
@@ -156,8 +159,18 @@ def load_points_text(text: str, path: str = "<points>") -> dict[str, Point]:
 
 
 def load_points(path: str | os.PathLike[str]) -> dict[str, Point]:
-    """Read a points file; a missing or malformed file is a :class:`RobotFileError`."""
-    return points_from_mapping(load_yaml_file(path), str(path))
+    """Read a points file; a missing or malformed file, one that is not a regular file (a
+    device, a FIFO) or one larger than :data:`MAX_POINTS_BYTES` is a :class:`RobotFileError`."""
+    name = str(path)
+    try:
+        data = read_bounded(path, MAX_POINTS_BYTES, "a points file")
+    except UnreadableFile as exc:
+        raise RobotFileError(name, "", exc.message) from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError:
+        raise RobotFileError(name, "", "not a UTF-8 text file") from None
+    return points_from_mapping(load_yaml_text(text, name), name)
 
 
 def points_to_text(points: Mapping[str, Point]) -> str:

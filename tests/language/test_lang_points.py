@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
 import pytest
@@ -103,3 +104,26 @@ def test_writer_refuses_bad_names():
         points_to_text({"1bad": Point(0, 0, 0)})
     with pytest.raises(ValueError):
         points_to_text({"a": Point(0, 0, 0), "A": Point(0, 0, 0)})
+
+
+def test_a_points_file_over_the_bound_is_refused_with_the_bound(tmp_path):
+    from scara_tui.language.points import MAX_POINTS_BYTES
+
+    path = tmp_path / "huge.yaml"
+    path.write_text("points:\n" + "#" * MAX_POINTS_BYTES)
+    with pytest.raises(RobotFileError) as info:
+        load_points(path)
+    assert str(MAX_POINTS_BYTES) in info.value.message and info.value.path == str(path)
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="no FIFOs on this system")
+def test_a_fifo_in_place_of_the_default_points_file_is_reported_not_ignored(tmp_path):
+    from scara_tui.engine import load_robot
+    from scara_tui.language.diagnostics import ProgramError
+    from scara_tui.language.interpreter import Interpreter
+
+    os.mkfifo(tmp_path / "points.yaml")
+    interpreter = Interpreter(load_robot(), folder=tmp_path)
+    with pytest.raises(ProgramError) as info:
+        interpreter.execute_program("GO P1\n", "t.prg")
+    assert "is not a regular file" in str(info.value)
