@@ -115,10 +115,21 @@ class SimulationResult:
         return float(self.t[-1])
 
 
-def _joint_value(joint: int, value: float) -> str:
+#: How far (m or rad) a joint must pass a position limit to count as a limit hit: numerical
+#: noise of a tight loop tracking a reference that touches the limit is not one.
+LIMIT_TOL = 1e-6
+
+
+def _fixed(value: float, spec: str) -> str:
+    """``value`` formatted by ``spec``, without the sign of a value that rounds to zero."""
+    text = format(value, spec)
+    return text.lstrip("-") if float(text) == 0.0 else text
+
+
+def _joint_value(joint: int, value: float, spec: str = ".1f") -> str:
     if joint == 2:
-        return f"{value * MM_PER_M:.1f} mm"
-    return f"{value * DEG_PER_RAD:.1f}°"
+        return f"{_fixed(value * MM_PER_M, spec)} mm"
+    return f"{_fixed(value * DEG_PER_RAD, spec)}°"
 
 
 def episodes(active: NDArray[np.bool_]) -> list[tuple[int, int, int]]:
@@ -154,14 +165,16 @@ def saturation_events(t: NDArray[np.float64], over: NDArray[np.bool_], tau_cmd: 
 
 def limit_events(t: NDArray[np.float64], q: NDArray[np.float64], lower: NDArray[np.float64],
                  upper: NDArray[np.float64], segment: NDArray[np.int64]) -> list[Event]:
-    """One event per episode of a joint outside its position limits."""
-    outside = (q < lower) | (q > upper)
+    """One event per episode of a joint more than :data:`LIMIT_TOL` outside its position limits."""
+    outside = (q < lower - LIMIT_TOL) | (q > upper + LIMIT_TOL)
     events = []
     for start, stop, j in episodes(outside):
         values = q[start:stop, j]
-        worst = float(values.max()) if values.max() > upper[j] else float(values.min())
+        above, below = float(values.max()) - upper[j], lower[j] - float(values.min())
+        worst, beyond = (float(values.max()), above) if above >= below else (float(values.min()), below)
         msg = (f"joint {j + 1} ({JOINT_NAMES[j]}) outside its limits "
                f"[{_joint_value(j, lower[j])}, {_joint_value(j, upper[j])}] from t = {t[start]:.3f} s"
-               f" to {t[stop - 1]:.3f} s (segment {int(segment[start])}, worst {_joint_value(j, worst)})")
+               f" to {t[stop - 1]:.3f} s (segment {int(segment[start])}, worst {_joint_value(j, worst)}, "
+               f"{_joint_value(j, beyond, '.3g')} beyond the limit)")
         events.append(Event(float(t[start]), "limit", j, msg, int(segment[start]), float(t[stop - 1])))
     return events

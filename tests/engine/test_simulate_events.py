@@ -362,3 +362,35 @@ def test_simulates_a_planned_motion_with_segments():
     real = evaluate(res)
     assert exact.path_deviation_max_mm < 0.5
     assert exact.path_deviation_max_mm < real.path_deviation_max_mm < 20.0
+
+
+def touching_reference(joint_value):
+    """The quill swings to ``joint_value`` (a limit) and back, at rest when it touches it."""
+    side = 1.0 if joint_value == ROBOT.q_lower[2] else -1.0
+    return SineReference(np.array([0.3, 1.2, joint_value + side * 0.03, 0.0]), np.array([0.5, 0.3, 0.03, 0.5]),
+                         2.0, 6.0)
+
+
+@pytest.mark.parametrize("limit", [ROBOT.q_lower[2], ROBOT.q_upper[2]])
+def test_a_tight_loop_touching_a_limit_is_not_a_limit_hit(limit):
+    res = simulate(ROBOT, touching_reference(limit), ControllerConfig(bandwidth=1000.0))
+    # the run does pass the limit, by numerical noise only
+    beyond = (ROBOT.q_lower[2] - res.q[:, 2]) if limit == ROBOT.q_lower[2] else (res.q[:, 2] - ROBOT.q_upper[2])
+    assert 0.0 < beyond.max() < 1e-6
+    assert [e for e in res.events if e.kind == "limit"] == []
+
+
+def test_limit_messages_give_the_excess_and_never_minus_zero():
+    from scara_tui.engine.result import LIMIT_TOL, limit_events
+    n = 9
+    t = np.arange(n) * 0.01
+    q = np.tile([0.0, 1.0, 0.1, 0.0], (n, 1))
+    lower, upper = ROBOT.q_lower, ROBOT.q_upper
+    q[2:4, 2] = lower[2] - np.array([3e-6, 4e-5])          # 0.04 mm above the top: a real hit
+    q[6, 2] = lower[2] - 0.5 * LIMIT_TOL                   # noise: not a hit
+    q[5, 0] = upper[0] + np.radians(0.25)
+    events = limit_events(t, q, lower, upper, np.zeros(n, dtype=np.int64))
+    assert [(e.joint, e.time, e.end) for e in events] == [(2, t[2], t[3]), (0, t[5], t[5])]
+    quill, arm = events[0].message, events[1].message
+    assert "-0.0" not in quill and "worst 0.0 mm" in quill and "0.04 mm beyond the limit" in quill
+    assert f"worst {np.degrees(q[5, 0]):.1f}°" in arm and "0.25° beyond the limit" in arm
