@@ -418,9 +418,10 @@ def comparison_rows(a: RunView, b: RunView, ascii_only: bool = False) -> list[tu
 
 @dataclass(frozen=True)
 class EventRow:
-    """An event or warning for the table: time (s), kind, joint (1-4), program line, message."""
+    """An event or warning for the table: time (s; None for a planning warning without one),
+    kind, joint (1-4), program line, message."""
 
-    time: float
+    time: float | None
     kind: str
     joint: int | None
     line: int | None
@@ -437,10 +438,11 @@ def event_rows(view: RunView) -> list[EventRow]:
                              view.line_of_segment(int(event.segment)), event.message))
     for warning in view.warnings:
         line = warning.get("line")
-        rows.append(EventRow(float(warning.get("time_s") or 0.0), "warning", None,
+        when = warning.get("time_s")
+        rows.append(EventRow(float(when) if isinstance(when, (int, float)) else None, "warning", None,
                              int(line) if isinstance(line, int) and line > 0 else None,
                              str(warning.get("message", ""))))
-    return sorted(rows, key=lambda r: (r.time, r.kind))
+    return sorted(rows, key=lambda r: (-1.0 if r.time is None else r.time, r.kind))
 
 
 def export_stem(name: str) -> str:

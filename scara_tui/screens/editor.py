@@ -50,6 +50,11 @@ class EditorScreen(Screen):
         Binding("ctrl+l", "goto_line", "Line", show=False, id="edit.goto_line"),
         Binding("ctrl+o", "open_files", "Files", show=False, id="edit.open"),
         Binding("escape", "close_panels", "Close", show=False, id="edit.close_panels"),
+        # Leaving EDIT asks first when the buffer has unsaved changes (the app's mode keys).
+        Binding("f1", "leave('menu')", "Menu", id="edit.leave_menu"),
+        *[Binding(key, f"leave('{mode}')", mode.title(), show=False, id=f"edit.leave_{mode}")
+          for mode, key in (("view", "f2"), ("teach", "f3"), ("program", "f4"),
+                            ("evaluate", "f5"), ("files", "f6"))],
     ]
 
     def __init__(self, **kwargs) -> None:
@@ -100,6 +105,10 @@ class EditorScreen(Screen):
             self._load(Path(self.session.program))
         else:
             self._update_status()
+        others = [r.relative for r in self._store.pending() if r.relative != self.relative]
+        if others:
+            self.notify(f"Unsaved work was recovered for {', '.join(others)}: open it here "
+                        "(FILES, F6, marks it with !) to restore it.", severity="warning", timeout=12)
 
     def on_unmount(self) -> None:
         if self._autosaver is not None:
@@ -512,7 +521,26 @@ class EditorScreen(Screen):
         self.app.push_screen(PromptScreen("Go to line:"), answered)
 
     def action_open_files(self) -> None:
-        self.app.open_mode("files")  # type: ignore[attr-defined]
+        self.action_leave("files")
+
+    def action_leave(self, mode: str) -> None:
+        """Switch to ``mode``; with unsaved changes, ask: save, leave them unsaved, or stay."""
+        if not self.dirty:
+            self.app.open_mode(mode)  # type: ignore[attr-defined]
+            return
+
+        def answered(choice: str | None) -> None:
+            if choice == "save":
+                if self._write(self.text_area.text):
+                    self.app.open_mode(mode)  # type: ignore[attr-defined]
+            elif choice == "discard":
+                self._autosave()           # the buffer stays here and in its recovery file
+                self.app.open_mode(mode)  # type: ignore[attr-defined]
+
+        self.app.push_screen(SaveChangesScreen(
+            f"{self.relative} has unsaved changes. Save before leaving EDIT?\n"
+            "(Unsaved, they stay in the editor and in its recovery file; PROGRAM runs the "
+            "saved file.)", other="Leave unsaved", other_key="l"), answered)
 
     # ---------------------------------------------------------------- status
     def on_text_area_changed(self, event: TextArea.Changed) -> None:

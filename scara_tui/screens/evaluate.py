@@ -311,8 +311,9 @@ class EvaluateScreen(Screen):
         run = self.run
         if run is None:
             return
-        span = max(run.duration / 8, 0.2)
-        self.set_window(event.time - span / 2, event.time + span / 2)
+        if event.time is not None:
+            span = max(run.duration / 8, 0.2)
+            self.set_window(event.time - span / 2, event.time + span / 2)
         if event.joint is not None:
             self.joint = event.joint - 1
             self.quantity = "effort" if event.kind == "saturation" else "position"
@@ -418,8 +419,10 @@ class EvaluateScreen(Screen):
         self.remove_class("-running")
         base = self.run_index
         name = f"{outcome.name} #{len(self.session.runs) + 1} ({describe_controller(outcome.controller)})"
+        extra = outcome.extra()
+        extra.setdefault("warnings", [d.to_dict() for d in outcome.plan.warnings])
         self.session.add_run(RunRecord(name=name, program=outcome.program, result=outcome.result,
-                                       evaluation=outcome.evaluation, extra=outcome.extra()))
+                                       evaluation=outcome.evaluation, extra=extra))
         self._seen_runs = len(self.session.runs)
         self.run_index = base
         self.compare_index = len(self.session.runs) - 1

@@ -19,6 +19,7 @@ from textual.screen import Screen
 from textual.widgets import DataTable, Footer, Header, Static
 
 from ..engine.errors import ScaraError
+from ..recovery import RecoveryStore
 from ..workspace_files import (Entry, copy_file, delete_file, describe_contents, format_size,
                                list_folder, new_file, parent_folder, preview, rename_file)
 from .dialogs import ConfirmScreen, PromptScreen
@@ -109,17 +110,23 @@ class FilesScreen(Screen):
         table = self.table
         table.clear()
         current = self.session.program
+        recovered = {r.relative for r in RecoveryStore(workspace.folder).pending()}
         for entry in self.entries:
             name = entry.name + ("/" if entry.is_folder else "")
             style = "bold" if entry.is_folder else ("dim" if not entry.usable else "")
             if current is not None and workspace.folder / entry.relative == Path(current):
                 name = "* " + name
                 style = "bold"
+            if entry.relative in recovered:
+                name = "! " + name
+                style = "bold yellow"
             table.add_row(Text(name, style=style), entry.kind, format_size(entry.size),
                           format_time(entry.modified), key=entry.relative)
         where = f"{workspace.name}/{self.folder + '/' if self.folder else ''}"
+        legend = "  ! = unsaved work recovered, open to restore" if recovered & {
+            e.relative for e in self.entries} else ""
         self.query_one("#files-path", Static).update(
-            Text.assemble((where, "bold"), (f"  {len(self.entries)} item(s)", "dim")))
+            Text.assemble((where, "bold"), (f"  {len(self.entries)} item(s)", "dim"), (legend, "yellow")))
         if keep is not None:
             for row, entry in enumerate(self.entries):
                 if entry.relative == keep:

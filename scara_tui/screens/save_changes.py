@@ -20,6 +20,10 @@ class SaveChangesScreen(ModalScreen[str]):
     ----------
     question : str
         The question, naming the file and what happens next.
+    other : str
+        Label of the second answer (dismissed as ``"discard"``), e.g. "Leave unsaved".
+    other_key : str
+        Its key.
     """
 
     DEFAULT_CSS = """
@@ -32,20 +36,22 @@ class SaveChangesScreen(ModalScreen[str]):
     """
     BINDINGS = [
         Binding("s", "answer('save')", "Save", id="save_changes.save"),
-        Binding("d", "answer('discard')", "Discard", id="save_changes.discard"),
         Binding("c,escape", "answer('cancel')", "Cancel", id="save_changes.cancel"),
     ]
 
-    def __init__(self, question: str) -> None:
+    def __init__(self, question: str, other: str = "Discard", other_key: str = "d") -> None:
         super().__init__()
         self.question = question
+        self.other = other
+        self.other_key = other_key
+        self._bindings.bind(other_key, "answer('discard')", other, show=False)
 
     def compose(self) -> ComposeResult:
         with Vertical():
             yield Label(self.question, id="question")
             with Horizontal():
                 yield Button("Save (s)", variant="primary", id="save")
-                yield Button("Discard (d)", variant="error", id="discard")
+                yield Button(f"{self.other} ({self.other_key})", variant="error", id="discard")
                 yield Button("Cancel (c)", id="cancel")
 
     def on_button_pressed(self, event: Button.Pressed) -> None:

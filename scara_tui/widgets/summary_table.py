@@ -65,7 +65,7 @@ class EventsTable(DataTable):
         for row in self.rows_shown:
             style = "bold red" if row.kind in ("divergence", "limit") else (
                 "yellow" if row.kind in ("saturation", "warning") else "")
-            self.add_row(f"{row.time:.3f}", Text(row.kind, style=style),
+            self.add_row("" if row.time is None else f"{row.time:.3f}", Text(row.kind, style=style),
                          "" if row.joint is None else str(row.joint),
                          "" if row.line is None else str(row.line), row.message)
 

@@ -357,3 +357,30 @@ async def test_run_saves_and_runs_on_the_program_screen(workspace):
                 break
             await pilot.pause(0.1)
         assert app.session.runs and app.session.runs[-1].program == workspace / "demo.prg"
+
+
+async def test_leaving_edit_with_unsaved_changes_asks(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        editor = await open_editor(pilot)
+        await pilot.press(*"ABC")
+        await pilot.press("f4")
+        await pilot.pause()
+        assert isinstance(app.screen, SaveChangesScreen)
+        await pilot.press("c")                          # stay
+        await pilot.pause()
+        assert app.current_mode == "edit" and editor.dirty
+        await pilot.press("f1")
+        await pilot.pause()
+        await pilot.press("l")                          # leave unsaved: kept in the editor
+        await pilot.pause()
+        assert app.current_mode == "menu" and editor.dirty
+        assert RecoveryStore(workspace).load("demo.prg").text.startswith("ABC")
+        await pilot.press("f7")
+        await pilot.pause()
+        await pilot.press("f1")
+        await pilot.pause()
+        await pilot.press("s")                          # save and leave
+        await pilot.pause()
+        assert app.current_mode == "menu" and not editor.dirty
+        assert (workspace / "demo.prg").read_text().startswith("ABC")

@@ -147,6 +147,9 @@ async def test_renaming_the_open_program_moves_the_editor_and_session(workspace)
         await pilot.pause()
         editor = app.screen
         await pilot.press(*"EDITED ")
+        await pilot.press("f6")
+        await pilot.pause()
+        await pilot.press("l")                      # leave EDIT with the changes unsaved
         files = await open_files(pilot)
         await select(pilot, files, "demo.prg")
         await pilot.press("r")
@@ -199,3 +202,14 @@ async def test_run_starts_the_program_on_the_program_screen(workspace):
                 break
             await pilot.pause(0.1)
         assert app.session.runs and app.session.runs[-1].program == workspace / "demo.prg"
+
+
+async def test_files_with_recovered_work_are_marked(workspace):
+    from scara_tui.recovery import RecoveryStore
+
+    RecoveryStore(workspace).save("other.prg", "HOME\nDELAY 1\n", None)
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await open_files(pilot)
+        shown = screen_text(app)
+        assert "! other.prg" in shown and "unsaved work recovered" in shown
