@@ -33,13 +33,15 @@ class SimulationCancelled(SimulationError):
 
 @dataclass(frozen=True)
 class Reference:
-    """A trajectory sampled on the simulation grid: t (S+1,), q, qd, qdd (S+1, 4), segment."""
+    """A trajectory sampled on the simulation grid: t (S+1,), q, qd, qdd (S+1, 4), segment, and
+    the trajectory's own duration (s; the grid ends at the first multiple of dt at or after it)."""
 
     t: NDArray[np.float64]
     q: NDArray[np.float64]
     qd: NDArray[np.float64]
     qdd: NDArray[np.float64]
     segment: NDArray[np.int64]
+    duration: float | None = None
 
 
 #: Samples per chunk when sampling the reference (between chunks: progress and cancel).
@@ -105,7 +107,7 @@ def sample_reference(trajectory: Any, dt: float, *, progress: Callable[[float], 
         if not finite.all():
             bad = int(np.argmin(finite))
             raise SimulationError(f"trajectory sample {name!r} is not finite at t = {t[bad]:.3f} s", time=float(t[bad]))
-    return Reference(t, arrays[0], arrays[1], arrays[2], segment)
+    return Reference(t, arrays[0], arrays[1], arrays[2], segment, duration)
 
 
 def progress_split(progress: Callable[[float], None] | None, robots: int
@@ -309,7 +311,7 @@ def row_result(raw: RawRun, i: int, robot: Robot, config: ControllerConfig, dt: 
     return SimulationResult(
         t=ref.t, q_d=ref.q, qd_d=ref.qd, qdd_d=ref.qdd, q=q, qd=qd, tau=tau,
         x_d=robot.fk(ref.q), x=robot.fk(q), segment=ref.segment, events=tuple(events),
-        robot=robot, controller=config, dt=dt, tau_cmd=tau_cmd)
+        robot=robot, controller=config, dt=dt, tau_cmd=tau_cmd, planned_duration=ref.duration)
 
 
 @dataclass(frozen=True, eq=False)

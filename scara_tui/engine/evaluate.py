@@ -48,7 +48,8 @@ class Evaluation:
     roll_deviation_max : float
         Largest tool-angle deviation (rad).
     cycle_time : float
-        Duration of the run (s).
+        Duration of the motion (s): the trajectory's planned duration (the simulation grid may
+        end up to one step after it).
     peak_effort, effort_limit, peak_effort_pct : ndarray, shape (4,)
         Largest commanded |τ| (before clipping: what the motion asked of the actuator)
         (N·m, N·m, N, N·m), the actuator limits, and their ratio in % (over 100 when the
@@ -167,6 +168,6 @@ def evaluate(result: SimulationResult) -> Evaluation:
         velocity_error_max=rate_error.max(axis=0), velocity_error_rms=_rms(rate_error),
         path_deviation_max_mm=float(deviation.max() * MM_PER_M),
         path_deviation_rms_mm=float(_rms(deviation) * MM_PER_M),
-        roll_deviation_max=float(roll.max()), cycle_time=float(result.t[-1] - result.t[0]),
+        roll_deviation_max=float(roll.max()), cycle_time=result.cycle_time,
         peak_effort=peak, effort_limit=limit, peak_effort_pct=pct, peak_applied_effort=peak_applied,
         violations=tuple(e for e in result.events if e.kind in VIOLATION_KINDS), result=result)

@@ -70,6 +70,9 @@ class SimulationResult:
         Effort the controller commanded at t[k], before clipping (equal to ``tau`` where the
         actuator was not saturated). None for results rebuilt without it (then
         :attr:`commanded_effort` is ``tau``).
+    planned_duration : float or None
+        The trajectory's duration (s): the cycle time. The grid runs on to the first multiple
+        of ``dt`` at or after it (up to one step more). None for results rebuilt without it.
     x_d, x : ndarray, shape (N, 4)
         Desired and actual tool pose (x, y, z, roll) (m, m, m, rad), by forward kinematics.
     segment : ndarray of int, shape (N,)
@@ -98,6 +101,7 @@ class SimulationResult:
     controller: "ControllerConfig"
     dt: float
     tau_cmd: NDArray[np.float64] | None = None
+    planned_duration: float | None = None
 
     @property
     def commanded_effort(self) -> NDArray[np.float64]:
@@ -111,8 +115,15 @@ class SimulationResult:
 
     @property
     def duration(self) -> float:
-        """Time of the last sample (s)."""
+        """Time of the last sample (s); see :attr:`cycle_time` for the motion's own duration."""
         return float(self.t[-1])
+
+    @property
+    def cycle_time(self) -> float:
+        """The motion's duration (s): ``planned_duration``, or the grid's span without it."""
+        if self.planned_duration is not None:
+            return float(self.planned_duration)
+        return float(self.t[-1] - self.t[0])
 
 
 #: How far (m or rad) a joint must pass a position limit to count as a limit hit: numerical

@@ -141,3 +141,18 @@ def test_csv_and_figures_use_the_commanded_series_when_present(tmp_path):
     col = dict(zip(rows[0], np.array(rows[1:], dtype=float).T))
     np.testing.assert_allclose(col["theta1_torque_commanded_nm"], commanded[:, 0], rtol=1e-8)
     np.testing.assert_allclose(col["theta1_torque_nm"], result.tau[:, 0], rtol=1e-8)
+
+
+@pytest.mark.parametrize("dt", [1e-3, 7e-3, 0.02])
+def test_cycle_time_is_the_motion_duration_not_the_end_of_the_grid(dt):
+    from scara_tui.engine import simulate_batch
+    motion = Swing(duration=1.2345)
+    result = simulate(ROBOT, motion, dt=dt)
+    assert result.t[-1] >= motion.duration and result.t[-1] - motion.duration < dt
+    assert result.planned_duration == motion.duration
+    assert evaluate(result).cycle_time == motion.duration
+    assert evaluate(result).to_dict()["cycle_time_s"] == motion.duration
+    batch = simulate_batch([ROBOT, ROBOT.with_payload(1.0)], motion, dt=dt)
+    assert evaluate(batch.result(1)).cycle_time == motion.duration
+    # a result rebuilt without it (a saved run) falls back to the grid's span
+    assert evaluate(replace(result, planned_duration=None)).cycle_time == pytest.approx(result.t[-1])
