@@ -58,6 +58,9 @@ class Evaluation:
         Largest applied |τ| (after clipping; at most the limit when the controller clips).
     violations : tuple of Event
         Saturations, limit hits and divergence, in time order.
+    diverged_at : float or None
+        Time (s) the run diverged (a batch row keeps running NaN after it), else None. The
+        figures are then over the samples before the divergence.
     result : SimulationResult
         The run evaluated (for the time-series export).
     """
@@ -76,6 +79,7 @@ class Evaluation:
     peak_applied_effort: NDArray[np.float64]
     violations: tuple[Event, ...]
     result: SimulationResult
+    diverged_at: float | None = None
 
     def to_dict(self) -> dict[str, object]:
         """JSON-ready summary in mm, degrees, N·m, N and % (units in the key names)."""
@@ -100,6 +104,8 @@ class Evaluation:
             "payload_kg": res.robot.payload.mass,
             "dt_s": res.dt,
             "samples": int(res.t.size),
+            "diverged": self.diverged_at is not None,
+            "diverged_at_s": self.diverged_at,
             "cycle_time_s": self.cycle_time,
             "max_path_deviation_mm": self.path_deviation_max_mm,
             "rms_path_deviation_mm": self.path_deviation_rms_mm,
@@ -153,14 +159,24 @@ def path_deviation(result: SimulationResult) -> NDArray[np.float64]:
 
 
 def evaluate(result: SimulationResult) -> Evaluation:
-    """Compute the figures of merit of ``result`` (see :class:`Evaluation`)."""
+    """Compute the figures of merit of ``result`` (see :class:`Evaluation`).
+
+    A diverged run (a batch row: NaN after the divergence) is evaluated over its finite samples
+    and flagged with :attr:`Evaluation.diverged_at`.
+    """
     error = np.abs(result.q_d - result.q)
     rate_error = np.abs(result.qd_d - result.qd)
     deviation = path_deviation(result)
     roll = np.abs(wrap_angle(result.x_d[:, 3] - result.x[:, 3]))
     limit = result.robot.effort_max
-    peak = np.max(np.abs(result.commanded_effort), axis=0)
-    peak_applied = np.max(np.abs(result.tau), axis=0)
+    commanded, applied = np.abs(result.commanded_effort), np.abs(result.tau)
+    diverged_at = _divergence_time(result)
+    if diverged_at is not None:
+        error, rate_error, commanded, applied = (_finite_rows(a) for a in (error, rate_error, commanded, applied))
+        keep = np.isfinite(deviation) & np.isfinite(roll)
+        deviation, roll = deviation[keep], roll[keep]
+    peak = np.max(commanded, axis=0)
+    peak_applied = np.max(applied, axis=0)
     with np.errstate(divide="ignore", invalid="ignore"):
         pct = np.where(limit > 0, 100.0 * peak / limit, np.inf)
     return Evaluation(
@@ -170,4 +186,21 @@ def evaluate(result: SimulationResult) -> Evaluation:
         path_deviation_rms_mm=float(_rms(deviation) * MM_PER_M),
         roll_deviation_max=float(roll.max()), cycle_time=result.cycle_time,
         peak_effort=peak, effort_limit=limit, peak_effort_pct=pct, peak_applied_effort=peak_applied,
-        violations=tuple(e for e in result.events if e.kind in VIOLATION_KINDS), result=result)
+        violations=tuple(e for e in result.events if e.kind in VIOLATION_KINDS), result=result,
+        diverged_at=diverged_at)
+
+
+def _finite_rows(values: NDArray[np.float64]) -> NDArray[np.float64]:
+    return values[np.all(np.isfinite(values), axis=1)]
+
+
+def _divergence_time(result: SimulationResult) -> float | None:
+    """When the run diverged: its "divergence" event, else its first non-finite sample; or None."""
+    for event in result.events:
+        if event.kind == "divergence":
+            return float(event.time)
+    finite = (np.all(np.isfinite(result.q), axis=1) & np.all(np.isfinite(result.qd), axis=1)
+              & np.all(np.isfinite(result.x), axis=1))
+    if np.all(finite):
+        return None
+    return float(result.t[int(np.argmin(finite))])

@@ -90,3 +90,29 @@ def test_diverging_row_does_not_stop_the_others():
 def test_mismatched_sweep_lengths_are_rejected():
     with pytest.raises(SimulationError, match="matching numbers"):
         simulate_batch([ROBOT, ROBOT], REFERENCE, [ControllerConfig()] * 3)
+
+
+def test_a_diverged_row_is_evaluated_on_its_samples_before_the_divergence():
+    import json
+    from scara_tui.engine import evaluate
+    configs = [ControllerConfig(), ControllerConfig(bandwidth=3000.0, saturate=False)]
+    batch = simulate_batch(ROBOT, REFERENCE, configs)
+    row = batch.result(1)
+    assert np.isnan(row.q[-1]).all()                        # the row itself is NaN after it
+    ev = evaluate(row)
+    assert ev.diverged_at == batch.diverged_at[1]
+    data = ev.to_dict()
+    json.dumps(data, allow_nan=False)                        # no NaN anywhere in the report
+    assert data["diverged"] is True and data["diverged_at_s"] == batch.diverged_at[1]
+    # the figures are those of the finite samples, computed here directly
+    alive = np.all(np.isfinite(row.q), axis=1)
+    assert alive.sum() >= 2 and not alive[-1]
+    np.testing.assert_allclose(ev.position_error_max, np.abs(row.q_d[alive] - row.q[alive]).max(axis=0))
+    deviation = np.linalg.norm(row.x[alive, :3] - row.x_d[alive, :3], axis=1)
+    assert ev.path_deviation_max_mm == pytest.approx(1000 * deviation.max())
+    acted = np.all(np.isfinite(row.tau_cmd), axis=1)
+    np.testing.assert_allclose(ev.peak_effort, np.abs(row.tau_cmd[acted]).max(axis=0))
+    assert all(np.isfinite(v).all() for v in (ev.velocity_error_rms, ev.peak_effort_pct, ev.position_error_rms))
+    assert any(e.kind == "divergence" for e in ev.violations)
+    healthy = evaluate(batch.result(0))
+    assert healthy.diverged_at is None and healthy.to_dict()["diverged"] is False
