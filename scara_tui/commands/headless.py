@@ -18,7 +18,7 @@ from ..language.diagnostics import Diagnostic, ProgramError, format_diagnostic
 from ..language.interpreter import Interpreter
 from ..language.limits import Limits
 from ..language.points import load_points
-from ..language.source_files import UnreadableFile, read_bounded
+from ..language.source_files import UnreadableFile, position_after, read_bounded
 
 #: The robot file a workspace folder may hold (as the application looks for it).
 ROBOT_FILE = "robot.yaml"
@@ -156,9 +156,7 @@ def read_program(path: Path, name: str) -> str:
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        before = data[:exc.start]
-        line = before.count(b"\n") + 1
-        column = exc.start - (before.rfind(b"\n") + 1) + 1
+        line, column = position_after(data[:exc.start].decode("utf-8"))
         raise fail("not a UTF-8 text file (byte 0x%02X)" % data[exc.start], line, column,
                    "save the program as UTF-8 text") from None
     return text[1:] if text.startswith("\ufeff") else text

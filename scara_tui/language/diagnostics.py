@@ -21,6 +21,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from ..engine.errors import ScaraError
+from .source_files import split_lines
 
 #: Longest slice of a source line shown under a diagnostic (characters).
 _MAX_SHOWN = 100
@@ -70,7 +71,7 @@ def source_line(source: str | None, line: int) -> str | None:
     """Line ``line`` (1-based) of ``source`` without its line ending, or None."""
     if source is None or line < 1:
         return None
-    lines = source.splitlines()
+    lines = split_lines(source)
     return lines[line - 1] if line <= len(lines) else None
 
 

@@ -6,6 +6,10 @@ report every syntax error of a file in one pass.
 
 Lexical rules
 -------------
+* Lines end at CR LF, CR or LF only (:func:`~scara_tui.language.source_files.split_lines`).
+  Space, tab and form feed separate tokens; any other control character, and the line and
+  paragraph separators (vertical tab, NEL, U+2028...) that editors show inside a line, are
+  an error at their column.
 * Comments run from ``'`` or ``;`` to the end of the line (outside strings).
 * Numbers: ``12``, ``1.5``, ``.5``, ``2e3``, ``1.5E-3``.
 * Strings: double quotes on one line; ``""`` inside a string is one quote character.
@@ -20,6 +24,7 @@ from __future__ import annotations
 import re
 
 from .diagnostics import Diagnostic
+from .source_files import split_lines
 from .tokens import Kind, Token
 
 _OPERATORS = set("+-*/^(),=:")
@@ -27,7 +32,7 @@ _COMMENT = ("'", ";")
 
 
 _MASTER = re.compile(r"""
-    (?P<space>[ \t\f\v]+)
+    (?P<space>[ \t\f]+)
   | (?P<comment>['\;].*)
   | (?P<number>(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?)(?P<tail>[A-Za-z0-9_.]*)
   | (?P<name>[A-Za-z_][A-Za-z0-9_]*)
@@ -50,7 +55,7 @@ def tokenize(text: str, file: str = "<program>") -> tuple[list[Token], list[Diag
     """
     tokens: list[Token] = []
     diags: list[Diagnostic] = []
-    lines = text.splitlines()
+    lines = split_lines(text)
     for line_no, line in enumerate(lines, start=1):
         _tokenize_line(line, line_no, file, tokens, diags)
         tokens.append(Token(Kind.NEWLINE, "", line_no, len(line) + 1))
@@ -102,7 +107,7 @@ def _tokenize_line(line: str, line_no: int, file: str, tokens: list[Token],
 
 
 def _starts_token(ch: str) -> bool:
-    return (ch in " \t" or ch in _COMMENT or ch in _OPERATORS or ch == '"'
+    return (ch in " \t\f" or ch in _COMMENT or ch in _OPERATORS or ch == '"'
             or (ch.isascii() and (ch.isalnum() or ch in "_.")))
 
 
@@ -116,7 +121,15 @@ def _bad_character_message(bad: str) -> str:
         else f"unexpected characters starting with {code}"
 
 
+#: Characters some programs take for line breaks but editors show inside a line.
+_NOT_LINE_BREAKS = frozenset("\x0b\x1c\x1d\x1e\x85\u2028\u2029")
+
+
 def _bad_character_hint(bad: str) -> str | None:
+    if bad[0] in _NOT_LINE_BREAKS:
+        return "a character some programs treat as a line break; delete it or use a plain line break"
+    if bad[0] < " " or bad[0] == "\x7f":
+        return "a control character; delete it"
     hints = {"’": "use ' for comments", "“": 'use straight double quotes " for text',
              "”": 'use straight double quotes " for text', "#": "comments start with ' or ;",
              "×": "multiply with *", "÷": "divide with /", "−": "use the ASCII minus sign -",

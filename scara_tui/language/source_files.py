@@ -1,4 +1,11 @@
-"""Reading a file a person wrote (a program, a points file): regular files only, bounded.
+"""Reading a file a person wrote (a program, a points file), and splitting it into lines.
+
+Lines end at CR LF, CR or LF only -- where every editor breaks them. Python's
+``str.splitlines`` also breaks at form feed, vertical tab, the file/group/record separators,
+NEL, U+2028 and U+2029, which editors show inside a line; :func:`split_lines` does not, so
+line numbers in messages are the ones the editor shows.
+
+Reading: regular files only, bounded.
 
 A device such as ``/dev/zero`` never ends and a FIFO waits for a writer, and neither has a
 size to check beforehand, so anything that is not a regular file (after following symbolic
@@ -10,9 +17,31 @@ at most ``max_bytes + 1`` bytes are read, so a file that grows is still bounded.
 from __future__ import annotations
 
 import os
+import re
 import stat
 
+_LINE_BREAK = re.compile(r"\r\n|\r|\n")
 _OPEN_FLAGS = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0)
+
+
+def split_lines(text: str) -> list[str]:
+    """The lines of ``text`` without their endings (CR LF, CR or LF).
+
+    Like ``str.splitlines`` otherwise: ``""`` has no lines and a final line break does not
+    start another line.
+    """
+    lines = _LINE_BREAK.split(text)
+    if lines[-1] == "":
+        lines.pop()
+    return lines
+
+
+def position_after(text: str) -> tuple[int, int]:
+    """The 1-based (line, column) of the character that would follow ``text`` (columns count
+    characters, as the lexer's do)."""
+    breaks = list(_LINE_BREAK.finditer(text))
+    start = breaks[-1].end() if breaks else 0
+    return len(breaks) + 1, len(text) - start + 1
 
 
 class UnreadableFile(Exception):

@@ -108,3 +108,12 @@ def test_the_documented_bounds_are_the_code_s():
     doc = (ROOT / "docs" / "headless.md").read_text(encoding="utf-8")
     for bound in (MAX_PROGRAM_BYTES, MAX_POINTS_BYTES):
         assert f"at most {bound:,} bytes".replace(",", " ") in doc
+
+
+def test_a_utf8_error_is_located_as_the_lexer_counts_lines_and_columns(tmp_path):
+    path = tmp_path / "mac.prg"
+    path.write_bytes("HOME\rHOME\r\nA = 1 ' é".encode() + b"\xff\n")
+    with pytest.raises(ProgramError) as info:
+        read_program(path, "mac.prg")
+    d = info.value.first
+    assert (d.line, d.column) == (3, len("A = 1 ' é") + 1) and "UTF-8" in d.message

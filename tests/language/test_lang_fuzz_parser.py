@@ -3,6 +3,8 @@ program or a ProgramError whose diagnostics point inside the text."""
 
 from __future__ import annotations
 
+import re
+
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -34,11 +36,14 @@ _PIECES = _WORDS + list("+-*/^(),=:'\";\n\t ") + ["/L", "/R", "1e999", "1.5", ".
 
 def _check(text: str) -> None:
     program, diags = parse_collecting(text, "fuzz.prg")
-    lines = text.splitlines()
+    lines = re.split(r"\r\n|\r|\n", text)   # editors break lines at CR LF, CR and LF only
+    lines = lines[:-1] if lines[-1] == "" else lines
     for d in diags:
         assert d.file == "fuzz.prg" and d.message
         if d.column > 0:
             assert 1 <= d.line <= max(1, len(lines) + 1)
+            if d.line <= len(lines):
+                assert d.column <= len(lines[d.line - 1]) + 1
     format_diagnostics(diags, text)
     try:
         parse(text, "fuzz.prg")
