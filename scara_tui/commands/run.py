@@ -48,7 +48,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
     sim = parser.add_argument_group("simulation and the controller's model")
     sim.add_argument("--dt", type=float, default=1e-3, metavar="S", help="integration step in seconds (default 0.001)")
     sim.add_argument("--bandwidth", type=float, default=None, metavar="RAD_S",
-                     help="controller bandwidth ω in rad/s: Kp = ω², Kv = 2ω (default 80)")
+                     help=f"controller bandwidth ω in rad/s: Kp = ω², Kv = 2ω "
+                          f"(default {ControllerConfig().bandwidth:g})")
     sim.add_argument("--payload-unknown", action="store_true", help="the controller's model never sees the payload")
     sim.add_argument("--mass-error", type=float, default=0.0, metavar="PCT",
                      help="error of the model's masses in percent (e.g. 10 or -10)")

@@ -53,3 +53,15 @@ def test_the_error_samples_are_the_real_messages(capsys, monkeypatch, tmp_path):
         Path("demo.prg").write_text("\n".join(lines) + "\n")
         main(["check", "demo.prg"])
         assert capsys.readouterr().err.strip() == sample
+
+
+def test_the_documented_and_helped_bandwidth_is_the_controller_default(capsys):
+    import pytest
+
+    from scara_tui.engine import ControllerConfig
+
+    default = f"{ControllerConfig().bandwidth:g}"
+    assert f"(default {default} rad/s)" in HEADLESS
+    with pytest.raises(SystemExit):
+        main(["run", "--help"])
+    assert f"(default {default})" in " ".join(capsys.readouterr().out.split())
