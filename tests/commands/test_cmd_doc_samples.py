@@ -8,7 +8,10 @@ import re
 import shutil
 from pathlib import Path
 
+import pytest
+
 from scara_tui.cli import main
+from scara_tui.engine import ControllerConfig
 
 ROOT = Path(__file__).resolve().parents[2]
 HEADLESS = (ROOT / "docs" / "headless.md").read_text(encoding="utf-8")
@@ -56,10 +59,6 @@ def test_the_error_samples_are_the_real_messages(capsys, monkeypatch, tmp_path):
 
 
 def test_the_documented_and_helped_bandwidth_is_the_controller_default(capsys):
-    import pytest
-
-    from scara_tui.engine import ControllerConfig
-
     default = f"{ControllerConfig().bandwidth:g}"
     assert f"(default {default} rad/s)" in HEADLESS
     with pytest.raises(SystemExit):
