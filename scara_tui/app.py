@@ -180,5 +180,6 @@ def run_app(folder: str | os.PathLike[str] = ".", ascii_mode: bool = False,
         print(f"scara-tui: {exc}", file=sys.stderr)
         return 2
     session = Session(workspace, ascii_mode=ascii_mode)
-    ScaraApp(session).run()
-    return 0
+    app = ScaraApp(session)
+    app.run()
+    return app.return_code or 0
