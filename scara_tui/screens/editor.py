@@ -8,6 +8,7 @@ clean save.
 
 from __future__ import annotations
 
+import asyncio
 from pathlib import Path
 from typing import Iterable
 
@@ -117,7 +118,12 @@ class EditorScreen(Screen):
         uninstall_signal_handlers()
 
     def _terminate_requested(self) -> None:
-        self.app.call_later(self.app.exit)
+        """SIGTERM (after the recovery flush): exit cleanly so the terminal is restored."""
+        try:
+            loop = asyncio.get_running_loop()
+        except RuntimeError:
+            raise SystemExit(143) from None
+        loop.call_soon_threadsafe(lambda: self.app.exit(return_code=143))
 
     def on_screen_resume(self) -> None:
         wanted = self.session.program

@@ -40,6 +40,20 @@ def press_until(term: Tmux, key: str, expected: re.Pattern[str], what: str, atte
     return term.wait_for(expected, what=what)
 
 
+def fill_prompt(term: Tmux, text: str, attempts: int = 5) -> None:
+    """Replace the text of the focused prompt field with ``text`` and see it there."""
+    shown = re.compile(rf"▊\s+{re.escape(text)}\s+▎")
+    for attempt in range(attempts):
+        clear_field(term)
+        term.type(text)
+        try:
+            term.wait_for(shown, timeout=2.0 if attempt < attempts - 1 else 10.0, what=f"{text!r} in the field")
+            return
+        except pytest.fail.Exception:
+            if attempt == attempts - 1:
+                raise
+
+
 def menu(term: Tmux) -> None:
     term.wait_for("MAIN MENU", what="the main menu")
 
@@ -57,8 +71,7 @@ def teach_jog_and_record(term: Tmux) -> None:
     press_until(term, "q", re.compile(r"θ1\s+[1-9]\.0°"), "θ1 jogged by 1° steps")
     term.keys("p")
     term.wait_for("Record the current pose as point", what="the record prompt")
-    clear_field(term)
-    term.type(POINT)
+    fill_prompt(term, POINT)
     term.keys("Enter")
     term.wait_for(f"Recorded {POINT}", what="the recorded point")
     term.keys("C-s")

@@ -41,3 +41,52 @@ def test_quitting_with_unsaved_edits_asks_and_the_file_stays_as_saved(workspace)
     finally:
         term.kill()
     assert (workspace / "demo.prg").read_text() == before
+
+
+def test_killed_mid_edit_the_work_comes_back_on_restart(workspace, tmp_path):
+    """SIGTERM: the recovery is written at once and the app exits restoring the terminal;
+    SIGKILL (a crash): the last autosave (every 2 s while dirty) survives."""
+    import signal
+    import time
+
+    from e2e_terminal import kill, read_pid, wait_gone
+
+    saved = (workspace / "demo.prg").read_text()
+    for sig, text in ((signal.SIGTERM, "DELAY 0.1 ' before SIGTERM"), (signal.SIGKILL, "DELAY 0.2 ' before SIGKILL")):
+        pid_file = tmp_path / f"app-{sig}.pid"
+        command = ["sh", "-c", f"echo $$ > {pid_file}; exec " + " ".join(app_command(workspace))]
+        term = Tmux(command)
+        try:
+            menu(term)
+            term.keys("F7")
+            if "recovered" in term.wait_for(lambda s: "recovered" in s or "Ln 1," in s):
+                term.keys("n")                              # drop the previous round's recovery
+            open_editor_at_the_end(term)
+            term.type(text)
+            term.wait_for("modified")
+            if sig == signal.SIGKILL:
+                time.sleep(2.5)                             # one autosave period
+            pid = read_pid(pid_file)
+            kill(pid, sig)
+            assert wait_gone(pid)
+            code = term.exit_code()
+            assert code == (143 if sig == signal.SIGTERM else 128 + signal.SIGKILL)  # sh: 128 + signal
+            if sig == signal.SIGTERM:
+                assert "\x1b" not in term.screen()          # terminal restored: a plain prompt line
+        finally:
+            term.kill()
+        assert (workspace / "demo.prg").read_text() == saved
+
+        term = Tmux(app_command(workspace))
+        try:
+            menu(term)
+            term.keys("F7")
+            term.wait_for("Restore the recovered text?", what="the recovery offer")
+            term.keys("y")
+            term.wait_for(text, what="the recovered line")
+            term.keys("F10")
+            term.wait_for("Unsaved changes")
+            term.keys("y")                                  # quit without saving: still recoverable
+            assert term.exit_code() == 0
+        finally:
+            term.kill()

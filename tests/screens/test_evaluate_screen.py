@@ -267,3 +267,16 @@ async def test_ascii_mode_and_small_plots_still_render(workspace):
         await pilot.resize_terminal(120, 40)
         await pilot.pause()
         assert "theta4 position [deg]" in screen_text(app)
+
+
+async def test_no_color_tells_the_series_apart_by_their_markers(workspace, monkeypatch):
+    monkeypatch.setenv("NO_COLOR", "1")
+    app = make_app(workspace, [record_run(workspace)])
+    assert app.no_color
+    async with app.run_test(size=(80, 24)) as pilot:
+        await open_evaluate(pilot)
+        shown = screen_text(app)
+        assert ".. desired" in shown and "** actual" in shown
+        await pilot.press("t")
+        await pilot.pause()
+        assert "-- limit" in screen_text(app)
