@@ -764,10 +764,12 @@ def _planning_hint(message: str, linear: bool = False) -> str | None:
                 "reach); add a via point around it, or use GO or JUMP")
     if "hand" in low:
         return "use GO or JUMP to change hands, then MOVE"
+    if "acceleration" in low:
+        if "from the tool's speed" in low:
+            return "lower SPEEDS (mm/s): at this speed the arm's turning alone needs too much acceleration"
+        return "lower ACCELS (mm/s²) for straight lines, ACCEL (%) for GO and JUMP"
     if "speed" in low or "velocity" in low:
         return "lower SPEEDS (mm/s) for straight lines, SPEED (%) for GO and JUMP"
-    if "acceleration" in low:
-        return "lower ACCELS (mm/s²) or ACCEL (%)"
     if "outside its limits" in low and linear:
         where = " (it passes too close to the base)" if "joint 2" in low else ""
         return (f"the straight line needs a joint beyond its limit on the way{where}; "

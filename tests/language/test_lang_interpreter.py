@@ -273,8 +273,13 @@ def test_straight_line_through_the_singularity_is_refused_with_its_line():
 
 
 def test_joint_speed_limit_on_a_straight_line_names_the_line_and_what_to_lower():
-    d = error_of("GO XY(300, 300, 200, 0)\nSPEEDS 5000\nACCELS 50000\nMOVE XY(300, -300, 200, 0)")
-    assert d.line == 4 and "exceeds its limit" in d.message and "SPEEDS" in d.hint
+    d = error_of("GO XY(400, 0, 350, 0)\nSPEEDS 3000\nACCELS 7000\nMOVE XY(400, 0, 120, 0)")
+    assert d.line == 4 and "speed" in d.message and "exceeds its limit" in d.message and "SPEEDS" in d.hint
+
+
+def test_acceleration_from_the_arm_turning_hints_at_the_speed():
+    d = error_of("GO XY(300, 300, 200, 0)\nSPEEDS 5000\nACCELS 3000\nMOVE XY(300, -300, 200, 0)")
+    assert "acceleration" in d.message and "tool's speed" in d.message and d.hint.startswith("lower SPEEDS")
 
 
 def test_move_cannot_flip_the_hand():
@@ -338,3 +343,10 @@ def test_a_loop_already_past_its_end_with_an_overflowing_span_runs_zero_times(he
     it = Interpreter(ROBOT)
     it.execute_program(f"N = 0\n{header}\n N = N + 1\nNEXT I\nHOME", "t.prg")
     assert it.variables["N"] == 0
+
+
+def test_acceleration_refusal_hints_at_the_accelerations_not_the_speed():
+    diagnostic = error_of("SPEEDS 500\nACCELS 50000\nGO XY(350,0,200,0)\nMOVE XY(350,60,200,0)\n")
+    assert diagnostic.line == 4
+    assert "acceleration" in diagnostic.message
+    assert diagnostic.hint is not None and "ACCELS" in diagnostic.hint and "SPEEDS" not in diagnostic.hint
