@@ -1,5 +1,10 @@
 """Reading and writing the project's human-edited files safely.
 
+* :func:`read_bounded` reads regular files only, at most a given size: a device such as
+  ``/dev/zero`` never ends and a FIFO waits for a writer, so anything that is not a regular
+  file (after following symbolic links) is refused before it is opened; the file is opened
+  without blocking, checked again on the open descriptor, and at most ``max_bytes + 1`` bytes
+  are read, so a file that grows is still bounded.
 * YAML is always read with the safe loader; syntax errors become a :class:`RobotFileError`
   naming the file, line and column.
 * :class:`Fields` walks a mapping and turns a missing key, a wrong type or an out-of-range
@@ -24,6 +29,76 @@ import yaml
 from .errors import RobotFileError
 
 
+#: Largest robot or workcell YAML file read (bytes); such files are a few kilobytes.
+MAX_YAML_BYTES = 1_000_000
+
+_OPEN_FLAGS = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0)
+
+
+class UnreadableFile(Exception):
+    """A file cannot be read as a source: ``message`` says why in plain words (without the
+    file's name, which the caller adds); ``hint`` may say what to do."""
+
+    def __init__(self, message: str, hint: str | None = None) -> None:
+        self.message = message
+        self.hint = hint
+        super().__init__(message)
+
+
+def read_bounded(path: str | os.PathLike[str], max_bytes: int, what: str = "the file") -> bytes:
+    """The bytes of the regular file ``path``, at most ``max_bytes`` of them.
+
+    Parameters
+    ----------
+    path : path-like
+        The file; symbolic links are followed.
+    max_bytes : int
+        The largest size accepted (bytes); a larger file is refused, not truncated.
+    what : str
+        How the size message names the file ("a program", "a points file").
+
+    Raises
+    ------
+    UnreadableFile
+        Missing, a folder, not a regular file (device, FIFO, socket), too large, not
+        permitted or failing to read.
+    """
+    try:
+        status = os.stat(path)
+        _require_regular(status.st_mode)
+        descriptor = os.open(path, _OPEN_FLAGS)
+        with os.fdopen(descriptor, "rb") as handle:
+            status = os.fstat(handle.fileno())
+            _require_regular(status.st_mode)
+            if status.st_size > max_bytes:
+                raise _too_large(f"{status.st_size} bytes", what, max_bytes)
+            data = handle.read(max_bytes + 1)
+    except FileNotFoundError:
+        raise UnreadableFile("file not found") from None
+    except IsADirectoryError:
+        raise UnreadableFile("is a folder, not a file") from None
+    except PermissionError:
+        raise UnreadableFile("permission denied") from None
+    except OSError as exc:
+        raise UnreadableFile(f"cannot be read: {exc.strerror or exc}") from None
+    if len(data) > max_bytes:
+        raise _too_large(f"more than {max_bytes} bytes", what, max_bytes)
+    return data
+
+
+def _require_regular(mode: int) -> None:
+    if stat.S_ISDIR(mode):
+        raise UnreadableFile("is a folder, not a file")
+    if not stat.S_ISREG(mode):
+        raise UnreadableFile("is not a regular file (a device, a FIFO or a socket)",
+                             "save the text to a file and give that file's name")
+
+
+def _too_large(size: str, what: str, max_bytes: int) -> UnreadableFile:
+    return UnreadableFile(f"the file is {size}; {what} may be at most {max_bytes} bytes",
+                          "is this the right file?")
+
+
 def load_yaml_text(text: str, path: str) -> Any:
     """Parse YAML text with the safe loader.
 
@@ -43,21 +118,21 @@ def load_yaml_text(text: str, path: str) -> Any:
         raise RobotFileError(path, "", f"YAML error: {exc}") from None
 
 
-def load_yaml_file(path: str | os.PathLike[str]) -> Any:
-    """Read and parse a YAML file; a missing or unreadable file is a :class:`RobotFileError`."""
+def load_yaml_file(path: str | os.PathLike[str], max_bytes: int = MAX_YAML_BYTES) -> Any:
+    """Read and parse a YAML file (a regular file of at most ``max_bytes``).
+
+    A missing, unreadable, oversized or non-regular file (a device, a FIFO) is a
+    :class:`RobotFileError` naming the file.
+    """
     name = str(path)
     try:
-        text = Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise RobotFileError(name, "", "file not found") from None
-    except IsADirectoryError:
-        raise RobotFileError(name, "", "is a folder, not a file") from None
-    except PermissionError:
-        raise RobotFileError(name, "", "permission denied") from None
+        data = read_bounded(path, max_bytes, "a YAML file")
+    except UnreadableFile as exc:
+        raise RobotFileError(name, "", exc.message) from None
+    try:
+        text = data.decode("utf-8")
     except UnicodeDecodeError:
         raise RobotFileError(name, "", "not a UTF-8 text file") from None
-    except OSError as exc:
-        raise RobotFileError(name, "", f"cannot be read: {exc.strerror or exc}") from None
     return load_yaml_text(text, name)
 
 

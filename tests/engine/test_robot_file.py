@@ -137,3 +137,18 @@ def test_mutating_any_key_is_valid_or_a_located_error(keys, value):
             assert exc.key == f"links.{keys[1].removesuffix('_mm')}.com_mm" and "length" in exc.message
         else:
             assert exc.key.startswith(keys[0])
+
+
+def test_devices_fifos_and_huge_files_are_refused_without_reading_them(tmp_path):
+    import os
+
+    fifo = tmp_path / "robot.fifo"
+    os.mkfifo(fifo)
+    with pytest.raises(RobotFileError, match="not a regular file"):
+        load_robot(fifo)  # would block forever if it were opened for reading
+    with pytest.raises(RobotFileError, match="not a regular file"):
+        load_robot("/dev/zero")
+    huge = tmp_path / "huge.yaml"
+    huge.write_text("# " + "x" * 1_100_000 + "\n")
+    with pytest.raises(RobotFileError, match="at most"):
+        load_robot(huge)
