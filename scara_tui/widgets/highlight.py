@@ -50,6 +50,10 @@ def _byte_offsets(line: str) -> list[int]:
 def program_highlights(text: str) -> HighlightMap:
     """Highlight ranges of a robot program, by 0-based row.
 
+    Rows are the editor's lines (``str.splitlines``, as Textual's document splits them); each
+    is lexed on its own, which is exact for this line-based language (no statement, text or
+    comment spans two lines).
+
     Parameters
     ----------
     text : str
@@ -60,38 +64,34 @@ def program_highlights(text: str) -> HighlightMap:
     dict
         ``row -> [(start_byte, end_byte | None, style_name), ...]``.
     """
-    lines = text.splitlines()
-    tokens, _diagnostics = tokenize(text)
-    result: HighlightMap = defaultdict(list)
-    last_end: dict[int, int] = {}            # row -> column (0-based) after its last token
-    offsets_cache: dict[int, list[int]] = {}
+    result: HighlightMap = {}
+    for row, line in enumerate(text.splitlines()):
+        spans = line_highlights(line)
+        if spans:
+            result[row] = spans
+    return result
 
-    def offsets(row: int) -> list[int]:
-        if row not in offsets_cache:
-            offsets_cache[row] = _byte_offsets(lines[row] if row < len(lines) else "")
-        return offsets_cache[row]
 
+def line_highlights(line: str) -> list[Highlight]:
+    """Highlight ranges of one program line (UTF-8 byte offsets)."""
+    tokens, _diagnostics = tokenize(line)
+    table = _byte_offsets(line)
+    spans: list[Highlight] = []
+    last_end = 0
     for index, tok in enumerate(tokens):
-        if tok.kind in (Kind.NEWLINE, Kind.EOF):
-            continue
-        row = tok.line - 1
-        start = tok.column - 1
-        end = start + len(tok.text)
-        last_end[row] = max(last_end.get(row, 0), end)
+        if tok.kind in (Kind.NEWLINE, Kind.EOF) or tok.line != 1:
+            continue                      # (a character the lexer takes as a line break)
+        start = min(tok.column - 1, len(line))
+        end = min(start + len(tok.text), len(line))
+        last_end = max(last_end, end)
         name = _token_style(tok, tokens[index + 1] if index + 1 < len(tokens) else None)
-        if name is None:
-            continue
-        table = offsets(row)
-        result[row].append((table[start], table[min(end, len(table) - 1)], name))
-
-    for row, line in enumerate(lines):
-        after = last_end.get(row, 0)
-        rest = line[after:]
-        stripped = rest.lstrip(" \t\f\v")
-        if stripped.startswith(_COMMENT_START):
-            column = after + len(rest) - len(stripped)
-            result[row].append((offsets(row)[column], None, COMMENT))
-    return dict(result)
+        if name is not None:
+            spans.append((table[start], table[end], name))
+    rest = line[last_end:]
+    stripped = rest.lstrip(" \t\f\v")
+    if stripped.startswith(_COMMENT_START):
+        spans.append((table[last_end + len(rest) - len(stripped)], None, COMMENT))
+    return spans
 
 
 def _token_style(tok, following) -> str | None:
