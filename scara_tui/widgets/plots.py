@@ -107,13 +107,17 @@ class EvaluationPlot(PlotextPlot):
         x_range, y_range = data.x_range, data.y_range
         if data.equal_aspect and x_range is not None and y_range is not None:
             x_range, y_range = square_ranges(x_range, y_range, columns, rows)
+        carried: dict[tuple[str, int], str] = {}    # a hidden series' label, for its next kin
         for series in thinned.series:
+            key = (series.role, series.run)
             if not _visible(series, x_range, y_range):
-                continue        # (plotext's legend also fails on a labelled series it cannot show)
+                if series.label:    # (plotext's legend also fails on a labelled series it cannot show)
+                    carried.setdefault(key, series.label)
+                continue
+            label = series.label or carried.pop(key, "")
             marker, colour = series_style(series, plain)
             draw = plt.scatter if series.scatter else plt.plot
-            draw(series.x.tolist(), series.y.tolist(), marker=marker, color=colour,
-                 label=series.label or None)
+            draw(series.x.tolist(), series.y.tolist(), marker=marker, color=colour, label=label or None)
         title = data.title + (f"  ({data.note})" if data.note else "")
         plt.title(title)
         plt.xlabel(data.x_label)
