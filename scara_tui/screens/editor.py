@@ -318,15 +318,18 @@ class EditorScreen(Screen):
             if target.exists():
                 self.notify(f"{relative} already exists; choose another name.", severity="error")
                 return
-            old_relative = self.relative
+            old_path, old_relative = self.path, self.relative
             text = self.text_area.text
             self.path, self.relative = target, relative
-            if self._write(text):
-                if self._store is not None and old_relative:
-                    self._store.discard(old_relative)
-                self.text_area.set_file(relative, text)
-                self.session.program = target
-                self.app.update_titles()  # type: ignore[attr-defined]
+            if not self._write(text):
+                self.path, self.relative = old_path, old_relative
+                self._update_status()
+                return
+            if self._store is not None and old_relative:
+                self._store.discard(old_relative)
+            self.text_area.rename(relative)
+            self.session.program = target
+            self.app.update_titles()  # type: ignore[attr-defined]
             self._update_status()
 
         self.app.push_screen(PromptScreen("Save as (a name in the same folder):",

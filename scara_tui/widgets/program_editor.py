@@ -89,6 +89,12 @@ class ProgramTextArea(TextArea, inherit_bindings=False):
         self._marks = ()
         self.load_text(text)
 
+    def rename(self, file_name: str) -> None:
+        """The buffer now belongs to ``file_name`` (keeps text, cursor and undo history)."""
+        self._file_name = file_name
+        self._build_highlight_map()
+        self.refresh()
+
     @property
     def marks(self) -> tuple[Mark, ...]:
         return self._marks

@@ -384,3 +384,22 @@ async def test_leaving_edit_with_unsaved_changes_asks(workspace):
         await pilot.pause()
         assert app.current_mode == "menu" and not editor.dirty
         assert (workspace / "demo.prg").read_text().startswith("ABC")
+
+
+async def test_save_as_writes_a_new_file_and_keeps_the_old_one(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        editor = await open_editor(pilot)
+        await pilot.press(*"NEW ")
+        editor.action_save_as()
+        await pilot.pause()
+        field = app.screen.query_one("#answer")
+        field.value = "copy.prg"
+        await pilot.press("enter")
+        await pilot.pause()
+        assert (workspace / "copy.prg").read_text() == "NEW " + DEMO_PROGRAM
+        assert (workspace / "demo.prg").read_text() == DEMO_PROGRAM
+        assert editor.relative == "copy.prg" and not editor.dirty
+        assert app.session.program == workspace / "copy.prg"
+        await pilot.press("ctrl+z")                     # the history survived the new name
+        assert editor.text_area.text == DEMO_PROGRAM
