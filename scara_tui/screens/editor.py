@@ -238,8 +238,8 @@ class EditorScreen(Screen):
         changed = (recovery.base_digest is not None and recovery.base_digest != self.base_digest)
         lines = recovery.text.count("\n") + (0 if recovery.text.endswith("\n") else 1)
         question = (f"Unsaved changes to {self.relative} from {recovery.describe_age()} were "
-                    f"recovered ({lines} lines): the editor was closed without saving "
-                    "(crash, kill or lost connection).")
+                    f"recovered ({lines} lines): the editor was closed without saving them "
+                    "(a crash, a kill, a lost connection, or quitting without saving).")
         if changed:
             question += "\nThe file on disk has changed since then."
         question += "\nRestore the recovered text?"
