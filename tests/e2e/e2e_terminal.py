@@ -11,8 +11,8 @@ import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import time
-import uuid
 from collections.abc import Callable
 from pathlib import Path
 
@@ -52,7 +52,8 @@ class Tmux:
     def __init__(self, command: list[str], width: int = 80, height: int = 24,
                  env: dict[str, str] | None = None) -> None:
         self.tmux = require_tool("tmux")
-        self.socket = f"scara-e2e-{uuid.uuid4().hex[:10]}"
+        self._socket_folder = tempfile.mkdtemp(prefix="scara-e2e-")   # short: sockets have a length limit
+        self.socket = os.path.join(self._socket_folder, "tmux")
         self.name = "e2e"
         self.env = {**os.environ, **UTF8_ENV, **(env or {})}
         self.env.pop("TMUX", None)
@@ -65,7 +66,7 @@ class Tmux:
         self._run("set-option", "-t", self.name, "status", "off")
 
     def _run(self, *args: str, check: bool = True) -> subprocess.CompletedProcess:
-        return subprocess.run([self.tmux, "-u", "-L", self.socket, *args], env=self.env, check=check,
+        return subprocess.run([self.tmux, "-u", "-S", self.socket, *args], env=self.env, check=check,
                               capture_output=True, text=True, timeout=30)
 
     def keys(self, *keys: str) -> None:
@@ -108,7 +109,9 @@ class Tmux:
         return int(screen.split(EXIT_MARK, 1)[1].split("]", 1)[0])
 
     def kill(self) -> None:
+        """End this test's tmux server (and what runs in it) and remove its socket."""
         self._run("kill-server", check=False)
+        shutil.rmtree(self._socket_folder, ignore_errors=True)
 
 
 def free_port() -> int:
