@@ -168,8 +168,7 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
             handle.write(text)
             handle.flush()
             os.fsync(handle.fileno())
-        if status is not None:
-            os.chmod(tmp_name, status.st_mode & 0o7777)
+        os.chmod(tmp_name, status.st_mode & 0o7777 if status is not None else _new_file_mode())
         os.replace(tmp_name, target)
     except BaseException:
         try:
@@ -187,6 +186,21 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
         pass
     finally:
         os.close(dir_fd)
+
+
+def _read_umask() -> int:
+    # os.umask can only be read by setting it; done once, at import, before any worker thread.
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+_UMASK = _read_umask()
+
+
+def _new_file_mode() -> int:
+    """0o666 less the umask: what ``open()`` would give a new file (mkstemp alone gives 0o600)."""
+    return 0o666 & ~_UMASK
 
 
 class Fields:

@@ -29,6 +29,14 @@ def test_regular_file_is_replaced_atomically_keeping_its_mode(tmp_path):
     assert leftovers(tmp_path) == []
 
 
+def test_a_new_file_gets_the_mode_open_would_give_it(tmp_path):
+    reference = tmp_path / "plain.txt"
+    reference.write_text("x", encoding="utf-8")          # created by open(): 0o666 less the umask
+    target = tmp_path / "export.csv"
+    atomic_write_text(target, "t,q\n")
+    assert stat.S_IMODE(target.stat().st_mode) == stat.S_IMODE(reference.stat().st_mode)
+
+
 def test_symlink_to_a_regular_file_is_written_through_and_kept(tmp_path):
     real_dir, link_dir = tmp_path / "real", tmp_path / "links"
     real_dir.mkdir()
