@@ -5,13 +5,20 @@ from __future__ import annotations
 import csv
 import json
 import math
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from scara_tui.engine import ControllerConfig, Event, SimulationResult, load_robot, simulate
 from scara_tui.engine.evaluate import SCHEMA, evaluate
+
+from references import SineReference
+
+
+def Swing(duration: float = 2.0) -> SineReference:
+    """Joint 1 swings fast (0.8 rad at 6 rad/s) around a mid-workspace pose."""
+    return SineReference(np.array([0.0, 1.2, 0.1, 0.0]), np.array([0.8, 0.0, 0.0, 0.0]), 6.0, duration)
 
 ROBOT = load_robot()
 
@@ -81,23 +88,6 @@ def test_write_json_and_csv(tmp_path):
     np.testing.assert_allclose(col["d3_force_commanded_n"], result.tau[:, 2], rtol=1e-8)
     np.testing.assert_allclose(col["path_deviation_mm"], 5.0, rtol=1e-8)
     np.testing.assert_allclose(col["desired_x_mm"], 1000 * result.x_d[:, 0], rtol=1e-8)
-
-
-@dataclass(frozen=True)
-class RefSample:
-    q: np.ndarray
-    qd: np.ndarray
-    qdd: np.ndarray
-
-
-@dataclass(frozen=True)
-class Swing:
-    duration: float = 2.0
-
-    def sample(self, t):
-        t = np.clip(np.atleast_1d(t), 0, self.duration)[:, None]
-        amp, w, centre = np.array([0.8, 0.0, 0.0, 0.0]), 6.0, np.array([0.0, 1.2, 0.1, 0.0])
-        return RefSample(centre + amp * np.sin(w * t), amp * w * np.cos(w * t), -amp * w * w * np.sin(w * t))
 
 
 def test_evaluation_of_a_saturating_run_lists_every_episode():

@@ -2,35 +2,15 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 
 import numpy as np
 import pytest
 
 from scara_tui.engine import ControllerConfig, SimulationError, load_robot, simulate, simulate_batch
 
+from references import SineReference
+
 ROBOT = load_robot()
-
-
-@dataclass(frozen=True)
-class RefSample:
-    q: np.ndarray
-    qd: np.ndarray
-    qdd: np.ndarray
-
-
-@dataclass(frozen=True)
-class SineReference:
-    centre: np.ndarray
-    amplitude: np.ndarray
-    w: float
-    duration: float
-
-    def sample(self, t):
-        t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)[:, None]
-        s, c = np.sin(self.w * t), np.cos(self.w * t)
-        return RefSample(self.centre + self.amplitude * s, self.amplitude * self.w * c,
-                         -self.amplitude * self.w ** 2 * s)
 
 
 REFERENCE = SineReference(np.array([0.1, 1.0, 0.1, 0.2]), np.array([0.6, -0.5, 0.08, 1.5]), 4.0, 1.5)

@@ -15,7 +15,7 @@ linear and decoupled, follows the exact ZOH recursion to rounding error.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 import numpy as np
 from hypothesis import given, settings
@@ -23,35 +23,14 @@ from hypothesis import strategies as st
 
 from scara_tui.engine import ControllerConfig, load_robot, simulate
 
+from references import SineReference
+
 BASE = load_robot()
 OMEGA = 25.0
 
 
 def frictionless(robot):
     return replace(robot, joints=tuple(replace(j, viscous=0.0, coulomb=0.0) for j in robot.joints))
-
-
-@dataclass(frozen=True)
-class RefSample:
-    q: np.ndarray
-    qd: np.ndarray
-    qdd: np.ndarray
-
-
-@dataclass(frozen=True)
-class SineReference:
-    """q_d(t) = centre + amplitude·sin(w t) (amplitude 0: a constant reference)."""
-
-    centre: np.ndarray
-    amplitude: np.ndarray
-    w: float
-    duration: float
-
-    def sample(self, t):
-        t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)[:, None]
-        s, c = np.sin(self.w * t), np.cos(self.w * t)
-        return RefSample(self.centre + self.amplitude * s, self.amplitude * self.w * c,
-                         -self.amplitude * self.w ** 2 * s)
 
 
 CENTRE = np.array([0.2, 1.2, 0.1, 0.5])

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -12,32 +12,14 @@ from scara_tui.engine import (ControllerConfig, SimulationCancelled, SimulationE
 from scara_tui.engine.control import computed_torque
 from scara_tui.engine.result import episodes
 
+from references import SineReference as _Sine
+
+
+def SineReference(centre, amplitude, w, duration):
+    """A sine reference whose samples carry segments (half periods completed)."""
+    return _Sine(centre, amplitude, w, duration, segments=True)
+
 ROBOT = load_robot()
-
-
-@dataclass(frozen=True)
-class RefSample:
-    q: np.ndarray
-    qd: np.ndarray
-    qdd: np.ndarray
-    segment: np.ndarray
-
-
-@dataclass(frozen=True)
-class SineReference:
-    """centre + amplitude·sin(w t); segment = number of half periods completed."""
-
-    centre: np.ndarray
-    amplitude: np.ndarray
-    w: float
-    duration: float
-
-    def sample(self, t):
-        t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
-        s, c = np.sin(self.w * t[:, None]), np.cos(self.w * t[:, None])
-        segment = np.floor(self.w * t / np.pi).astype(int) if self.w else np.zeros(t.size, int)
-        return RefSample(self.centre + self.amplitude * s, self.amplitude * self.w * c,
-                         -self.amplitude * self.w ** 2 * s, segment)
 
 
 CENTRE = np.array([0.0, 1.2, 0.1, 0.0])
