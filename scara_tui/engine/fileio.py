@@ -118,15 +118,16 @@ def load_yaml_text(text: str, path: str) -> Any:
         raise RobotFileError(path, "", f"YAML error: {exc}") from None
 
 
-def load_yaml_file(path: str | os.PathLike[str], max_bytes: int = MAX_YAML_BYTES) -> Any:
+def load_yaml_file(path: str | os.PathLike[str], max_bytes: int = MAX_YAML_BYTES,
+                   what: str = "a YAML file") -> Any:
     """Read and parse a YAML file (a regular file of at most ``max_bytes``).
 
     A missing, unreadable, oversized or non-regular file (a device, a FIFO) is a
-    :class:`RobotFileError` naming the file.
+    :class:`RobotFileError` naming the file; ``what`` names the kind of file in the size message.
     """
     name = str(path)
     try:
-        data = read_bounded(path, max_bytes, "a YAML file")
+        data = read_bounded(path, max_bytes, what)
     except UnreadableFile as exc:
         raise RobotFileError(name, "", exc.message) from None
     try:

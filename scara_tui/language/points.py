@@ -31,8 +31,7 @@ import yaml
 from numpy.typing import ArrayLike, NDArray
 
 from ..engine.errors import RobotFileError
-from ..engine.fileio import Fields, atomic_write_text, load_yaml_text
-from .source_files import UnreadableFile, read_bounded
+from ..engine.fileio import Fields, atomic_write_text, load_yaml_file, load_yaml_text
 from .tokens import RESERVED
 
 Hand = Literal["right", "left"]
@@ -161,16 +160,7 @@ def load_points_text(text: str, path: str = "<points>") -> dict[str, Point]:
 def load_points(path: str | os.PathLike[str]) -> dict[str, Point]:
     """Read a points file; a missing or malformed file, one that is not a regular file (a
     device, a FIFO) or one larger than :data:`MAX_POINTS_BYTES` is a :class:`RobotFileError`."""
-    name = str(path)
-    try:
-        data = read_bounded(path, MAX_POINTS_BYTES, "a points file")
-    except UnreadableFile as exc:
-        raise RobotFileError(name, "", exc.message) from None
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError:
-        raise RobotFileError(name, "", "not a UTF-8 text file") from None
-    return points_from_mapping(load_yaml_text(text, name), name)
+    return points_from_mapping(load_yaml_file(path, MAX_POINTS_BYTES, "a points file"), str(path))
 
 
 def points_to_text(points: Mapping[str, Point]) -> str:
