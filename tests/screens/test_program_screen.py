@@ -377,8 +377,10 @@ async def test_display_at_the_command_line_replays_the_motion_so_far(tmp_path):
     async with app.run_test(size=(80, 24)) as pilot:
         screen = await open_program(pilot)
         await type_command(pilot, "GO P1")
+        await pilot.press("escape")                 # leave the command line: space would be typed
+        assert screen.query_one(ProgramListing).has_focus
         await pause_playback(pilot, screen)
-        await pilot.press("escape", "end")
+        await pilot.press("end")
         assert screen.playback.at_end
         await type_command(pilot, "DISPLAY")
         assert screen.playback.playing and screen.playback.time < screen.playback.end

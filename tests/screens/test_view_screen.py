@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from scara_tui.app import ScaraApp
-from scara_tui.graphics import Camera
+from scara_tui.graphics import PRESETS, Camera
 from scara_tui.screens.view import ViewScreen, parse_camera
 from scara_tui.session import Session
 from scara_tui.widgets.view3d import WireframeView
@@ -57,13 +57,17 @@ async def test_keys_move_the_camera_and_the_numbers_follow(workspace):
         await pilot.press("up")
         await pilot.pause()
         assert fields(screen)["phi"] == pytest.approx(start["phi"] + 5.0, abs=0.05)
+        # The fields show rounded numbers (D to 0.01, ρ to 1 mm): scale the camera's own values,
+        # not the rounded ones, and compare the fields with the camera at their precision.
+        before = view.camera
         await pilot.press("plus")
         await pilot.pause()
-        assert fields(screen)["D"] == pytest.approx(start["D"] * 1.15, abs=0.006)
+        assert view.camera.D == pytest.approx(before.D * 1.15)
+        assert fields(screen)["D"] == pytest.approx(view.camera.D, abs=0.005 + 1e-9)
         await pilot.press("pageup")
         await pilot.pause()
-        assert fields(screen)["rho"] == pytest.approx(start["rho"] * 1.15, abs=0.6)
-        assert view.camera.rho * 1000 == pytest.approx(fields(screen)["rho"], abs=0.6)
+        assert view.camera.rho == pytest.approx(before.rho * 1.15)
+        assert fields(screen)["rho"] == pytest.approx(view.camera.rho * 1000, abs=0.5 + 1e-9)
 
 
 async def test_mouse_drag_orbits_and_wheel_zooms(workspace):
@@ -154,16 +158,18 @@ async def test_four_views(workspace):
         await pilot.pause()
         quad = [screen.query_one(f"#view-{n}", WireframeView) for n in ("top", "front", "side", "persp")]
         assert all(v.display for v in quad) and not screen.query_one("#view-main").display
-        assert [round(math.degrees(v.camera.phi)) for v in quad] == [90, 0, 0, 25]
+        names = ("top", "front", "side", "persp")
+        assert [v.camera.phi for v in quad] == pytest.approx([PRESETS[n]["phi"] for n in names])
+        assert [v.camera.projection for v in quad] == [PRESETS[n]["projection"] for n in names]
         assert all(v.size.width > 20 and v.size.height >= 5 for v in quad)
         assert all(v.text().strip() for v in quad)   # each one draws the robot
         assert screen.active_view.id == "view-persp" and app.focused is quad[3]
         quad[0].focus()                              # the numbers follow the chosen view
         await pilot.pause()
-        assert fields(screen)["phi"] == pytest.approx(90.0)
+        assert fields(screen)["phi"] == pytest.approx(math.degrees(PRESETS["top"]["phi"]))
         await pilot.press("left")
         await pilot.pause()
-        assert fields(screen)["theta"] == pytest.approx(-95.0)
+        assert fields(screen)["theta"] == pytest.approx(math.degrees(PRESETS["top"]["theta"]) - 5.0)
         await pilot.press("v")
         await pilot.pause()
         assert screen.query_one("#view-main").display and not screen.query_one("#view-quad").display
