@@ -79,6 +79,13 @@ class ScaraApp(App):
 
     def on_mount(self) -> None:
         self.update_titles()
+        try:
+            keymap = self.session.workspace.keymap()
+        except ScaraError as exc:
+            self.notify(f"keymap not applied: {exc}", severity="error", timeout=10)
+        else:
+            if keymap:
+                self.set_keymap(keymap)
         self.switch_mode("menu")
         if self.session.workspace.is_empty():
             self.push_screen(

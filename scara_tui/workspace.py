@@ -12,11 +12,13 @@ from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
-from .engine import Robot, ScaraError, load_robot
+from .engine import Robot, RobotFileError, ScaraError, load_robot
+from .engine.fileio import load_yaml_file
 
 ROBOT_FILE = "robot.yaml"
 WORKCELL_FILE = "workcell.yaml"
 POINTS_FILE = "points.yaml"
+KEYMAP_FILE = "keymap.yaml"
 RESULTS_FOLDER = "results"
 PROGRAM_SUFFIX = ".prg"
 DEMO_PROGRAM = "demo.prg"
@@ -73,6 +75,27 @@ class Workspace:
     @property
     def results_folder(self) -> Path:
         return self.folder / RESULTS_FOLDER
+
+    def keymap(self) -> dict[str, str]:
+        """Key remappings from ``keymap.yaml``: binding id -> keys (e.g. ``"f12"`` or ``"a,b"``).
+
+        Raises
+        ------
+        RobotFileError
+            Naming the file and the key when the file is not a mapping of text to text.
+        """
+        path = self.folder / KEYMAP_FILE
+        if not path.is_file():
+            return {}
+        data = load_yaml_file(path) or {}
+        if not isinstance(data, dict):
+            raise RobotFileError(str(path), "", "expected a mapping of binding ids to keys")
+        keymap: dict[str, str] = {}
+        for binding_id, keys in data.items():
+            if not isinstance(binding_id, str) or not isinstance(keys, str) or not keys.strip():
+                raise RobotFileError(str(path), str(binding_id), "expected keys as text, e.g. \"f12\" or \"ctrl+a,b\"")
+            keymap[binding_id] = keys.replace(" ", "")
+        return keymap
 
     def programs(self) -> list[Path]:
         """Program files (``*.prg``) in the folder, sorted by name."""

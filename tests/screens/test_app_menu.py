@@ -117,3 +117,25 @@ def test_menu_snapshot(snap_compare, tmp_path_factory):
     shutil.copytree(demo_folder(), fixed)
     app = make_app(fixed)
     assert snap_compare(app, terminal_size=(80, 24))
+
+
+async def test_workspace_keymap_remaps_a_binding_by_id(workspace):
+    (workspace / "keymap.yaml").write_text('app.view: "f12"\n', encoding="utf-8")
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.pause()
+        await pilot.press("f2")          # no longer bound to VIEW
+        await pilot.pause()
+        assert app.current_mode == "menu"
+        await pilot.press("f12")
+        await pilot.pause()
+        assert app.current_mode == "view"
+
+
+async def test_a_bad_keymap_is_reported_not_fatal(workspace):
+    (workspace / "keymap.yaml").write_text("app.view: [1, 2]\n", encoding="utf-8")
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.pause()
+        assert isinstance(app.screen, MenuScreen)
+        assert any("keymap" in n.message and "app.view" in n.message for n in app._notifications)
