@@ -15,6 +15,7 @@ from .engine.errors import RobotFileError, ScaraError
 from .engine.fileio import load_yaml_text
 from .language.diagnostics import Diagnostic, ProgramError
 from .language.parser import parse_collecting
+from .language.source_files import split_lines
 from .workspace_files import classify
 
 _LINE_COLUMN = re.compile(r"line (\d+), column (\d+)")
@@ -97,7 +98,7 @@ def locate_yaml_key(text: str, dotted: str) -> tuple[int, int]:
     """
     if not dotted:
         return 0, 0
-    lines = text.splitlines()
+    lines = split_lines(text)
     start = 0
     found = (0, 0)
     for part in dotted.split("."):

@@ -26,6 +26,7 @@ from ..editor_check import check_text
 from ..engine.errors import ScaraError
 from ..engine.fileio import atomic_write_text
 from ..language.diagnostics import Diagnostic
+from ..language.source_files import position_after, split_lines
 from ..recovery import (AUTOSAVE_SECONDS, Autosaver, RecoveryStore, install_signal_handlers,
                         register_flusher, text_digest, uninstall_signal_handlers,
                         unregister_flusher)
@@ -236,7 +237,7 @@ class EditorScreen(Screen):
             self._store.discard(self.relative)
             return
         changed = (recovery.base_digest is not None and recovery.base_digest != self.base_digest)
-        lines = recovery.text.count("\n") + (0 if recovery.text.endswith("\n") else 1)
+        lines = len(split_lines(recovery.text))
         question = (f"Unsaved changes to {self.relative} from {recovery.describe_age()} were "
                     f"recovered ({lines} lines): the editor was closed without saving them "
                     "(a crash, a kill, a lost connection, or quitting without saving).")
@@ -492,7 +493,7 @@ class EditorScreen(Screen):
         lower = text.lower()
         needle = query.lower()
         row, column = area.selection.end
-        offset = _offset_of(text, row, column)
+        offset = _offset_of(area.document.lines, area.document.newline, row, column)
         index = lower.find(needle, offset)
         wrapped = False
         if index < 0:
@@ -604,12 +605,12 @@ class EditorScreen(Screen):
         self.app.push_screen(PromptScreen("Name of the new program:", "", "e.g. pick.prg"), answered)
 
 
-def _offset_of(text: str, row: int, column: int) -> int:
-    lines = text.split("\n")
-    return sum(len(line) + 1 for line in lines[:row]) + column
+def _offset_of(lines: list[str], newline: str, row: int, column: int) -> int:
+    """The index in ``newline.join(lines)`` (the text area's text) of 0-based (row, column)."""
+    return sum(len(line) + len(newline) for line in lines[:row]) + column
 
 
 def _location_of(text: str, offset: int) -> tuple[int, int]:
-    before = text[:offset]
-    row = before.count("\n")
-    return row, offset - (before.rfind("\n") + 1)
+    """The 0-based (row, column) of ``text[offset]``, rows split as the language splits lines."""
+    line, column = position_after(text[:offset])
+    return line - 1, column - 1

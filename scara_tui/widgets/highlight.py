@@ -15,6 +15,7 @@ import re
 from collections import defaultdict
 
 from ..language.lexer import tokenize
+from ..language.source_files import split_lines
 from ..language.tokens import FUNCTIONS, RESERVED, STATEMENTS, Kind
 
 #: One highlighted range: (start byte, end byte or None for "to the end of the line", name).
@@ -50,8 +51,9 @@ def _byte_offsets(line: str) -> list[int]:
 def program_highlights(text: str) -> HighlightMap:
     """Highlight ranges of a robot program, by 0-based row.
 
-    Rows are the editor's lines (``str.splitlines``, as Textual's document splits them); each
-    is lexed on its own, which is exact for this line-based language (no statement, text or
+    Rows are the language's lines (CR LF, CR or LF end them; :func:`split_lines`), which are
+    also the editor's (:class:`~scara_tui.widgets.program_editor.ProgramTextArea` splits its
+    document the same way); each is lexed on its own, which is exact for this line-based language (no statement, text or
     comment spans two lines).
 
     Parameters
@@ -65,7 +67,7 @@ def program_highlights(text: str) -> HighlightMap:
         ``row -> [(start_byte, end_byte | None, style_name), ...]``.
     """
     result: HighlightMap = {}
-    for row, line in enumerate(text.splitlines()):
+    for row, line in enumerate(split_lines(text)):
         spans = line_highlights(line)
         if spans:
             result[row] = spans
@@ -132,7 +134,7 @@ def yaml_highlights(text: str) -> HighlightMap:
     (robot, workcell, points), not a YAML parser.
     """
     result: HighlightMap = defaultdict(list)
-    for row, line in enumerate(text.splitlines()):
+    for row, line in enumerate(split_lines(text)):
         table = _byte_offsets(line)
         code, comment_at = _split_yaml_comment(line)
         spans: list[Highlight] = []

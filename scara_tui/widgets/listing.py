@@ -19,6 +19,8 @@ from textual.reactive import reactive
 from textual.scroll_view import ScrollView
 from textual.strip import Strip
 
+from ..language.source_files import split_lines
+
 
 class ProgramListing(ScrollView, can_focus=True, inherit_bindings=False):
     """Read-only numbered listing of a program's source.
@@ -71,7 +73,7 @@ class ProgramListing(ScrollView, can_focus=True, inherit_bindings=False):
 
     def set_source(self, source: str) -> None:
         """Show a new program text (resets the highlight)."""
-        self._lines = source.splitlines() or [""]
+        self._lines = split_lines(source) or [""]
         self.current = None
         self.cursor = 1
         width = max(len(line) for line in self._lines) + self._gutter_width() + 2

@@ -13,8 +13,12 @@ from dataclasses import dataclass
 from rich.style import Style
 from textual._text_area_theme import TextAreaTheme
 from textual.binding import Binding
+from textual.document._document import Document, EditResult, Location
+from textual.document._document_navigator import DocumentNavigator
+from textual.document._wrapped_document import WrappedDocument
 from textual.widgets import TextArea
 
+from ..language.source_files import split_lines
 from .highlight import ERROR_TOKEN, highlights_for
 
 ERROR_MARK = "scara.diagnostic.error"
@@ -33,6 +37,31 @@ class Mark:
     column: int
     length: int = 1
     severity: str = "error"
+
+
+class _LanguageLines(str):
+    """Text whose ``splitlines`` breaks only where the robot language does (CR LF, CR, LF)."""
+
+    def splitlines(self, keepends: bool = False) -> list[str]:  # type: ignore[override]
+        assert not keepends
+        return split_lines(self)
+
+
+class LanguageLinesDocument(Document):
+    """A Textual document whose rows are the language's lines.
+
+    Textual's :class:`~textual.document.Document` splits with ``str.splitlines``, which also
+    breaks at form feed, NEL, U+2028 and others: rows would then disagree with the lexer's line
+    numbers, and saving would turn such a character into a newline. Here only CR LF, CR and LF
+    end a row (:func:`~scara_tui.language.source_files.split_lines`); other characters stay in
+    the line.
+    """
+
+    def __init__(self, text: str) -> None:
+        super().__init__(_LanguageLines(text))
+
+    def replace_range(self, start: Location, end: Location, text: str) -> EditResult:
+        return super().replace_range(start, end, _LanguageLines(text))
 
 
 def _scara_theme() -> TextAreaTheme:
@@ -78,6 +107,16 @@ class ProgramTextArea(TextArea, inherit_bindings=False):
         self.theme = THEME_NAME
         self.indent_width = 2
 
+    def _set_document(self, text: str, language: str | None) -> None:
+        super()._set_document(text, language)
+        if type(self.document) is Document:   # plain text (no tree-sitter grammar in use)
+            self.document = LanguageLinesDocument(text)
+            self.wrapped_document = WrappedDocument(self.document, tab_width=self.indent_width)
+            self.navigator = DocumentNavigator(self.wrapped_document)
+            self._build_highlight_map()
+            self.move_cursor((0, 0))
+            self._rewrap_and_refresh_virtual_size()
+
     # ------------------------------------------------------------ public API
     @property
     def file_name(self) -> str:
@@ -120,7 +159,7 @@ class ProgramTextArea(TextArea, inherit_bindings=False):
         for row, spans in highlights_for(self._file_name, text).items():
             highlights[row].extend(spans)
         if self._marks:
-            lines = text.splitlines() or [""]
+            lines = split_lines(text) or [""]
             for mark in self._marks:
                 row = mark.line - 1
                 if not 0 <= row < len(lines):

@@ -6,6 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from scara_tui.editor_check import check_text, locate_yaml_key
+from scara_tui.language.source_files import split_lines
 from scara_tui.language.tokens import FUNCTIONS, STATEMENTS
 from scara_tui.widgets.highlight import (COMMENT, FUNCTION, HAND, KEYWORD, NUMBER, STRING,
                                          program_highlights, yaml_highlights)
@@ -51,7 +52,7 @@ def test_offsets_are_utf8_bytes():
 @settings(max_examples=150, deadline=None)
 @given(st.text(alphabet=st.characters(blacklist_categories=("Cs",)), max_size=200))
 def test_highlights_never_fail_and_stay_inside_their_lines(text):
-    lines = text.splitlines()
+    lines = split_lines(text)
     for row, spans in program_highlights(text).items():
         assert 0 <= row < len(lines)
         size = len(lines[row].encode("utf-8"))
