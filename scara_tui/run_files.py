@@ -34,6 +34,7 @@ from .session import RunRecord
 _NAMES = ("theta1", "theta2", "d3", "theta4")
 _UNITS = ("deg", "deg", "mm", "deg")
 _EFFORT = ("torque_nm", "torque_nm", "force_n", "torque_nm")
+_EFFORT_COMMANDED = ("torque_commanded_nm", "torque_commanded_nm", "force_commanded_n", "torque_commanded_nm")
 
 
 def free_stem(folder: Path, stem: str, suffixes: tuple[str, ...]) -> str:
@@ -129,6 +130,27 @@ def _columns(text: str, name: str) -> dict[str, np.ndarray]:
     return {column: table[:, i] for i, column in enumerate(header)}
 
 
+def _commanded_effort(columns: dict[str, np.ndarray]) -> np.ndarray | None:
+    """The commanded (before clipping) effort columns, shape (N, 4); None in files from before
+    they were written (the applied effort then stands for it)."""
+    names = [f"{n}_{e}" for n, e in zip(_NAMES, _EFFORT_COMMANDED)]
+    if not all(name in columns for name in names):
+        return None
+    return np.column_stack([columns[name] for name in names])
+
+
+def _robot(robot: Any, payload_kg: Any) -> Any:
+    """The workspace's robot with the run's payload mass (the file keeps no payload inertia)."""
+    mass = _positive_float(payload_kg)
+    return robot if mass is None else robot.with_payload(mass)
+
+
+def _positive_float(value: Any) -> float | None:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return None
+    return float(value) if np.isfinite(value) and value > 0 else None
+
+
 def load_run(json_path: Path, workspace: Any) -> RunRecord | None:
     """A saved run as a RunRecord (None when ``json_path`` is not a saved evaluation).
 
@@ -167,8 +189,9 @@ def load_run(json_path: Path, workspace: Any) -> RunRecord | None:
     dt = float(document.get("dt_s") or (t[1] - t[0]))
     result = SimulationResult(t=t, q_d=q_d, qd_d=qd_d, qdd_d=np.zeros_like(q_d), q=q, qd=qd, tau=tau,
                               x_d=x_d, x=x, segment=segment, events=_events(document.get("events")),
-                              robot=workspace.robot, controller=_controller(document.get("controller")),
-                              dt=dt)
+                              robot=_robot(workspace.robot, document.get("payload_kg")),
+                              controller=_controller(document.get("controller")), dt=dt, tau_cmd=_commanded_effort(columns),
+                              planned_duration=_positive_float(document.get("cycle_time_s")))
     lines = meta.get("segment_lines")
     if not isinstance(lines, list):
         segments = (data.get("plan") or {}).get("segments") if isinstance(data.get("plan"), dict) else None

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import shutil
 
+import numpy as np
 import pytest
 
 from editor_support import screen_text, wait_until
@@ -280,3 +281,30 @@ async def test_no_color_tells_the_series_apart_by_their_markers(workspace, monke
         await pilot.press("t")
         await pilot.pause()
         assert "-- limit" in screen_text(app)
+
+
+async def test_a_saturated_run_exported_from_evaluate_loads_back_with_the_same_figures(workspace):
+    from scara_tui.run_files import load_run
+
+    (workspace.folder / "heavy.prg").write_text("PAYLOAD 20\nSPEED 100\nACCEL 100\nGO P1\nGO P3\n")
+    run = record_run(workspace, program="heavy.prg")
+    assert run.evaluation.peak_effort_pct.max() > 100.0          # it asked for more than the limit
+    app = make_app(workspace, [run])
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_evaluate(pilot)
+        await pilot.press("x")
+        assert await wait_until(pilot, lambda: len(screen.exported) == 4)
+    [json_path] = [p for p in screen.exported if p.suffix == ".json"]
+    loaded = load_run(json_path, workspace)
+    assert loaded is not None
+    np.testing.assert_allclose(loaded.result.commanded_effort, run.result.commanded_effort, rtol=1e-7, atol=1e-9)
+    again, original = loaded.evaluation.to_dict(), run.evaluation.to_dict()
+    assert again.keys() == original.keys()
+    for key, value in original.items():
+        if isinstance(value, float):
+            assert again[key] == pytest.approx(value, rel=1e-6, abs=1e-9), key
+    for joint, figures in original["joints"].items():
+        for key, value in figures.items():
+            assert again["joints"][joint][key] == pytest.approx(value, rel=1e-6, abs=1e-9), (joint, key)
+    assert again["cycle_time_s"] == original["cycle_time_s"]      # the planned duration, not the grid's
+    assert again["violation_count"] == original["violation_count"]
