@@ -32,6 +32,8 @@ QUANTITY_TITLES = {"position": "position", "velocity": "velocity", "error": "tra
 #: Roles of series (the plot widget maps them to colours and markers).
 DESIRED, ACTUAL, ERROR, EFFORT, LIMIT, VIA, OUTLINE = (
     "desired", "actual", "error", "effort", "limit", "via", "outline")
+#: The effort the controller asked for, before the actuator clipped it to its limit.
+COMMANDED = "commanded"
 
 
 # --------------------------------------------------------------------- runs
@@ -243,7 +245,8 @@ def _suffix(run: int, compare: bool) -> str:
 def joint_plot(run: RunView, joint: int, quantity: str, window: TimeWindow,
                compare: RunView | None = None, ascii_only: bool = False) -> PlotData:
     """Joint ``joint`` (0-3): desired against actual position or velocity, the tracking
-    error, or the torque/force with its limit drawn (seed Fig. 11)."""
+    error, or the torque/force with its ±limit drawn (seed Fig. 11): the commanded effort
+    (before clipping; when the run recorded it) against the applied, clipped one."""
     if quantity not in QUANTITIES:
         raise ValueError(f"unknown quantity {quantity!r}")
     unit = quantity_unit(quantity, joint, ascii_only)
@@ -264,6 +267,8 @@ def joint_plot(run: RunView, joint: int, quantity: str, window: TimeWindow,
             error = joints_to_human(res.q_d[cut] - res.q[cut])[:, joint]
             series.append(Series(f"error{tag}", t, error, ERROR, index))
         else:
+            if getattr(res, "tau_cmd", None) is not None:
+                series.append(Series(f"commanded{tag}", t, res.tau_cmd[cut, joint], COMMANDED, index))
             series.append(Series(f"applied{tag}", t, res.tau[cut, joint], EFFORT, index))
     if quantity == "effort":
         limit = float(run.result.robot.effort_max[joint])
@@ -382,6 +387,10 @@ def summary_rows(view: RunView, ascii_only: bool = False) -> list[SummaryRow]:
     of the limits, and how many violations (in display units)."""
     ev = view.evaluation
     rows = [SummaryRow("cycle time", f"{ev.cycle_time:.3f} s", float(ev.cycle_time), "s")]
+    diverged_at = getattr(ev, "diverged_at", None)
+    if diverged_at is not None:
+        rows.append(SummaryRow("DIVERGED at", f"{diverged_at:.3f} s (figures before it)",
+                               float(diverged_at), "s"))
     scale = joints_to_human(np.ones(4))
     for j in range(4):
         name, unit = joint_label(j, ascii_only), POSITION_UNITS[j]
@@ -404,15 +413,21 @@ def summary_rows(view: RunView, ascii_only: bool = False) -> list[SummaryRow]:
 
 
 def comparison_rows(a: RunView, b: RunView, ascii_only: bool = False) -> list[tuple[str, str, str, str]]:
-    """(label, A, B, B − A) for each summary row of two runs."""
+    """(label, A, B, B − A) for each summary row of two runs (matched by label; a row only one
+    run has, such as its divergence, shows "—" for the other)."""
+    rows_a = {row.label: row for row in summary_rows(a, ascii_only)}
+    rows_b = {row.label: row for row in summary_rows(b, ascii_only)}
+    labels = list(rows_a) + [label for label in rows_b if label not in rows_a]
     out = []
-    for row_a, row_b in zip(summary_rows(a, ascii_only), summary_rows(b, ascii_only)):
-        if math.isfinite(row_a.value) and math.isfinite(row_b.value):
+    for label in labels:
+        row_a, row_b = rows_a.get(label), rows_b.get(label)
+        if row_a is not None and row_b is not None and math.isfinite(row_a.value) and math.isfinite(row_b.value):
             delta = row_b.value - row_a.value
             change = f"{delta:+.3g} {row_a.unit}".rstrip()
         else:
             change = ""
-        out.append((row_a.label, row_a.text, row_b.text, change))
+        missing = "-" if ascii_only else "—"
+        out.append((label, row_a.text if row_a else missing, row_b.text if row_b else missing, change))
     return out
 
 
@@ -453,7 +468,7 @@ def export_stem(name: str) -> str:
 
 
 __all__: Sequence[str] = (
-    "ACTUAL", "DESIRED", "EFFORT", "ERROR", "EventRow", "LIMIT", "OUTLINE", "PlotData", "QUANTITIES",
+    "ACTUAL", "COMMANDED", "DESIRED", "EFFORT", "ERROR", "EventRow", "LIMIT", "OUTLINE", "PlotData", "QUANTITIES",
     "RunView", "Series", "SummaryRow", "TimeWindow", "VIA", "comparison_rows", "decimate",
     "deviation_plot", "event_rows", "export_stem", "height_plot", "joint_plot", "parse_time_range",
     "path_plot", "run_view", "summary_rows", "via_points", "window_indices",

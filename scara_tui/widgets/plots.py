@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from textual_plotext import PlotextPlot
 
-from ..evaluation_plots import ACTUAL, DESIRED, EFFORT, ERROR, LIMIT, OUTLINE, VIA, PlotData, Series
+from ..evaluation_plots import ACTUAL, COMMANDED, DESIRED, EFFORT, ERROR, LIMIT, OUTLINE, VIA, PlotData, Series
 
 #: (role, run) -> (colour, plain marker)
 _STYLES = {
@@ -19,6 +19,7 @@ _STYLES = {
     (DESIRED, 1): ("cyan", ":"), (ACTUAL, 1): ("green+", "+"),
     (ERROR, 0): ("red+", "*"), (ERROR, 1): ("green+", "+"),
     (EFFORT, 0): ("red+", "*"), (EFFORT, 1): ("green+", "+"),
+    (COMMANDED, 0): ("blue+", "."), (COMMANDED, 1): ("cyan", ":"),
     (LIMIT, 0): ("yellow", "-"), (VIA, 0): ("magenta+", "o"), (OUTLINE, 0): ("gray", "~"),
 }
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -13,7 +14,7 @@ from scara_tui.engine import load_robot
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.engine.evaluate import evaluate
 from scara_tui.engine.result import Event, SimulationResult
-from scara_tui.evaluation_plots import (ACTUAL, DESIRED, LIMIT, OUTLINE, VIA, RunView, TimeWindow,
+from scara_tui.evaluation_plots import (ACTUAL, COMMANDED, DESIRED, EFFORT, LIMIT, OUTLINE, VIA, RunView, TimeWindow,
                                         comparison_rows, decimate, deviation_plot, event_rows,
                                         export_stem, height_plot, joint_plot, parse_time_range,
                                         path_plot, summary_rows, via_points, window_indices)
@@ -71,6 +72,45 @@ def test_error_is_desired_minus_actual_and_effort_has_its_limits():
     limits = [s for s in effort.series if s.role == LIMIT]
     assert sorted(float(s.y[0]) for s in limits) == [-ROBOT.effort_max[0], ROBOT.effort_max[0]]
     assert "N·m" in effort.title and "N" in joint_plot(view, 2, "effort", window).title
+
+
+def test_effort_plot_shows_the_commanded_effort_against_the_clipped_one():
+    result = synthetic_result()
+    limit = ROBOT.effort_max
+    commanded = result.tau * 3.0                     # the controller asked for three times as much
+    applied = np.clip(commanded, -limit, limit)
+    clipped = dataclasses.replace(result, tau=applied, tau_cmd=commanded)
+    view = RunView("clipped", clipped, evaluate(clipped))
+    window = TimeWindow.full(view.duration)
+    plot = joint_plot(view, 0, "effort", window)
+    roles = [s.role for s in plot.series]
+    assert roles == [COMMANDED, EFFORT, LIMIT, LIMIT]
+    asked, got = plot.series[0], plot.series[1]
+    np.testing.assert_allclose(asked.y, commanded[:, 0])
+    np.testing.assert_allclose(got.y, applied[:, 0])
+    assert np.abs(got.y).max() <= limit[0] < np.abs(asked.y).max()
+    assert sorted(float(s.y[0]) for s in plot.series[2:]) == [-limit[0], limit[0]]
+    assert view.evaluation.peak_effort_pct[0] > 100.0
+    # a run without the commanded effort recorded draws the applied one only
+    assert COMMANDED not in [s.role for s in joint_plot(make_view(), 0, "effort", window).series]
+
+
+def test_a_diverged_run_says_when_in_the_summary_and_the_comparison():
+    result = synthetic_result()
+    q, x = result.q.copy(), result.x.copy()
+    q[300:] = x[300:] = np.nan                       # a batch row keeps running NaN after diverging
+    diverged = dataclasses.replace(result, q=q, x=x)
+    evaluation = evaluate(diverged)
+    assert evaluation.diverged_at is not None
+    view = RunView("diverged", diverged, evaluation)
+    rows = {r.label: r for r in summary_rows(view)}
+    assert rows["DIVERGED at"].value == pytest.approx(evaluation.diverged_at)
+    assert f"{evaluation.diverged_at:.3f} s" in rows["DIVERGED at"].text
+    assert "DIVERGED at" not in {r.label for r in summary_rows(make_view())}
+    compared = {label: (ta, tb) for label, ta, tb, _delta in comparison_rows(make_view(), view)}
+    assert compared["DIVERGED at"][0] == "—" and compared["DIVERGED at"][1] == rows["DIVERGED at"].text
+    assert compared["cycle time"] == (f"{make_view().evaluation.cycle_time:.3f} s", rows["cycle time"].text)
+    assert set(compared) == {r.label for r in summary_rows(view)}
 
 
 def test_comparison_adds_the_second_run_labelled():
