@@ -85,13 +85,15 @@ class RunOutcome:
     controller: ControllerConfig
 
     def extra(self) -> dict[str, Any]:
-        """What RunRecord.extra keeps: source, markers, PRINT log, controller settings."""
+        """What RunRecord.extra keeps: source, markers, PRINT log, planning warnings (as
+        ``Diagnostic.to_dict``), controller settings."""
         return {
             "source": self.plan.source,
             "file": self.plan.file,
             "displays": [{"time_s": m.time, "line": m.line, "text": m.text} for m in self.markers],
             "log": [{"time_s": e.time, "line": e.line, "text": e.text} for e in self.plan.log],
             "segment_lines": list(self.labels),
+            "warnings": [d.to_dict() for d in self.plan.warnings],
             "controller": self.controller.to_dict(),
             "planned_duration_s": self.plan.duration,
         }

@@ -5,7 +5,7 @@ A saved run is two files in the workspace's ``results/`` folder::
 
     results/demo_1_ideal.csv    the time series (Evaluation.csv_text: mm, degrees, N·m, N)
     results/demo_1_ideal.json   the evaluation (schema scara-tui/evaluation/1) plus
-                                "run": {"name", "program", "segment_lines", "csv"}
+                                "run": {"name", "program", "segment_lines", "warnings", "csv"}
 
 ``scara-tui run --report R.json --csv R.csv`` writes the same pair (the report nests the
 evaluation), so FILES can show headless results in EVALUATE too.
@@ -68,6 +68,7 @@ def export_run(record: RunRecord, folder: Path, stem: str | None = None) -> tupl
         "name": record.name,
         "program": record.program.name if record.program is not None else None,
         "segment_lines": list(record.extra.get("segment_lines", ())),
+        "warnings": [w for w in record.extra.get("warnings", ()) if isinstance(w, dict)],
         "csv": csv_path.name,
     }
     atomic_write_text(json_path, json.dumps(document, indent=2, ensure_ascii=False) + "\n")
@@ -200,4 +201,5 @@ def load_run(json_path: Path, workspace: Any) -> RunRecord | None:
     program = meta.get("program")
     return RunRecord(name=f"{name} [saved]", program=workspace.folder / program if isinstance(program, str) else None,
                      result=result, evaluation=evaluate(result),
-                     extra={"segment_lines": lines, "saved_from": str(json_path)})
+                     extra={"segment_lines": lines, "saved_from": str(json_path),
+                            "warnings": [w for w in meta.get("warnings") or () if isinstance(w, dict)]})

@@ -308,3 +308,26 @@ async def test_a_saturated_run_exported_from_evaluate_loads_back_with_the_same_f
             assert again["joints"][joint][key] == pytest.approx(value, rel=1e-6, abs=1e-9), (joint, key)
     assert again["cycle_time_s"] == original["cycle_time_s"]      # the planned duration, not the grid's
     assert again["violation_count"] == original["violation_count"]
+
+
+async def test_planning_warnings_of_a_program_run_reach_evaluate_and_its_saved_copy(workspace):
+    from scara_tui.run_files import export_run, load_run
+
+    (workspace.folder / "warned.prg").write_text("DISPLAY\nGO P1\n")   # DISPLAY before any motion
+    outcome = Runner(workspace).run_program(workspace.folder / "warned.prg", workspace.robot.home(),
+                                            ControllerConfig())
+    assert outcome.plan.warnings
+    run = RunRecord("warned.prg #1", outcome.program, outcome.result, outcome.evaluation, outcome.extra())
+    assert run.extra["warnings"] == [d.to_dict() for d in outcome.plan.warnings]
+    json.dumps(run.extra["warnings"])                                  # fit for the saved run
+    _csv, json_path = export_run(run, workspace.results_folder)
+    saved = load_run(json_path, workspace)
+    assert saved is not None and saved.extra["warnings"] == run.extra["warnings"]
+    app = make_app(workspace, [run])
+    async with app.run_test(size=(80, 24)) as pilot:
+        await open_evaluate(pilot)
+        await pilot.press("s")
+        await pilot.pause()
+        events = app.screen.query_one(EventsTable)
+        warned = [row for row in events.rows_shown if row.kind == "warning"]
+        assert [(row.line, row.message) for row in warned] == [(1, outcome.plan.warnings[0].message)]
