@@ -64,6 +64,31 @@ _SPECIAL_CODES = _special_codes()
 _BIT_WEIGHTS = np.array([1, 2, 4, 8], dtype=np.int64)
 
 
+def _segment_codes() -> NDArray[np.uint8]:
+    # By 2·layer + (segment longer along x): the rank (bits 4-5) and, for a dotted layer, the
+    # axis whose parity thins it (bits 2-3: 1 along x, 2 along y).
+    layer = np.arange(512) >> 1
+    x_major = np.arange(512) & 1
+    dotting = np.where(DOTTED_MASK[layer], np.where(x_major == 1, 1, 2), 0)
+    return ((RANK[layer].astype(np.int64) << 4) | (dotting << 2)).astype(np.uint8)
+
+
+#: The high bits of a dot's visibility code by its segment (see :func:`_visible_dots`).
+_SEGMENT_CODE = _segment_codes()
+
+
+def _visible_table() -> NDArray[np.bool_]:
+    # Index: rank << 6 | dotting << 4 | (row & 1) << 3 | (column & 1) << 2 | winner's rank.
+    code = np.arange(256)
+    winner, column, row = code & 3, (code >> 2) & 1, (code >> 3) & 1
+    dotting, rank = (code >> 4) & 3, code >> 6
+    thinned = ((dotting == 1) & (column == 1)) | ((dotting == 2) & (row == 1))
+    return (rank >= winner) & ~thinned
+
+
+_VISIBLE = _visible_table()
+
+
 def _ascii_codes(counts: NDArray[np.int64]) -> NDArray[np.uint32]:
     """A character per cell from its dots' counts per direction (cells, 5: H, V, /, \\, point).
 
@@ -180,6 +205,8 @@ class Workspace:
 
     def __init__(self) -> None:
         self._arrays: dict[str, np.ndarray] = {}
+        #: Small results kept between frames by their users (see :mod:`.render`).
+        self.memo: dict[str, object] = {}
         self._arange = np.arange(0, dtype=float)
 
     def get(self, name: str, size: int, dtype: type) -> np.ndarray:
@@ -199,6 +226,13 @@ class Workspace:
             self._slot_table = (cell * 8 + _BIT_NUMBER[(y & 3) * 2 + (x & 1)]).astype(np.int32).reshape(-1)
             self._slot_key = key
         return self._slot_table
+
+    def iota(self, size: int) -> NDArray[np.int32]:
+        """0, 1, ..., size-1 as int32."""
+        arr = self._arrays.get("_iota")
+        if arr is None or arr.size < size:
+            arr = self._arrays["_iota"] = np.arange(max(size, 1024), dtype=np.int32)
+        return arr[:size]
 
     def arange(self, size: int) -> NDArray[np.float64]:
         """0, 1, ..., size-1 as floats."""
@@ -225,38 +259,55 @@ def line_dots(screen: NDArray[np.float64], work: Workspace | None = None
     segment : ndarray of int32, shape (T,)
         Which segment each dot belongs to (non-decreasing).
     """
-    work = work or Workspace()
-    screen = np.asarray(screen, dtype=float).reshape(-1, 4)
-    x0, y0 = screen[:, 0], screen[:, 1]
-    dx, dy = screen[:, 2] - x0, screen[:, 3] - y0
+    ix, iy, segment, _ = _line_dots(np.asarray(screen, dtype=float).reshape(-1, 4), work or Workspace())
+    return ix, iy, segment
+
+
+def _line_dots(screen: NDArray[np.float64], work: Workspace
+               ) -> tuple[NDArray[np.int32], NDArray[np.int32], NDArray[np.int32], NDArray[np.bool_]]:
+    """:func:`line_dots` of ``screen`` (M, 4), and whether each segment is longer along x."""
+    m = len(screen)
+    if m == 0:
+        none = np.empty(0, dtype=np.int32)
+        return none, none.copy(), none.copy(), np.empty(0, dtype=bool)
+    # x and y together, as rows (2, M) and (2, T): half the numpy calls of one axis at a time.
+    ends = screen.T
+    start, end = ends[:2], ends[2:]
+    delta = end - start
+    np.abs(delta, out=delta)
     # More steps than dots along the longer axis, by at least half a step, so that every step
     # is shorter than one dot by a margin far above rounding errors: no dot is ever skipped.
-    steps = np.floor(np.maximum(np.abs(dx), np.abs(dy)) + 0.5) + 1.0
-    count = steps.astype(np.int64) + 1
-    sx, sy = dx / steps, dy / steps
-    first = np.cumsum(count) - count
-    total = int(first[-1] + count[-1]) if len(count) else 0
-    segment = work.get("segment", total, np.int32)
-    segment[:] = 0
-    segment[first[1:]] = 1
-    np.cumsum(segment, out=segment)
+    steps = np.maximum(delta[0], delta[1])
+    steps += 0.5
+    np.floor(steps, out=steps)
+    steps += 1.0
+    count = steps.astype(np.int64)
+    count += 1
+    step = end - start
+    step /= steps
+    last = np.add.accumulate(count)
+    total = int(last[-1])
+    first = last - count
+    last -= 1
+    segment = np.repeat(work.iota(m), count)
     index = work.arange(total)
-    last = first + count - 1
-    out = []
-    for name, start, step, end in (("ix", x0, sx, screen[:, 2]), ("iy", y0, sy, screen[:, 3])):
-        # start + k·step with k = i - first[segment], as one multiply-add over the dots.
-        base = work.get("base", total, np.float64)
-        inc = work.get("inc", total, np.float64)
-        np.take(start - first * step, segment, out=base, mode="clip")
-        np.take(step, segment, out=inc, mode="clip")
-        np.multiply(inc, index, out=inc)
-        np.add(base, inc, out=base)
-        dots = work.get(name, total, np.int32)
-        np.copyto(dots, base, casting="unsafe")  # truncation = floor, the values are ≥ 0
-        dots[first] = start   # the end dots exactly, whatever the rounding along the way
-        dots[last] = end
-        out.append(dots)
-    return out[0], out[1], segment
+    # start + k·step with k = i - first[segment], as one multiply-add over the dots.
+    origin = first * step
+    np.subtract(start, origin, out=origin)
+    base = work.get("base", 2 * total, np.float64).reshape(2, total)
+    inc = work.get("inc", 2 * total, np.float64).reshape(2, total)
+    np.take(origin, segment, axis=1, out=base, mode="clip")
+    np.take(step, segment, axis=1, out=inc, mode="clip")
+    np.multiply(inc, index, out=inc)
+    np.add(base, inc, out=base)
+    dots = work.get("dots", 2 * total, np.int32).reshape(2, total)
+    np.copyto(dots, base, casting="unsafe")  # truncation = floor, the values are ≥ 0
+    ix, iy = dots[0], dots[1]
+    ix[first] = start[0]   # the end dots exactly, whatever the rounding along the way
+    iy[first] = start[1]
+    ix[last] = end[0]
+    iy[last] = end[1]
+    return ix, iy, segment, delta[0] >= delta[1]
 
 
 def rasterize_braille(screen: NDArray[np.float64], layer: NDArray[np.uint8], cols: int, rows: int,
@@ -272,29 +323,32 @@ def rasterize_braille(screen: NDArray[np.float64], layer: NDArray[np.uint8], col
     labels : sequence of Label
         Text drawn over the lines.
     """
-    frame = empty_frame(cols, rows)
-    if cols <= 0 or rows <= 0:
+    if cols <= 0 or rows <= 0 or len(screen) == 0:
+        frame = empty_frame(cols, rows)
+        if cols > 0 and rows > 0:
+            _place_labels(frame, labels, 2.0, 4.0)
         return frame
     work = work or Workspace()
     screen = np.asarray(screen, dtype=float).reshape(-1, 4)
     layer = np.asarray(layer, dtype=np.uint8).reshape(-1)
-    ix, iy, segment = line_dots(screen, work)
-    if ix.size:
-        ncell = rows * cols
-        # Each dot's byte among its cell's eight, in Unicode's bit order: a table over the
-        # dot grid gives 8·cell + bit number, so packing the bytes yields the patterns.
-        slot = _cell_index(iy, ix, 2 * cols, work)
-        np.take(work.slot_table(cols, rows), slot, out=slot, mode="clip")
-        cell = work.get("cell8", slot.size, np.int32)
-        np.right_shift(slot, 3, out=cell)
-        dot_layers = _dot_layers(layer, segment, work)
-        flat_layers = frame.layers.reshape(ncell)
-        np.maximum.at(flat_layers, cell, dot_layers)
-        keep = _visible_dots(ix, iy, segment, screen, dot_layers, flat_layers[cell], work)
-        dots = np.zeros(ncell * 8, dtype=np.uint8)
-        dots[slot[keep] if keep is not None else slot] = 1
-        frame.codes.reshape(ncell)[:] = BRAILLE_CODES[np.packbits(dots, bitorder="little")]
-        flat_layers[frame.codes.reshape(ncell) == SPACE] = 0
+    ix, iy, segment, x_major = _line_dots(screen, work)
+    ncell = rows * cols
+    # Each dot's byte among its cell's eight, in Unicode's bit order: a table over the
+    # dot grid gives 8·cell + bit number, so packing the bytes yields the patterns.
+    slot = _cell_index(iy, ix, 2 * cols, work)
+    np.take(work.slot_table(cols, rows), slot, out=slot, mode="clip")
+    cell = work.get("cell8", slot.size, np.int32)
+    np.right_shift(slot, 3, out=cell)
+    dot_layers = _dot_layers(layer, segment, work)
+    flat_layers = np.zeros(ncell, dtype=np.uint8)
+    np.maximum.at(flat_layers, cell, dot_layers)
+    keep = _visible_dots(ix, iy, segment, x_major, layer, flat_layers, cell, work)
+    dots = np.zeros(ncell * 8, dtype=np.uint8)
+    dots[slot[keep] if keep is not None else slot] = 1
+    packed = np.packbits(dots, bitorder="little")
+    codes = BRAILLE_CODES[packed]
+    np.copyto(flat_layers, 0, where=packed == 0)
+    frame = Frame(codes.reshape(rows, cols), flat_layers.reshape(rows, cols))
     _place_labels(frame, labels, 2.0, 4.0)
     return frame
 
@@ -344,17 +398,34 @@ def rasterize_ascii(screen: NDArray[np.float64], layer: NDArray[np.uint8], cols:
 
 
 def _visible_dots(ix: NDArray[np.int32], iy: NDArray[np.int32], segment: NDArray[np.int32],
-                  screen: NDArray[np.float64], dot_layers: NDArray[np.uint8], winners: NDArray[np.uint8],
-                  work: Workspace) -> NDArray[np.bool_] | None:
+                  x_major: NDArray[np.bool_], layer: NDArray[np.uint8], cell_layers: NDArray[np.uint8],
+                  cell: NDArray[np.int32], work: Workspace) -> NDArray[np.bool_] | None:
     """Which dots are drawn (None: all): not those of a layer ranked below its cell's winner
-    (:data:`~scara_tui.graphics.layers.RANK`), nor every other dot of a dotted layer."""
-    keep = work.get("keep", ix.size, np.bool_)
-    np.greater_equal(RANK[dot_layers], RANK[winners], out=keep)
-    seg_layers_dotted = DOTTED_MASK[dot_layers]
-    if seg_layers_dotted.any():
-        x_major = np.abs(screen[:, 2] - screen[:, 0]) >= np.abs(screen[:, 3] - screen[:, 1])
-        along = np.where(x_major[segment], ix, iy)
-        keep &= ~(seg_layers_dotted & (along & 1).astype(bool))
+    (:data:`~scara_tui.graphics.layers.RANK`), nor every other dot of a dotted layer.
+
+    Per segment: ``x_major`` (longer along x than y) and ``layer``; ``cell_layers`` is each
+    cell's winning layer and ``cell`` each dot's cell. One table look-up per dot decides,
+    indexed by its segment's rank and dotting, its column's and row's parity and the rank of
+    its cell's winner (:data:`_VISIBLE`).
+    """
+    index = layer.astype(np.intp)
+    index <<= 1
+    index += x_major
+    seg_code = _SEGMENT_CODE[index]
+    n = ix.size
+    code = work.get("vis_code", n, np.uint8)
+    np.take(seg_code, segment, out=code, mode="clip")
+    parity = work.get("vis_parity", n, np.uint8)
+    np.bitwise_and(iy, 1, out=parity, casting="unsafe")
+    parity <<= 1
+    code |= parity
+    np.bitwise_and(ix, 1, out=parity, casting="unsafe")
+    code |= parity
+    code <<= 2
+    np.take(np.take(RANK, cell_layers), cell, out=parity, mode="clip")
+    code |= parity
+    keep = work.get("keep", n, np.bool_)
+    np.take(_VISIBLE, code, out=keep, mode="clip")
     return None if keep.all() else keep
 
 

@@ -48,10 +48,45 @@ def project_geometry(parts: Geometry | Sequence[Geometry], camera: Camera, viewp
     layers : ndarray of uint8, shape (M,)
     """
     parts = [parts] if isinstance(parts, Geometry) else list(parts)
+    if work is not None and len(parts) > 1 and not len(parts[-1].edges):
+        return _reusing_last_part(parts, camera, viewport, work, exact_chains)
+    return _project(parts, camera, viewport, work or Workspace(), exact_chains)
+
+
+def _reusing_last_part(parts: list[Geometry], camera: Camera, viewport: Viewport, work: Workspace,
+                       exact_chains: bool) -> tuple[NDArray[np.float64], NDArray[np.uint8]]:
+    """:func:`project_geometry` of ``parts``, the last of which (chains only, such as a trace) is
+    projected once for as long as the camera, the viewport and that part stay the same.
+
+    Edges are projected independently of each other, and the last part's come last either way,
+    so the result is the same as projecting all the parts together.
+    """
+    view = (camera, viewport, exact_chains)
+    memo = work.memo
+    if memo.get("view") != view:
+        memo["view"], memo["last_part"], memo["last_result"] = view, None, None
+        return _project(parts, camera, viewport, work, exact_chains)
+    last = parts[-1]
+    if memo.get("last_part") is not last:
+        screen, layers = _project([last], camera, viewport, work, exact_chains)
+        memo["last_part"], memo["last_result"] = last, (screen.T.copy(), layers.copy())
+    tail_rows, tail_layers = memo["last_result"]  # type: ignore[misc]
+    head, head_layers = _project(parts[:-1], camera, viewport, work, exact_chains)
+    n_head, n_tail = len(head), len(tail_layers)
+    rows = work.get("joined", 4 * (n_head + n_tail), np.float64).reshape(4, n_head + n_tail)
+    rows[:, :n_head] = head.T
+    rows[:, n_head:] = tail_rows
+    layers = work.get("joined_layers", n_head + n_tail, np.uint8)
+    layers[:n_head] = head_layers
+    layers[n_head:] = tail_layers
+    return rows.T, layers
+
+
+def _project(parts: list[Geometry], camera: Camera, viewport: Viewport, work: Workspace,
+             exact_chains: bool) -> tuple[NDArray[np.float64], NDArray[np.uint8]]:
     n_vert = sum(len(p.vertices) for p in parts)
     if viewport.width <= 0 or viewport.height <= 0 or n_vert == 0:
         return np.empty((0, 4)), np.empty(0, dtype=np.uint8)
-    work = work or Workspace()
     w, h = float(viewport.width), float(viewport.height)
     perspective = camera.projection == "perspective"
 
@@ -59,9 +94,7 @@ def project_geometry(parts: Geometry | Sequence[Geometry], camera: Camera, viewp
     focal = camera.D * viewport.focal_unit
     if not perspective:
         focal /= camera.rho
-    a = np.array(view_matrix(camera))
-    a[0] *= focal / viewport.dot_width
-    a[1] *= focal / viewport.dot_height
+    a = view_matrix(camera)[:3] * np.array([[focal / viewport.dot_width], [focal / viewport.dot_height], [1.0]])
     # Eye coordinates as three contiguous rows (3, V): far cheaper than (V, 3) here.
     eye = work.get("eye", n_vert * 3, np.float64).reshape(3, n_vert)
     offsets = []
@@ -70,29 +103,31 @@ def project_geometry(parts: Geometry | Sequence[Geometry], camera: Camera, viewp
         offsets.append(at)
         n = len(p.vertices)
         if n:
-            np.matmul(a[:3, :3], p.vertices_t, out=eye[:, at:at + n])
+            np.matmul(a[:, :3], p.vertices_t, out=eye[:, at:at + n])
         at += n
-    for k in range(3):
-        eye[k] += a[k, 3]
-    sx, sy = work.get("sx", n_vert, np.float64), work.get("sy", n_vert, np.float64)
+    eye += a[:, 3:]
+    # SX and SY as two rows (2, V)
+    sxy = work.get("sxy", n_vert * 2, np.float64).reshape(2, n_vert)
+    sx, sy = sxy
+    centre = np.array([[w / 2.0], [h / 2.0]])
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         if perspective:
-            np.divide(1.0, eye[2], out=sy)
-            np.multiply(eye[0], sy, out=sx)
-            np.multiply(eye[1], sy, out=sy)
-            sx += w / 2.0
-            sy += h / 2.0
+            inverse_depth = work.get("inverse_depth", n_vert, np.float64)
+            np.divide(1.0, eye[2], out=inverse_depth)
+            np.multiply(eye[:2], inverse_depth, out=sxy)
+            sxy += centre
         else:
-            np.add(eye[0], w / 2.0, out=sx)
-            np.add(eye[1], h / 2.0, out=sy)
+            np.add(eye[:2], centre, out=sxy)
         # on screen (and in front of the eye): drawn as they are
-        ok_v = (sx >= 0.0) & (sx < w) & (sy >= 0.0) & (sy < h)
+        inside = sxy >= 0.0
+        inside &= sxy < centre * 2.0
+        ok_v = inside[0] & inside[1]
         if perspective:
             front = eye[2] >= NEAR
             ok_v &= front
 
     # ---- edges: explicit ones, then the thinned chains
-    chain_edges = [_thinned_chains(p.chains, off, sx, sy, ok_v, w, exact_chains)
+    chain_edges = [_thinned_chains(p.chains, off, sx, sy, ok_v, w, exact_chains, work)
                    for p, off in zip(parts, offsets) if p.chains]
     n_edge = sum(len(p.edges) for p in parts) + sum(len(c[0]) for c in chain_edges)
     if n_edge == 0:
@@ -114,8 +149,8 @@ def project_geometry(parts: Geometry | Sequence[Geometry], camera: Camera, viewp
         layers[at:at + n] = clayers
         at += n
     rows = work.get("screen", 4 * n_edge, np.float64).reshape(4, n_edge)
-    for row, coord, end in ((0, sx, e0), (1, sy, e0), (2, sx, e1), (3, sy, e1)):
-        np.take(coord, end, out=rows[row], mode="clip")
+    np.take(sxy, e0, axis=1, out=rows[:2], mode="clip")
+    np.take(sxy, e1, axis=1, out=rows[2:], mode="clip")
     screen = rows.T
     ok = ok_v[e0]
     ok &= ok_v[e1]
@@ -147,39 +182,74 @@ def project_geometry(parts: Geometry | Sequence[Geometry], camera: Camera, viewp
 
 
 def _thinned_chains(chains: Sequence[tuple[int, int, int]], offset: int, sx: NDArray[np.float64],
-                    sy: NDArray[np.float64], ok_v: NDArray[np.bool_], w: float, exact: bool
-                    ) -> tuple[NDArray[np.int32], NDArray[np.int32], NDArray[np.uint8]]:
+                    sy: NDArray[np.float64], ok_v: NDArray[np.bool_], w: float, exact: bool,
+                    work: Workspace) -> tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.uint8]]:
     """Edges (e0, e1, layers) of one part's chains after thinning (see :func:`project_geometry`).
 
     The chains are processed in one pass over the vertex range they cover; a chain's first and
     last vertices are always kept and no edge joins two chains.
     """
-    chains = sorted(chains)
-    lo, hi = chains[0][0] + offset, chains[-1][1] + offset
-    key = np.floor(sy[lo:hi])
+    plan = _chain_plan(tuple(chains), offset, work)
+    lo, hi = plan.lo, plan.hi
+    # Each vertex's dot as one number; off screen or behind the eye: NaN, equal to nothing.
+    key = work.get("chain_key", hi - lo, np.float64)
+    np.floor(sy[lo:hi], out=key)
     key *= w
-    key += np.floor(sx[lo:hi])
-    key[~ok_v[lo:hi]] = np.nan          # off screen or behind the eye: equal to nothing
-    same = key[1:] == key[:-1]
-    starts = np.array([c[0] + offset - lo for c in chains[1:]], dtype=np.intp)
-    if starts.size:
-        same[starts - 1] = False
-        same[np.array([c[1] + offset - lo - 1 for c in chains[:-1]])] = False
-    drop = np.zeros(hi - lo, dtype=bool)
-    drop[1:-1] = same[:-1] & same[1:] if exact else same[:-1]
-    for (_, end, _), (begin, _, _) in zip(chains[:-1], chains[1:]):
-        drop[end + offset - lo:begin + offset - lo] = True   # vertices between chains: in none
-    kept = np.flatnonzero(~drop).astype(np.int32)
-    e0, e1 = kept[:-1], kept[1:]
-    if starts.size:
-        # the edge ending at a chain's first vertex would join it to the previous chain
-        join = np.searchsorted(e1, starts)
-        keep = np.ones(len(e1), dtype=bool)
-        keep[join[join < len(e1)]] = False
-        e0, e1 = e0[keep], e1[keep]
-    first = np.array([c[0] + offset - lo for c in chains])
-    layers = np.array([c[2] for c in chains], dtype=np.uint8)[np.searchsorted(first, e0, side="right") - 1]
-    return e0 + np.int32(lo), e1 + np.int32(lo), layers
+    fx = work.get("chain_fx", hi - lo, np.float64)
+    np.floor(sx[lo:hi], out=fx)
+    key += fx
+    np.copyto(key, np.nan, where=~ok_v[lo:hi])
+    differ = work.get("chain_differ", hi - lo - 1, np.bool_)
+    np.not_equal(key[1:], key[:-1], out=differ)
+    if plan.cuts.size:
+        differ[plan.cuts] = True
+    keep = work.get("chain_keep", hi - lo, np.bool_)
+    keep[0] = keep[-1] = True
+    if exact:
+        np.logical_or(differ[:-1], differ[1:], out=keep[1:-1])
+    else:
+        keep[1:-1] = differ[:-1]
+    if plan.gaps is not None:
+        keep[plan.gaps] = False
+    kept = np.flatnonzero(keep)
+    kept += lo
+    if len(plan.starts) == 0:
+        e0, e1 = kept[:-1], kept[1:]
+        return e0, e1, np.full(len(e0), plan.layers[0], dtype=np.uint8)
+    # The edge ending at a chain's first vertex would join it to the previous chain.
+    at = [0, *np.searchsorted(kept, plan.starts).tolist(), len(kept)]
+    e0 = np.concatenate([kept[i:j - 1] for i, j in zip(at[:-1], at[1:])])
+    e1 = np.concatenate([kept[i + 1:j] for i, j in zip(at[:-1], at[1:])])
+    counts = [j - i - 1 for i, j in zip(at[:-1], at[1:])]
+    return e0, e1, np.repeat(plan.layers, counts)
+
+
+class _ChainPlan:
+    """What thinning needs of a part's chains that does not depend on the camera."""
+
+    def __init__(self, chains: tuple[tuple[int, int, int], ...], offset: int) -> None:
+        chains = tuple(sorted(chains))
+        self.lo, self.hi = chains[0][0] + offset, chains[-1][1] + offset
+        rel = [(a + offset - self.lo, b + offset - self.lo) for a, b, _ in chains]
+        #: Absolute first vertices of the chains after the first.
+        self.starts = np.array([a + self.lo for a, _ in rel[1:]], dtype=np.intp)
+        #: Neighbour comparisons forced to "differ": into a chain's first vertex, out of its last.
+        self.cuts = np.array([a - 1 for a, _ in rel[1:]] + [b - 1 for _, b in rel[:-1]], dtype=np.intp)
+        gaps = np.concatenate([np.arange(end, begin) for (_, end), (begin, _) in zip(rel[:-1], rel[1:])]
+                              or [np.empty(0)]).astype(np.intp)
+        #: Vertices between chains (in none).
+        self.gaps = gaps if gaps.size else None
+        self.layers = np.array([c[2] for c in chains], dtype=np.uint8)
+
+
+def _chain_plan(chains: tuple[tuple[int, int, int], ...], offset: int, work: Workspace) -> _ChainPlan:
+    plans = work.memo.setdefault("chain_plans", {})
+    plan = plans.get((chains, offset))
+    if plan is None:
+        if len(plans) > 64:
+            plans.clear()
+        plan = plans[(chains, offset)] = _ChainPlan(chains, offset)
+    return plan
 
 
 class Renderer:
