@@ -4,6 +4,7 @@ letter each, and a summary of the robot and workspace."""
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 from rich.text import Text
 from textual.app import ComposeResult
@@ -75,7 +76,7 @@ class MenuScreen(Screen):
             ("Robot", robot.name),
             ("Reach", f"{robot.inner_reach * 1000:.0f}–{robot.reach * 1000:.0f} mm, "
                       f"z {robot.z_range[0] * 1000:.0f}–{robot.z_range[1] * 1000:.0f} mm"),
-            ("Folder", str(session.workspace.folder)),
+            ("Folder", display_folder(session.workspace.folder)),
             ("Program", f"{program} ({len(session.workspace.programs())} in folder, {len(session.runs)} runs)"),
             ("Tool", f"{pose[0] * 1000:.0f} {pose[1] * 1000:.0f} {pose[2] * 1000:.0f} mm "
                      f"{math.degrees(pose[3]):.0f}° {session.hand}"),
@@ -94,3 +95,12 @@ class MenuScreen(Screen):
 
     def action_choose(self, mode: str) -> None:
         self.app.open_mode(mode)  # type: ignore[attr-defined]
+
+
+def display_folder(folder: Path) -> str:
+    """``folder`` for people: under the home directory as ``~/...``, else absolute."""
+    try:
+        home = Path.home()
+        return str(Path("~") / folder.relative_to(home)) if folder != home else "~"
+    except (RuntimeError, ValueError):
+        return str(folder)

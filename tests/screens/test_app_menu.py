@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import shutil
+from pathlib import Path
 
 import pytest
 
@@ -111,12 +112,21 @@ async def test_palette_offers_every_mode(workspace):
         assert any("ASCII" in t for t in titles)
 
 
-def test_menu_snapshot(snap_compare, tmp_path_factory):
-    fixed = tmp_path_factory.getbasetemp().parent / "scara-snapshot-ws"  # the path is shown on screen
-    shutil.rmtree(fixed, ignore_errors=True)
+def test_menu_snapshot(snap_compare, tmp_path, monkeypatch):
+    fixed = tmp_path / "scara-snapshot-ws"       # shown as ~/scara-snapshot-ws: no machine's tmp path
+    monkeypatch.setenv("HOME", str(tmp_path))
     shutil.copytree(demo_folder(), fixed)
     app = make_app(fixed)
     assert snap_compare(app, terminal_size=(80, 24))
+
+
+def test_the_menu_shows_the_folder_under_home_with_a_tilde(tmp_path, monkeypatch):
+    from scara_tui.screens.menu import display_folder
+
+    monkeypatch.setenv("HOME", str(tmp_path / "home"))
+    assert display_folder(tmp_path / "home" / "cell 1") == str(Path("~") / "cell 1")
+    assert display_folder(tmp_path / "home") == "~"
+    assert display_folder(tmp_path / "elsewhere") == str(tmp_path / "elsewhere")
 
 
 async def test_workspace_keymap_remaps_a_binding_by_id(workspace):
