@@ -94,6 +94,8 @@ class RunOutcome:
             "log": [{"time_s": e.time, "line": e.line, "text": e.text} for e in self.plan.log],
             "segment_lines": list(self.labels),
             "warnings": [d.to_dict() for d in self.plan.warnings],
+            "via_points_mm": [[t.position.x, t.position.y, t.position.z] for t in self.plan.targets],
+            "via_point_names": [t.name for t in self.plan.targets],
             "controller": self.controller.to_dict(),
             "planned_duration_s": self.plan.duration,
         }

@@ -79,6 +79,25 @@ class DisplayMarker:
 
 
 @dataclass(frozen=True)
+class MotionTarget:
+    """Where a motion statement sends the tool: a MOVE via point, a GO, JUMP or HOME target.
+
+    Attributes
+    ----------
+    line : int
+        The statement's source line.
+    name : str or None
+        The point's name when the target was written as one (``GO P1``), else None.
+    position : Point
+        The target (mm, degrees, hand).
+    """
+
+    line: int
+    name: str | None
+    position: Point
+
+
+@dataclass(frozen=True)
 class LogEntry:
     """A PRINT: its planned time (s), source line and text."""
 
@@ -123,6 +142,8 @@ class Plan:
         Statements executed (loop iterations counted).
     motions : int
         Motions planned (each MOVE via point, GO, JUMP, HOME).
+    targets : tuple of MotionTarget
+        The target of every motion, in program order.
     """
 
     file: str
@@ -137,6 +158,7 @@ class Plan:
     warnings: tuple[Diagnostic, ...]
     statements: int
     motions: int
+    targets: tuple[MotionTarget, ...] = ()
 
     @property
     def duration(self) -> float:
@@ -362,6 +384,7 @@ class _Compilation:
         self.warnings: list[Diagnostic] = []
         self.statements = 0
         self.motions = 0
+        self.targets: list[MotionTarget] = []
 
     # ------------------------------------------------------------ results
     def plan(self) -> Plan:
@@ -377,7 +400,7 @@ class _Compilation:
             changes = tuple(c for c in changes if c.time > 0.0)
         return Plan(self.file, self.program.source, trajectory, start_robot, self.q_start,
                     self.state.q.copy(), changes, tuple(self.displays), tuple(self.log),
-                    tuple(self.warnings), self.statements, self.motions)
+                    tuple(self.warnings), self.statements, self.motions, tuple(self.targets))
 
     # ---------------------------------------------------------- utilities
     def fail(self, node: ast.Node, message: str, hint: str | None = None, length: int = 1) -> _Fail:
@@ -468,6 +491,10 @@ class _Compilation:
             raise self.fail(node, f"the program plans more than {self.limits.max_moves} motions",
                             f"raise the bound with {OPTION_OF['max_moves']} if this is intended")
 
+    def add_target(self, st: ast.Statement, node: ast.Expr | None, target: Point) -> None:
+        name = node.name if isinstance(node, ast.Name) else None
+        self.targets.append(MotionTarget(st.line, name, target))
+
     def add_piece(self, node: ast.Node, piece: Trajectory) -> None:
         self.pieces.append(piece)
         self.time += float(piece.duration)
@@ -535,6 +562,8 @@ class _Compilation:
         self.pending.poses.extend(poses)
         self.pending.lines.extend([st.line] * len(poses))
         self.pending.last_point = targets[-1].with_hand(hand)  # type: ignore[arg-type]
+        for node, target in zip(st.targets, targets):
+            self.add_target(st, node, target.with_hand(hand))  # type: ignore[arg-type]
         if not self.state.cp:
             self.flush(st)
 
@@ -564,6 +593,7 @@ class _Compilation:
         hand = target.hand or self.hand()
         q_goal = self.ik(st, "GO", target, hand)
         s = self.state
+        self.add_target(st, st.target, target.with_hand(hand))  # type: ignore[arg-type]
         self.add_piece(st, self.planning(st, "GO", lambda: joint_move(
             self.robot, s.q, q_goal, speed_fraction=s.speed_pct / 100.0,
             accel_fraction=s.accel_pct / 100.0, label=st.line)))
@@ -589,6 +619,7 @@ class _Compilation:
             raise self.fail(st.limz or st, f"LIMZ {format_number(limz)} mm is below {which} "
                                            f"(z = {format_number(highest)} mm); JUMP rises to LIMZ first",
                             f"raise LIMZ to at least {format_number(highest)} or use GO")
+        self.add_target(st, st.target, target.with_hand(hand))  # type: ignore[arg-type]
         self.add_piece(st, self.planning(st, "JUMP", lambda: jump_move(
             self.robot, s.q, target.pose_si(), hand=hand, clearance_z=limz / 1000.0,
             speed_fraction=s.speed_pct / 100.0, accel_fraction=s.accel_pct / 100.0, label=st.line)))
@@ -600,8 +631,12 @@ class _Compilation:
         self.flush(st)
         self.count_motion(st)
         s = self.state
+        home = self.robot.home()
+        home_pose = self.robot.fk(home)
+        home_pose[3] = home[0] + home[1] - home[3]
+        self.add_target(st, None, Point.from_pose_si(home_pose, self.robot.hand_of(home)))
         self.add_piece(st, self.planning(st, "HOME", lambda: joint_move(
-            self.robot, s.q, self.robot.home(), speed_fraction=s.speed_pct / 100.0,
+            self.robot, s.q, home, speed_fraction=s.speed_pct / 100.0,
             accel_fraction=s.accel_pct / 100.0, label=st.line)))
 
     def do_Setting(self, st: ast.Setting) -> None:

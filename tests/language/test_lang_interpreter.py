@@ -350,3 +350,17 @@ def test_acceleration_refusal_hints_at_the_accelerations_not_the_speed():
     assert diagnostic.line == 4
     assert "acceleration" in diagnostic.message
     assert diagnostic.hint is not None and "ACCELS" in diagnostic.hint and "SPEEDS" not in diagnostic.hint
+
+
+def test_plan_records_every_motion_target_in_program_order():
+    plan = plan_of("P1 = XY(350, 0, 200, 0)\nGO P1\nMOVE XY(350, 100, 200, 0), P1 :Z(150)\n"
+                   "JUMP XY(300, -150, 180, 45)\nHOME\n")
+    assert [(t.line, t.name) for t in plan.targets] == [(2, "P1"), (3, None), (3, None), (4, None), (5, None)]
+    got = [(t.position.x, t.position.y, t.position.z) for t in plan.targets]
+    assert got[:4] == [(350, 0, 200), (350, 100, 200), (350, 0, 150), (300, -150, 180)]
+    home = ROBOT.fk(ROBOT.home()) * 1000
+    np.testing.assert_allclose(got[4], home[:3], atol=1e-9)
+    # each GO/JUMP/HOME target is where its segment ends
+    ends = [seg.end for seg in plan.trajectory.segments if seg.label in (2, 4, 5)]
+    reached = plan.trajectory.sample(np.array(ends)).pose[:, :3] * 1000
+    np.testing.assert_allclose(reached, [got[0], got[3], got[4]], atol=1e-6)
