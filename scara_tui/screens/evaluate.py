@@ -29,7 +29,7 @@ from ..widgets.plots import EvaluationPlot
 from ..widgets.summary_table import EventsTable, SummaryTable
 from ..workspace_files import plain_reason
 from .dialogs import PromptScreen
-from .run_picker import RunPickerScreen
+from .picker import RunPickerScreen
 
 VIEWS = ("joints", "world", "summary")
 #: Joint view layouts: one plot; the four joints of one quantity; the four quantities of one joint.

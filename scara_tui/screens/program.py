@@ -48,7 +48,7 @@ from ..widgets.listing import ProgramListing
 from ..widgets.log_pane import LogPane
 from ..widgets.timeline import Timeline
 from .controller_settings import ControllerSettingsScreen, describe_controller
-from .program_picker import ProgramPickerScreen
+from .picker import ProgramPickerScreen
 from ..widgets.program_stage import ProgramStage
 
 #: Width below which the side panel (listing + log) hides.
