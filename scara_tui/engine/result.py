@@ -126,9 +126,11 @@ class SimulationResult:
         return float(self.t[-1] - self.t[0])
 
 
-#: How far (m or rad) a joint must pass a position limit to count as a limit hit: numerical
-#: noise of a tight loop tracking a reference that touches the limit is not one.
-LIMIT_TOL = 1e-6
+#: How far (m or rad) a joint must pass a position limit to count as a limit hit: 10 µm on the
+#: quill, 0.0006° on a revolute joint — below a SCARA's repeatability. The settling of a loop
+#: holding a reference that sits on the limit (HOME has d3 = 0, the top of the stroke) is
+#: micrometres, and is not a hit.
+LIMIT_TOL = 1e-5
 
 
 def _fixed(value: float, spec: str) -> str:
