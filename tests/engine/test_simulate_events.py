@@ -368,7 +368,7 @@ def test_limit_messages_give_the_excess_and_never_minus_zero():
     t = np.arange(n) * 0.01
     q = np.tile([0.0, 1.0, 0.1, 0.0], (n, 1))
     lower, upper = ROBOT.q_lower, ROBOT.q_upper
-    q[2:4, 2] = lower[2] - np.array([3e-6, 4e-5])          # 0.04 mm above the top: a real hit
+    q[2:4, 2] = lower[2] - np.array([3 * LIMIT_TOL, 4e-5])  # up to 0.04 mm above the top: a real hit
     q[6, 2] = lower[2] - 0.5 * LIMIT_TOL                   # noise: not a hit
     q[5, 0] = upper[0] + np.radians(0.25)
     events = limit_events(t, q, lower, upper, np.zeros(n, dtype=np.int64))
