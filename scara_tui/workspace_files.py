@@ -223,11 +223,24 @@ def new_file(workspace: Workspace, folder: str, name: str, text: str | None = No
     return path
 
 
+def source_suffix(name: str) -> str:
+    """The whole suffix of a file name (``.robot.yaml`` for ``fara.robot.yaml``; "" for none)."""
+    stem, dot, rest = name.lstrip(".").partition(".")
+    return f".{rest}" if dot and stem and rest else ""
+
+
 def copy_file(workspace: Workspace, relative: str, new_name: str) -> Path:
-    """Copy a file (or a folder with its contents) beside itself under a new name."""
+    """Copy a file (or a folder with its contents) beside itself under a new name.
+
+    A file copied under a name without a suffix keeps the source's suffix (all of it:
+    ``fara.robot.yaml`` copied as ``mine`` becomes ``mine.robot.yaml``), as New adds ``.prg``.
+    """
     source = workspace.resolve(relative)
     if not source.exists():
         raise WorkspaceError(f"{relative}: it does not exist (any more)")
+    new_name = check_name(new_name)
+    if not source.is_dir() and "." not in new_name:
+        new_name += source_suffix(source.name)
     _target_relative, target = _target(workspace, parent_folder(relative), new_name)
     try:
         if source.is_dir():

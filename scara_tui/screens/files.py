@@ -233,7 +233,8 @@ class FilesScreen(Screen):
             self.notify(f"Copied {entry.relative} to {relative}")
             self.refresh_list(keep=relative)
 
-        self.app.push_screen(PromptScreen(f"Copy {entry.relative} as:", suggestion), answered)
+        keeps = "" if entry.is_folder else " (its suffix is kept when the name has none)"
+        self.app.push_screen(PromptScreen(f"Copy {entry.relative} as{keeps}:", suggestion), answered)
 
     def action_rename(self) -> None:
         entry = self._usable_selection()

@@ -111,6 +111,15 @@ def test_new_copy_rename_delete(workspace):
         delete_file(workspace, "place.prg")
 
 
+def test_copy_under_a_bare_name_keeps_the_source_suffix(workspace):
+    assert copy_file(workspace, "demo.prg", "demo2").name == "demo2.prg"
+    assert classify("demo2.prg") == "program"
+    (workspace.folder / "arm.robot.yaml").write_text("x: 1\n")
+    assert copy_file(workspace, "arm.robot.yaml", "mine").name == "mine.robot.yaml"
+    assert copy_file(workspace, "demo.prg", "notes.txt").name == "notes.txt"   # given suffix wins
+    assert copy_file(workspace, "results", "results2").name == "results2"     # folders unchanged
+
+
 def test_folders_copy_rename_and_delete_with_contents(workspace):
     copy_file(workspace, "results", "results_old")
     assert (workspace.folder / "results_old" / "run1.csv").exists()

@@ -92,6 +92,21 @@ async def test_copy_rename_and_delete_with_confirmation(workspace):
         assert "third.prg" not in [e.name for e in files.entries]
 
 
+async def test_copy_as_a_bare_name_stays_a_runnable_program(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        files = await open_files(pilot)
+        await select(pilot, files, "demo.prg")
+        await pilot.press("c")
+        await answer(pilot, "demo")
+        assert not (workspace / "demo").exists()   # demo -> demo.prg, which exists: refused
+        assert files.selected.name == "demo.prg"
+        await pilot.press("c")
+        await answer(pilot, "copy1")
+        assert (workspace / "copy1.prg").read_text() == (workspace / "demo.prg").read_text()
+        assert files.selected.name == "copy1.prg" and files.selected.kind == "program"
+
+
 async def test_errors_are_shown_in_plain_words_and_nothing_changes(workspace):
     app = make_app(workspace)
     async with app.run_test(size=(80, 24)) as pilot:
