@@ -91,6 +91,7 @@ class ProgramScreen(Screen):
         self.controller = ControllerConfig()
         self.history = History()
         self._runner: program_run.Runner | None = None
+        self._failed_line: str | None = None
         self.running = False
         self.run_kind = ""
         self._cancel = threading.Event()
@@ -400,9 +401,16 @@ class ProgramScreen(Screen):
             self._log("error", text)
         self._show_diagnostic(Text(text))
         command_line = self.query_one(CommandLine)
+        self._failed_line = line
         command_line.value = line
-        command_line.cursor_position = len(line)
+        command_line.select_all()       # kept for editing; typing replaces it (arrows edit it)
         command_line.focus()
+
+    @on(CommandLine.Changed, "#program-command")
+    def _command_edited(self, event: CommandLine.Changed) -> None:
+        if self._failed_line is not None and event.value != self._failed_line:
+            self._failed_line = None
+            self._clear_diagnostic()    # the error was about the old text
 
     def _command_finished(self, outcome: program_run.CommandOutcome) -> None:
         self._finish()
@@ -434,6 +442,9 @@ class ProgramScreen(Screen):
     def action_escape(self) -> None:
         if self.running:
             self.cancel_run()
+            return
+        if self.playback is not None and self.playback.playing:
+            self._pause()               # Esc stops what moves: the animation
             return
         command_line = self.query_one(CommandLine)
         if not command_line.has_focus:

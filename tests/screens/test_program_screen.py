@@ -180,6 +180,26 @@ async def test_play_pause_step_speed_and_scrub(tmp_path):
         assert listing.current == 4 and pb.time == pytest.approx(0.0, abs=1e-9)
 
 
+async def test_escape_pauses_the_playback_when_nothing_is_computed(tmp_path):
+    app = make_app(tmp_path)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_program(pilot)
+        await run_and_wait(pilot, screen)
+        assert screen.playback.playing
+        await pilot.press("escape")
+        assert not screen.playback.playing
+        paused_at = screen.playback.time
+        await pilot.pause(0.2)
+        assert screen.playback.time == paused_at
+        await pilot.press("space")                  # and it plays on from there
+        assert screen.playback.playing
+        await type_command(pilot, "")               # focus the command line, type nothing
+        await pilot.press("escape")                 # first Esc pauses, second leaves the line
+        assert not screen.playback.playing and screen.query_one(CommandLine).has_focus
+        await pilot.press("escape")
+        assert not screen.query_one(CommandLine).has_focus
+
+
 async def test_commands_move_the_robot_remember_speed_and_recall_history(tmp_path):
     app = make_app(tmp_path)
     async with app.run_test(size=(80, 24)) as pilot:
@@ -257,6 +277,12 @@ async def test_a_bad_command_shows_a_diagnostic_in_place_and_changes_nothing(tmp
         assert box.display and "MOVEE" in shown and "^" in shown and "MOVE" in shown
         command = screen.query_one(CommandLine)
         assert command.value == "MOVEE P1" and command.has_focus   # left for editing
+        assert command.selected_text == "MOVEE P1"                  # ... all selected
+        await pilot.press("G", "O")                                 # typing replaces it
+        assert command.value == "GO"
+        assert not screen.query_one("#program-diagnostic").display  # the stale error went
+        await pilot.press("up")                                     # and up recalls it
+        assert command.value == "MOVEE P1"
         await type_command(pilot, "GO P77")
         shown = str(screen.query_one("#program-diagnostic").render())
         assert "P77" in shown
