@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 
 from textual.app import ComposeResult
+from textual.content import Content
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
 from textual.screen import ModalScreen
@@ -19,9 +20,9 @@ from ..engine.errors import ScaraError
 #: (field, label) of the switches.
 SWITCHES = (
     ("payload_known", "Payload known to the controller"),
-    ("compensate_inertia", "1 Inertia compensation H(q)"),
-    ("compensate_bias", "2 Coriolis / centrifugal h(q, q')"),
-    ("compensate_gravity", "3 Gravity G(q)"),
+    ("compensate_inertia", "Inertia compensation H(q) (block 1)"),
+    ("compensate_bias", "Coriolis / centrifugal h(q, q') (block 2)"),
+    ("compensate_gravity", "Gravity G(q) (block 3)"),
     ("saturate", "Saturate at the actuator limits"),
 )
 #: (field, label, unit) of the numbers.
@@ -58,6 +59,19 @@ def parse_settings(values: dict[str, str], switches: dict[str, bool],
     )
 
 
+class TextCheckbox(Checkbox):
+    """A checkbox whose state reads as text, ``[x]`` or ``[ ]`` (readable without colour)."""
+
+    DEFAULT_CSS = """
+    TextCheckbox > .toggle--button { color: $foreground; background: $surface; }
+    TextCheckbox.-on > .toggle--button { color: $text-success; background: $surface; text-style: bold; }
+    """
+
+    @property
+    def _button(self) -> Content:
+        return Content.styled("[x]" if self.value else "[ ]", self.get_visual_style("toggle--button"))
+
+
 class ControllerSettingsScreen(ModalScreen[ControllerConfig | None]):
     """Edit the controller settings used by the next runs."""
 
@@ -86,9 +100,9 @@ class ControllerSettingsScreen(ModalScreen[ControllerConfig | None]):
 
     def compose(self) -> ComposeResult:
         with Vertical():
-            yield Label("Controller (computed torque)", id="settings-title")
+            yield Label("Controller (computed torque, seed Fig. 8)", id="settings-title")
             for field, label in SWITCHES:
-                yield Checkbox(label, getattr(self.config, field), id=f"sw-{field}", compact=True)
+                yield TextCheckbox(label, getattr(self.config, field), id=f"sw-{field}", compact=True)
             for field, label, unit in NUMBERS:
                 with Horizontal(classes="number-row"):
                     yield Label(label)

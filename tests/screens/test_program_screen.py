@@ -363,6 +363,25 @@ async def test_program_picker_and_controller_settings(tmp_path):
         assert "payload unknown" in app.session.runs[-1].name
 
 
+def _screen_text(app) -> str:
+    return "\n".join(strip.text for strip in app.screen._compositor.render_strips())  # noqa: SLF001
+
+
+async def test_controller_switches_read_as_text_and_labels_are_not_hotkeys(tmp_path):
+    app = make_app(tmp_path)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await open_program(pilot)
+        await pilot.press("c")
+        await pilot.pause()
+        shown = _screen_text(app)
+        assert "[x] Payload known" in shown and "[x] Inertia compensation" in shown
+        assert "▐" not in shown and "▌" not in shown
+        assert not any(line.strip().startswith(("1 ", "2 ", "3 ")) for line in shown.splitlines())
+        await pilot.press("space")                  # payload known -> off, and it says so
+        await pilot.pause()
+        assert "[ ] Payload known" in _screen_text(app)
+
+
 async def test_narrow_terminal_hides_the_side_panel_and_l_shows_it(tmp_path):
     app = make_app(tmp_path)
     async with app.run_test(size=(60, 24)) as pilot:
