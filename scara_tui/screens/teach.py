@@ -13,6 +13,7 @@ from collections.abc import Iterable
 import numpy as np
 from numpy.typing import NDArray
 from rich.text import Text
+from textual import events
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
@@ -30,7 +31,7 @@ from ..widgets.point_list import PointList
 from ..widgets.readout import PoseReadout
 from ..widgets.robot_view import make_view, session_workcell, show_points, show_robot, view_set_ascii
 from ..widgets.view3d import WireframeView
-from .dialogs import ConfirmScreen, PromptScreen
+from .dialogs import ConfirmScreen, PromptScreen, keep_key_order
 from .merge_choice import MergeChoiceScreen
 
 #: Duration (s) of an animated move to a taught point or to the other hand.
@@ -97,6 +98,9 @@ class TeachScreen(Screen):
     def session(self):  # type: ignore[no-untyped-def]
         return self.app.session  # type: ignore[attr-defined]
 
+    async def on_key(self, event: events.Key) -> None:
+        await keep_key_order(self, event)
+
     @property
     def step(self):  # type: ignore[no-untyped-def]
         return STEPS[self.step_index]
@@ -108,7 +112,7 @@ class TeachScreen(Screen):
 
     def on_mount(self) -> None:
         self._open_points()
-        self.query_one(PointList).focus()
+        self.set_focus(self.query_one(PointList))
         self.refresh_robot()
         self.refresh_points()
         if self.load_problem:

@@ -14,7 +14,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 from rich.text import Text
-from textual import on
+from textual import events, on
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Grid, Horizontal
@@ -24,6 +24,7 @@ from textual.widgets import Button, Footer, Header, Input, Label, Static
 from ..graphics import Camera, CameraError, Overlays, preset
 from ..widgets.robot_view import make_view, session_workcell, show_last_run, show_robot, view_set_ascii
 from ..widgets.view3d import WireframeView
+from .dialogs import OrderedInput, keep_key_order
 
 #: The four views of the four-view layout, in grid order, with their titles.
 QUAD_VIEWS = (("top", "TOP"), ("front", "FRONT"), ("side", "SIDE"), ("persp", "PERSPECTIVE"))
@@ -112,7 +113,7 @@ class ViewScreen(Screen):
         with Horizontal(id="view-camera"):
             for field in FIELDS:
                 yield Label(f"{field.symbol}", classes="field-label")
-                field_input = Input(id=f"cam-{field.key}", compact=True, classes="cam-field")
+                field_input = OrderedInput(id=f"cam-{field.key}", compact=True, classes="cam-field")
                 field_input.cursor_blink = False
                 yield field_input
                 yield Label(field.unit, classes="field-unit")
@@ -127,13 +128,16 @@ class ViewScreen(Screen):
     def session(self):  # type: ignore[no-untyped-def]
         return self.app.session  # type: ignore[attr-defined]
 
+    async def on_key(self, event: events.Key) -> None:
+        await keep_key_order(self, event)
+
     def on_mount(self) -> None:
         for button in self.query(".toggle").results(Button):
             button.can_focus = False
         self.query_one("#view-quad").display = False
         self._apply_overlays()
         self.refresh_robot()
-        self.active_view.focus()
+        self.set_focus(self.active_view)
         self._show_camera(self.active_view.camera)
         if self._workcell_problem:
             self.say(self._workcell_problem, "warning")
@@ -199,7 +203,7 @@ class ViewScreen(Screen):
     @on(Input.Submitted, ".cam-field")
     def _submitted(self, event: Input.Submitted) -> None:
         if self.apply_fields():
-            self.active_view.focus()
+            self.set_focus(self.active_view)
 
     @on(Input.Changed, ".cam-field")
     def _changed(self, event: Input.Changed) -> None:
@@ -224,13 +228,13 @@ class ViewScreen(Screen):
         return True
 
     def action_edit_camera(self) -> None:
-        self.query_one("#cam-theta", Input).focus()
+        self.set_focus(self.query_one("#cam-theta", Input))
 
     def action_leave_fields(self) -> None:
         """Esc: back to the view, the fields showing the camera again."""
         if isinstance(self.focused, Input):
             discarded = self._fields_differ()
-            self.active_view.focus()
+            self.set_focus(self.active_view)
             self._show_camera(self.active_view.camera, all_fields=True)
             self.say("Typed values discarded." if discarded else "")
 
@@ -248,7 +252,7 @@ class ViewScreen(Screen):
         self.query_one("#view-main").display = not self.quad
         self.query_one("#view-quad").display = self.quad
         self._set_active("view-persp" if self.quad else "view-main")
-        self.active_view.focus()
+        self.set_focus(self.active_view)
         self.say("Four views: Tab, Shift+Tab or a click chooses one; the numbers follow it."
                  if self.quad else "One view.")
 

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from textual import events
 
 from scara_tui.app import ScaraApp
 from scara_tui.language.points import Point, load_points, save_points
@@ -456,3 +457,24 @@ async def test_ascii_mode_draws_the_bars_and_view_in_ascii(workspace):
         view = screen.query_one("#teach-view")
         assert view.ascii_mode
         assert all(ord(ch) < 128 for ch in view.text())
+
+
+# ------------------------------------------------------------------ keys typed in a burst
+async def burst(app, pilot, *keys: str) -> None:
+    """Send keys the way they arrive over SSH: all at once, nothing handled in between."""
+    for key in keys:
+        event = events.Key(key, key if len(key) == 1 else None)
+        event.set_sender(app)
+        app.post_message(event)
+    for _ in range(3):
+        await pilot.pause()
+
+
+async def test_keys_typed_in_a_burst_after_opening_the_prompt_reach_it(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        await burst(app, pilot, "p", "backspace", "backspace", *"pick", "enter")
+        assert screen.points.book.names() == ["pick"]
+        await burst(app, pilot, "n", "ctrl+u", *"place", "enter")
+        assert screen.points.book.names() == ["place"]

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from textual import events
 
 from scara_tui.app import ScaraApp
 from scara_tui.graphics import PRESETS, Camera
@@ -260,3 +261,18 @@ async def test_view_follows_resizes(workspace):
         assert view.region.width == 120 and view.region.height == 40 - 5
         assert len(view.text().splitlines()) == 35
         assert screen.query_one("#cam-D").region.bottom <= 40
+
+
+async def test_keys_typed_in_a_burst_after_e_reach_the_field(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_view(app, pilot)
+        view = screen.active_view
+        for key in ("e", "ctrl+u", "3", "0", "enter"):      # all at once, as over SSH
+            event = events.Key(key, key if len(key) == 1 else None)
+            event.set_sender(app)
+            app.post_message(event)
+        for _ in range(3):
+            await pilot.pause()
+        assert math.degrees(view.camera.theta) == pytest.approx(30.0)
+        assert app.focused is view
