@@ -23,6 +23,7 @@ from .engine.batch import SimulationCancelled
 from .engine.control import ControllerConfig
 from .engine.errors import ScaraError
 from .engine.evaluate import Evaluation, evaluate
+from .engine.units import pose_to_human
 from .language.interpreter import Interpreter, Plan, simulate_plan
 from .language.points import DEFAULT_POINTS_FILE
 from .language.tokens import FUNCTIONS, RESERVED, STATEMENTS
@@ -98,6 +99,10 @@ class RunOutcome:
             "via_point_names": [t.name for t in self.plan.targets],
             "controller": self.controller.to_dict(),
             "planned_duration_s": self.plan.duration,
+            "start_q": [float(v) for v in self.plan.q_start],
+            "start_pose_mm_deg": [float(v) for v in pose_to_human(self.plan.robot.fk(self.plan.q_start))],
+            "start_hand": self.plan.robot.hand_of(self.plan.q_start),
+            "start_is_home": is_home(self.plan.robot, self.plan.q_start),
         }
 
     def summary(self) -> str:
@@ -127,6 +132,21 @@ class CommandOutcome:
     run: RunOutcome | None
     replay: bool
     final_q: NDArray[np.float64]
+
+
+def is_home(robot: Any, q: ArrayLike, tol: float = 1e-9) -> bool:
+    """Whether joints ``q`` (SI, shape (4,)) are the robot's HOME joints."""
+    return bool(np.allclose(np.asarray(q, dtype=float), robot.home(), atol=tol, rtol=0.0))
+
+
+def describe_start(robot: Any, q: ArrayLike) -> str:
+    """Where a run starts, for the log: ``from HOME`` or
+    ``from the current pose X 350.0 Y 0.0 Z 150.0 U 0.0 (right hand)`` (mm, degrees)."""
+    if is_home(robot, q):
+        return "from HOME"
+    x, y, z, u = pose_to_human(robot.fk(np.asarray(q, dtype=float)))
+    return (f"from the current pose X {x:.1f} Y {y:.1f} Z {z:.1f} U {u:.1f} "
+            f"({robot.hand_of(q)} hand)")
 
 
 def evaluate_result(result: Any) -> Evaluation:
@@ -282,4 +302,4 @@ class Runner:
                           controller=controller)
 
 
-__all__ = ["CommandOutcome", "Message", "RunCancelled", "RunOutcome", "Runner", "evaluate_result"]
+__all__ = ["CommandOutcome", "describe_start", "is_home", "Message", "RunCancelled", "RunOutcome", "Runner", "evaluate_result"]

@@ -64,6 +64,7 @@ class ProgramScreen(Screen):
     BINDINGS = [
         Binding("space", "toggle_play", "Play/Pause", id="program.play"),
         Binding("r", "run", "Run", id="program.run"),
+        Binding("R", "run_from_home", "Run from HOME", show=False, id="program.run_home"),
         Binding("o", "pick_program", "Open", id="program.open"),
         Binding("c", "controller", "Controller", id="program.controller"),
         # priority: checked before keys are queued to the focused widget, so the keys typed
@@ -216,8 +217,13 @@ class ProgramScreen(Screen):
             self._log(message.kind, message.text, message.line)
 
     # ---------------------------------------------------------------- running
-    def action_run(self) -> None:
-        """Plan, simulate and play the session's program."""
+    def action_run_from_home(self) -> None:
+        """Run the program from HOME, as ``scara-tui run`` does (the robot first goes HOME)."""
+        self.action_run(from_home=True)
+
+    def action_run(self, from_home: bool = False) -> None:
+        """Plan, simulate and play the session's program from the robot's current pose
+        (or from HOME)."""
         if self.running:
             self.notify("A run is in progress (Esc cancels it).", severity="warning")
             return
@@ -227,9 +233,12 @@ class ProgramScreen(Screen):
             return
         self._load_listing()            # the file may have been edited since it was listed
         self._clear_diagnostic()
-        self._log("info", f"run {path.name} ({describe_controller(self.controller)})")
+        robot = self.session.robot
+        q0 = robot.home() if from_home else np.array(self.session.q)
+        self._log("info", f"run {path.name} {program_run.describe_start(robot, q0)} "
+                          f"({describe_controller(self.controller)})")
         self._start("program")
-        self._run_program_worker(path, np.array(self.session.q), self.controller)
+        self._run_program_worker(path, np.array(q0, dtype=float), self.controller)
 
     def _start(self, kind: str) -> None:
         self.running = True
@@ -443,11 +452,13 @@ class ProgramScreen(Screen):
         if self.running:
             self.cancel_run()
             return
-        if self.playback is not None and self.playback.playing:
+        playing = self.playback is not None and self.playback.playing
+        if playing:
             self._pause()               # Esc stops what moves: the animation
-            return
         command_line = self.query_one(CommandLine)
         if not command_line.has_focus:
+            if playing:
+                return
             raise SkipAction()
         self._clear_diagnostic()
         self.set_focus(self.query_one(ProgramListing))
@@ -607,7 +618,10 @@ class ProgramScreen(Screen):
         self.set_controller(replace(self.controller, **{field: not getattr(self.controller, field)}))
 
     def palette_commands(self) -> Iterable[SystemCommand]:
-        yield SystemCommand("Run program (r)", "plan, simulate and animate the program", self.action_run)
+        yield SystemCommand("Run program (r)", "plan, simulate and animate the program from the "
+                            "robot's current pose", self.action_run)
+        yield SystemCommand("Run program from HOME (R)", "as `scara-tui run` does: start at HOME",
+                            self.action_run_from_home)
         yield SystemCommand("Open program (o)", "pick the program to run", self.action_pick_program)
         yield SystemCommand("Controller settings (c)", "payload, model error, compensations, bandwidth",
                             self.action_controller)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from pathlib import Path
 
@@ -194,10 +195,43 @@ async def test_escape_pauses_the_playback_when_nothing_is_computed(tmp_path):
         await pilot.press("space")                  # and it plays on from there
         assert screen.playback.playing
         await type_command(pilot, "")               # focus the command line, type nothing
-        await pilot.press("escape")                 # first Esc pauses, second leaves the line
-        assert not screen.playback.playing and screen.query_one(CommandLine).has_focus
-        await pilot.press("escape")
-        assert not screen.query_one(CommandLine).has_focus
+        await pilot.press("escape")                 # pauses and leaves the command line
+        assert not screen.playback.playing and not screen.query_one(CommandLine).has_focus
+
+
+async def test_runs_say_where_they_start_and_R_runs_from_home_like_the_headless_run(tmp_path):
+    app = make_app(tmp_path)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_program(pilot)
+        robot = app.session.robot
+        await type_command(pilot, "SPEED 30")
+        await type_command(pilot, "GO P2")          # the robot is left away from HOME
+        await pilot.press("escape", "escape")
+        assert not np.allclose(app.session.q, robot.home())
+        q_here = app.session.q.copy()
+        await run_and_wait(pilot, screen)
+        log = screen.query_one(LogPane)
+        started = [t for t in log.texts("info") if t.startswith("run demo.prg")]
+        assert "from the current pose X 300.0 Y 200.0 Z 150.0 U 45.0 (right hand)" in started[-1]
+        here = app.session.runs[-1]
+        np.testing.assert_allclose(here.extra["start_q"], q_here)
+        np.testing.assert_allclose(here.extra["start_pose_mm_deg"], [300.0, 200.0, 150.0, 45.0], atol=1e-6)
+        await pause_playback(pilot, screen)
+        await pilot.press("R")
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        assert "from HOME" in [t for t in log.texts("info") if t.startswith("run demo.prg")][-1]
+        home_run = app.session.runs[-1]
+        assert home_run.extra["start_is_home"] and not here.extra["start_is_home"]
+        headless = program_run.Runner(Workspace(tmp_path)).run_program(
+            tmp_path / "demo.prg", robot.home(), screen.controller)
+        np.testing.assert_array_equal(home_run.result.q, headless.result.q)
+        for field in dataclasses.fields(headless.evaluation):     # the same figures, exactly
+            if dataclasses.is_dataclass(getattr(headless.evaluation, field.name)):
+                continue                                            # the result: compared above
+            np.testing.assert_array_equal(getattr(home_run.evaluation, field.name),
+                                          getattr(headless.evaluation, field.name), err_msg=field.name)
+        assert not np.allclose(here.result.q[0], home_run.result.q[0])   # r started elsewhere
 
 
 async def test_commands_move_the_robot_remember_speed_and_recall_history(tmp_path):
@@ -424,7 +458,7 @@ async def test_display_at_the_command_line_replays_the_motion_so_far(tmp_path):
         await type_command(pilot, "GO P1")
         await pilot.press("escape")                 # leave the command line: space would be typed
         assert screen.query_one(ProgramListing).has_focus
-        await pause_playback(pilot, screen)
+        assert not screen.playback.playing          # ... and pause the animation
         await pilot.press("end")
         assert screen.playback.at_end
         await type_command(pilot, "DISPLAY")
