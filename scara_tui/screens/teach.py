@@ -22,6 +22,7 @@ from textual.screen import ModalScreen, Screen
 from textual.widgets import Footer, Header, OptionList, Static
 
 from ..engine import ScaraError
+from ..language.points import point_name_problem
 from ..teaching import (
     STEPS, JogMode, MergeResult, PointsChangedOnDisk, PointsFile, TeachError, axis_names,
     interpolate_joints, jog, point_from_q, q_for_point, step_text, switch_hand,
@@ -37,6 +38,11 @@ from .merge_choice import MergeChoiceScreen
 #: Duration (s) of an animated move to a taught point or to the other hand.
 MOVE_DURATION = 0.5
 _FRAME = 1.0 / 30.0
+
+
+def _name_problem(name: str) -> str | None:
+    issue = point_name_problem(name)
+    return f"{name!r} cannot name a point: {issue}" if issue else None
 
 
 def _jog_bindings() -> list[Binding]:
@@ -271,7 +277,8 @@ class TeachScreen(Screen):
     def action_record(self) -> None:
         assert self.points is not None
         default = self.points.book.default_name()
-        self.app.push_screen(PromptScreen("Record the current pose as point:", default), self._record_named)
+        self.app.push_screen(PromptScreen("Record the current pose as point:", default,
+                                          validate=_name_problem), self._record_named)
 
     def _record_named(self, name: str | None) -> None:
         if not name or self.points is None:
@@ -284,7 +291,7 @@ class TeachScreen(Screen):
                 ConfirmScreen(escape(f"{existing} exists already:\n  {book[existing].describe()}\n"
                               f"Overwrite it with the current pose?\n  {point.describe()}"),
                               yes="Overwrite", no="Keep it"),
-                lambda yes: self._record(existing, point, True) if yes else None)
+                lambda yes: self._record(existing, point, True) if yes else self.say(f"Kept {existing} as it was."))
             return
         self._record(name, point, False)
 
@@ -306,7 +313,7 @@ class TeachScreen(Screen):
         self.app.push_screen(
             ConfirmScreen(escape(f"Overwrite {name}\n  {self.points.book[name].describe()}\nwith the current pose\n"
                           f"  {point.describe()}?"), yes="Overwrite", no="Keep it"),
-            lambda yes: self._record(name, point, True) if yes else None)
+            lambda yes: self._record(name, point, True) if yes else self.say(f"Kept {name} as it was."))
 
     def action_rename(self) -> None:
         name = self._selected()
@@ -324,7 +331,14 @@ class TeachScreen(Screen):
             self.refresh_points(select=stored)
             self.say(f"Renamed {name} to {stored}.")
 
-        self.app.push_screen(PromptScreen(escape(f"Rename {name} to:"), name), renamed)
+        def problem(new: str) -> str | None:
+            issue = point_name_problem(new)
+            if issue:
+                return f"{new!r} cannot name a point: {issue}"
+            clash = self.points.book.find(new) if self.points is not None else None
+            return f"a point named {clash} exists already" if clash not in (None, name) else None
+
+        self.app.push_screen(PromptScreen(escape(f"Rename {name} to:"), name, validate=problem), renamed)
 
     def action_delete(self) -> None:
         name = self._selected()

@@ -89,6 +89,8 @@ class ViewScreen(Screen):
         Binding("e", "edit_camera", "Edit θφρD", id="view.edit"),
         *[Binding(key, f"toggle('{flag}')", label, show=False, id=f"view.toggle_{flag}")
           for flag, label, key in TOGGLES],
+        Binding("tab", "cycle(1)", "Next view", show=False, id="view.next"),
+        Binding("shift+tab", "cycle(-1)", "Previous view", show=False, id="view.previous"),
         Binding("escape", "leave_fields", "Back to view", show=False, id="view.escape"),
     ]
 
@@ -230,13 +232,27 @@ class ViewScreen(Screen):
     def action_edit_camera(self) -> None:
         self.set_focus(self.query_one("#cam-theta", Input))
 
+    def action_cycle(self, step: int) -> None:
+        """Tab/Shift+Tab: the next field while typing numbers, else the next of the four views."""
+        field_ids = [f"cam-{f.key}" for f in FIELDS]
+        focused = self.focused
+        if isinstance(focused, Input) and focused.id in field_ids:
+            index = (field_ids.index(focused.id) + step) % len(field_ids)
+            self.set_focus(self.query_one(f"#{field_ids[index]}", Input))
+            return
+        if not self.quad:
+            return
+        ids = [f"view-{name}" for name, _ in QUAD_VIEWS]
+        index = (ids.index(self._active_id) + step) % len(ids) if self._active_id in ids else 0
+        self._set_active(ids[index])
+        self.set_focus(self.active_view)
+
     def action_leave_fields(self) -> None:
         """Esc: back to the view, the fields showing the camera again."""
-        if isinstance(self.focused, Input):
-            discarded = self._fields_differ()
-            self.set_focus(self.active_view)
-            self._show_camera(self.active_view.camera, all_fields=True)
-            self.say("Typed values discarded." if discarded else "")
+        discarded = self._fields_differ()
+        self.set_focus(self.active_view)
+        self._show_camera(self.active_view.camera, all_fields=True)
+        self.say("Typed values discarded." if discarded else "")
 
     def _fields_differ(self) -> bool:
         camera = self.active_view.camera

@@ -478,3 +478,22 @@ async def test_keys_typed_in_a_burst_after_opening_the_prompt_reach_it(workspace
         assert screen.points.book.names() == ["pick"]
         await burst(app, pilot, "n", "ctrl+u", *"place", "enter")
         assert screen.points.book.names() == ["place"]
+
+
+async def test_rename_to_a_bad_name_is_refused_inside_the_dialog(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        await pilot.press("p", "enter")
+        await pilot.pause()
+        await pilot.press("n")
+        await type_name(pilot, "bad name!")
+        assert isinstance(app.screen, PromptScreen)          # still open, saying why
+        assert "cannot name a point" in str(app.screen.query_one("#error").render())
+        await type_name(pilot, "good")
+        assert screen.points.book.names() == ["good"]
+        await pilot.press("o")
+        await pilot.pause()
+        await pilot.press("n")                                # keep it
+        await pilot.pause()
+        assert "Kept good as it was" in message(screen)

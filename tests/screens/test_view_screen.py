@@ -276,3 +276,40 @@ async def test_keys_typed_in_a_burst_after_e_reach_the_field(workspace):
             await pilot.pause()
         assert math.degrees(view.camera.theta) == pytest.approx(30.0)
         assert app.focused is view
+
+
+async def test_tab_cycles_the_four_views_and_never_types_into_the_fields(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_view(app, pilot)
+        await pilot.press("v")
+        await pilot.pause()
+        seen = []
+        for _ in range(4):
+            await pilot.press("tab")
+            await pilot.pause()
+            seen.append(app.focused.id)
+            assert isinstance(app.focused, WireframeView)
+        assert sorted(seen) == sorted(f"view-{n}" for n in ("top", "front", "side", "persp"))
+        await pilot.press("shift+tab")
+        await pilot.pause()
+        assert app.focused.id == seen[-2]
+        before = screen.field_texts()
+        await pilot.press("g")                       # a toggle key acts, it is not typed anywhere
+        await pilot.pause()
+        assert screen.field_texts() == before
+
+
+async def test_escape_always_puts_the_camera_numbers_back(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_view(app, pilot)
+        view = screen.active_view
+        await pilot.press("e", "ctrl+u", "tab", "ctrl+u", "enter")   # θ and φ emptied: refused
+        await pilot.pause()
+        await pilot.press("tab", "escape")
+        await pilot.pause()
+        assert app.focused is view
+        shown = fields(screen)
+        assert shown["theta"] == pytest.approx(math.degrees(view.camera.theta), abs=0.05)
+        assert shown["phi"] == pytest.approx(math.degrees(view.camera.phi), abs=0.05)
