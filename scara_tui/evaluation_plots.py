@@ -53,6 +53,9 @@ class RunView:
         Taught points the path goes through (mm), when the producer recorded them.
     warnings : tuple of dict
         Planning warnings (``{"line", "message", "time_s"?}``), when recorded.
+    start : str
+        Where the run started (``HOME`` or ``X 300.0 Y 200.0 Z 150.0 U 45.0 (right)``, mm/deg);
+        "" when not recorded.
     """
 
     name: str
@@ -61,6 +64,7 @@ class RunView:
     segment_lines: tuple[int | None, ...] = ()
     via_points_mm: NDArray[np.float64] | None = None
     warnings: tuple[dict[str, Any], ...] = ()
+    start: str = ""
 
     @property
     def duration(self) -> float:
@@ -86,7 +90,20 @@ def run_view(record: Any) -> RunView:
     return RunView(record.name, record.result, evaluation,
                    tuple(extra.get("segment_lines", ())),
                    None if via is None else np.asarray(via, dtype=float).reshape(-1, 3),
-                   warnings)
+                   warnings, describe_start(extra))
+
+
+def describe_start(extra: dict[str, Any]) -> str:
+    """Where a run started, from its RunRecord extra (``start_pose_mm_deg``, ``start_hand``,
+    ``start_is_home``): ``HOME``, ``X 300.0 Y 200.0 Z 150.0 U 45.0 (right)`` or ""."""
+    if extra.get("start_is_home"):
+        return "HOME"
+    pose = extra.get("start_pose_mm_deg")
+    if pose is None or len(pose) != 4:
+        return ""
+    hand = extra.get("start_hand")
+    x, y, z, u = (float(v) for v in pose)
+    return f"X {x:.1f} Y {y:.1f} Z {z:.1f} U {u:.1f}" + (f" ({hand})" if hand else "")
 
 
 # ------------------------------------------------------------------- window
@@ -384,7 +401,7 @@ class SummaryRow:
 
 def summary_rows(view: RunView, ascii_only: bool = False) -> list[SummaryRow]:
     """Cycle time, per-joint max and RMS errors, max and RMS path deviation, peak effort in %
-    of the limits, and how many violations (in display units)."""
+    of the limits, how many violations (in display units) and where the run started."""
     ev = view.evaluation
     rows = [SummaryRow("cycle time", f"{ev.cycle_time:.3f} s", float(ev.cycle_time), "s")]
     diverged_at = getattr(ev, "diverged_at", None)
@@ -409,6 +426,8 @@ def summary_rows(view: RunView, ascii_only: bool = False) -> list[SummaryRow]:
                                f"{_number(pct)} % ({_number(float(ev.peak_effort[j]))} {units[j]})",
                                pct, "%"))
     rows.append(SummaryRow("violations", str(len(ev.violations)), float(len(ev.violations))))
+    if view.start:
+        rows.append(SummaryRow("started from", view.start, math.nan))
     return rows
 
 

@@ -71,8 +71,15 @@ def export_run(record: RunRecord, folder: Path, stem: str | None = None) -> tupl
         "warnings": [w for w in record.extra.get("warnings", ()) if isinstance(w, dict)],
         "csv": csv_path.name,
     }
+    for key in START_KEYS:
+        if key in record.extra:
+            document["run"][key] = record.extra[key]
     atomic_write_text(json_path, json.dumps(document, indent=2, ensure_ascii=False) + "\n")
     return csv_path, json_path
+
+
+#: RunRecord extra keys telling where a run started (PROGRAM writes them), kept in saved runs.
+START_KEYS = ("start_q", "start_pose_mm_deg", "start_hand", "start_is_home")
 
 
 def _evaluation_document(data: Any) -> dict[str, Any] | None:
@@ -202,4 +209,5 @@ def load_run(json_path: Path, workspace: Any) -> RunRecord | None:
     return RunRecord(name=f"{name} [saved]", program=workspace.folder / program if isinstance(program, str) else None,
                      result=result, evaluation=evaluate(result),
                      extra={"segment_lines": lines, "saved_from": str(json_path),
-                            "warnings": [w for w in meta.get("warnings") or () if isinstance(w, dict)]})
+                            "warnings": [w for w in meta.get("warnings") or () if isinstance(w, dict)],
+                            **{key: meta[key] for key in START_KEYS if key in meta}})

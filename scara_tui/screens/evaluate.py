@@ -6,6 +6,7 @@ same program run under a changed controller model.
 from __future__ import annotations
 
 import asyncio
+import re
 from pathlib import Path
 from typing import Iterable
 
@@ -43,6 +44,30 @@ def load_saved_run(path: Path, workspace) -> RunRecord | None:
     return load_run(path, workspace)
 
 
+_RUN_NAME = re.compile(r"^(?P<program>.*?) #\d+ \((?P<controller>.*)\)(?P<rest>.*)$")
+
+
+def run_labels(a: str, b: str | None) -> tuple[str, str]:
+    """Short labels of run A and run B for the one-line status.
+
+    Names like ``demo.prg #3 (payload unknown, no H)``: alone, A keeps its program and
+    controller (``demo.prg (ideal)``); compared, the same program is said once, so the labels
+    are just the controllers (``ideal`` and ``payload unknown, no H``).
+    """
+    match_a = _RUN_NAME.match(a)
+    match_b = _RUN_NAME.match(b) if b is not None else None
+    if match_a is None:
+        return a, b or ""
+    label_a = f"{match_a['program']} ({match_a['controller']}){match_a['rest']}"
+    if b is None:
+        return label_a, ""
+    if match_b is None:
+        return label_a, b
+    if match_a["program"] == match_b["program"]:
+        return (f"{match_a['controller']}{match_a['rest']}", f"{match_b['controller']}{match_b['rest']}")
+    return label_a, f"{match_b['program']} ({match_b['controller']}){match_b['rest']}"
+
+
 class EvaluateScreen(Screen):
     """Plots and tables of the session's runs."""
 
@@ -61,16 +86,19 @@ class EvaluateScreen(Screen):
         Binding("v", "quantity('velocity')", "Velocity", show=False, id="evaluate.velocity"),
         Binding("e", "quantity('error')", "Error", show=False, id="evaluate.error"),
         Binding("t", "quantity('effort')", "Torque", show=False, id="evaluate.effort"),
-        Binding("plus,equals_sign", "zoom(2.0)", "Zoom in", key_display="+", id="evaluate.zoom_in"),
-        Binding("minus", "zoom(0.5)", "Out", key_display="-", id="evaluate.zoom_out"),
+        Binding("plus,equals_sign", "zoom(2.0)", "Zoom in", show=False, key_display="+",
+                id="evaluate.zoom_in"),
+        Binding("minus", "zoom(0.5)", "Zoom out", show=False, key_display="-", id="evaluate.zoom_out"),
         Binding("left", "pan(-0.25)", "Earlier", show=False, id="evaluate.pan_left"),
         Binding("right", "pan(0.25)", "Later", show=False, id="evaluate.pan_right"),
         Binding("0", "reset_zoom", "All time", show=False, id="evaluate.reset_zoom"),
         Binding("z", "time_range", "Range", show=False, id="evaluate.range"),
-        Binding("r", "pick_run", "Run", id="evaluate.pick_run"),
+        Binding("r", "pick_run", "Run", show=False, id="evaluate.pick_run"),
         Binding("b", "pick_compare", "Compare", id="evaluate.pick_compare"),
-        Binding("c", "compare_controller", "Controller", id="evaluate.compare_controller"),
+        Binding("c", "compare_controller", "Ctrl", tooltip="compare with a changed controller",
+                id="evaluate.compare_controller"),
         Binding("x", "export", "Export", id="evaluate.export"),
+        Binding("question_mark", "keys", "Keys", key_display="?", id="evaluate.keys"),
     ]
 
     def __init__(self, **kwargs) -> None:
@@ -104,7 +132,7 @@ class EvaluateScreen(Screen):
                 yield SummaryTable(id="eval-summary-table")
                 yield EventsTable(id="eval-events")
         yield ProgressBar(total=1.0, show_eta=False, id="eval-progress")
-        yield Footer()
+        yield Footer(compact=True)      # every shown key fits 80 columns; ? lists the rest
 
     @property
     def session(self):
@@ -223,21 +251,26 @@ class EvaluateScreen(Screen):
         if run is None:
             status.update("EVALUATE  no runs yet: run a program in PROGRAM (F4)")
             return
-        parts = [f"A #{(self.run_index or 0) + 1} {run.name}"]
-        if self.compare is not None:
-            parts.append(f"B #{(self.compare_index or 0) + 1} {self.compare.name}")
+        ascii_only = self.session.ascii_mode
+        compare = self.compare
+        a_label, b_label = run_labels(run.name, compare.name if compare is not None else None)
+        parts = [f"A #{(self.run_index or 0) + 1} {a_label}"]
+        if compare is not None:
+            parts.append(f"B #{(self.compare_index or 0) + 1} {b_label}")
         if self.window is not None:
-            parts.append(self.window.describe())
+            parts.append(f"{self.window.start:.2f}-{self.window.end:.2f} s" if ascii_only
+                         else f"{self.window.start:.2f}–{self.window.end:.2f} s")
         if self.view == "joints":
+            joint = joint_label(self.joint, ascii_only)
             if self.layout_mode == "single":
-                parts.append(f"{joint_label(self.joint, self.session.ascii_mode)} {self.quantity}")
+                parts.append(f"{joint} {self.quantity}")
             elif self.layout_mode == "joints":
-                parts.append(f"all joints, {self.quantity}")
+                parts.append(f"all joints {self.quantity}")
             else:
-                parts.append(f"{joint_label(self.joint, self.session.ascii_mode)} overview")
+                parts.append(f"{joint} overview")
         if self.running:
-            parts.append("running the comparison …")
-        status.update(Text(" | ".join(parts)))
+            parts.append("running the comparison ...")
+        status.update(Text((" | " if ascii_only else " · ").join(parts), no_wrap=True, overflow="ellipsis"))
 
     # --------------------------------------------------------------- actions
     def action_view(self, view: str) -> None:
@@ -432,19 +465,23 @@ class EvaluateScreen(Screen):
 
     # ---------------------------------------------------------------- export
     async def action_export(self) -> None:
-        """Write the run's data (CSV, JSON) and SVG screenshots of its plots to results/."""
+        """Write the run's data (CSV, JSON) and SVG screenshots of its plots to results/; with a
+        comparison shown, run B's CSV and JSON too (under B's own names)."""
         if self.run_index is None or self.run is None:
             self.notify("No run to export.", severity="warning")
             return
         record = self.session.runs[self.run_index]
         folder = self.session.workspace.results_folder
+        compared = self.session.runs[self.compare_index] if self.compare is not None else None
         try:
             csv_path, json_path = export_run(record, folder)
+            written = [csv_path, json_path]
+            if compared is not None:            # B too, under its own names
+                written.extend(export_run(compared, folder))
         except OSError as exc:
             self.notify(f"cannot export to {folder.name}/: {plain_reason(exc)}", severity="error", timeout=10)
             return
         stem = free_stem(folder, csv_path.stem, ("-joints.svg", "-world.svg"))
-        written = [csv_path, json_path]
         previous = self.view
         for view in ("joints", "world"):
             self.view = view
@@ -460,7 +497,15 @@ class EvaluateScreen(Screen):
         self.view = previous
         self.refresh_all()
         self.exported = written
-        self.notify(f"Exported to {folder.name}/: " + ", ".join(p.name for p in written), timeout=8)
+        both = " (A and B; the plots show both)" if compared is not None else ""
+        self.notify(f"Exported{both} to {folder.name}/: " + ", ".join(p.name for p in written), timeout=8)
+
+    def action_keys(self) -> None:
+        """Show (or hide) the panel listing every key of this screen."""
+        if self.query("HelpPanel"):
+            self.app.action_hide_help_panel()
+        else:
+            self.app.action_show_help_panel()
 
     # --------------------------------------------------------------- palette
     def palette_commands(self) -> Iterable[SystemCommand]:
@@ -472,6 +517,18 @@ class EvaluateScreen(Screen):
         yield SystemCommand("Evaluate: choose the comparison run", "overlay another run (b)", self.action_pick_compare)
         yield SystemCommand("Evaluate: time range", "zoom to a time range (z)", self.action_time_range)
         yield SystemCommand("Evaluate: export", "CSV, JSON and SVG plots to results/ (x)", self.action_export)
+        yield SystemCommand("Evaluate: choose the run", "the run A shown (r)", self.action_pick_run)
+        yield SystemCommand("Evaluate: keys", "list every key of this screen (?)", self.action_keys)
+        for key, quantity in (("p", "position"), ("v", "velocity"), ("e", "error"), ("t", "effort")):
+            yield SystemCommand(f"Evaluate: plot {quantity}", f"joint plots of the {quantity} ({key})",
+                                lambda quantity=quantity: self.action_quantity(quantity))
+        yield SystemCommand("Evaluate: all joints", "the four joints of one quantity (a)",
+                            lambda: self.action_layout("joints"))
+        yield SystemCommand("Evaluate: overview", "the four quantities of one joint (o)",
+                            lambda: self.action_layout("quantities"))
+        yield SystemCommand("Evaluate: zoom in", "halve the time range (+)", lambda: self.action_zoom(2.0))
+        yield SystemCommand("Evaluate: zoom out", "double the time range (-)", lambda: self.action_zoom(0.5))
+        yield SystemCommand("Evaluate: all time", "show the whole run (0)", self.action_reset_zoom)
 
 
 __all__ = ["EvaluateScreen", "export_stem", "load_saved_run"]

@@ -275,3 +275,22 @@ def test_exported_runs_load_back_with_the_same_series_and_figures(tmp_path):
     assert [e.kind for e in loaded.result.events] == ["saturation"]
     assert loaded.evaluation.path_deviation_max_mm == pytest.approx(record.evaluation.path_deviation_max_mm, rel=1e-6)
     assert load_run(csv_path, workspace) is None          # not a saved evaluation
+
+
+def test_run_labels_say_a_shared_program_once():
+    from scara_tui.screens.evaluate import run_labels
+
+    assert run_labels("demo.prg #1 (ideal)", None) == ("demo.prg (ideal)", "")
+    assert run_labels("demo.prg #1 (ideal)", "demo.prg #3 (payload unknown, no H)") == (
+        "ideal", "payload unknown, no H")
+    assert run_labels("a.prg #1 (ideal)", "b.prg #2 (no G)") == ("a.prg (ideal)", "b.prg (no G)")
+    assert run_labels("saved run [saved]", "demo.prg #2 (ideal)") == ("saved run [saved]", "demo.prg #2 (ideal)")
+
+
+def test_start_of_a_run_is_described_from_its_record():
+    from scara_tui.evaluation_plots import describe_start
+
+    assert describe_start({"start_is_home": True, "start_pose_mm_deg": [1, 2, 3, 4]}) == "HOME"
+    assert describe_start({"start_is_home": False, "start_pose_mm_deg": [300, 200, 150, 45],
+                           "start_hand": "right"}) == "X 300.0 Y 200.0 Z 150.0 U 45.0 (right)"
+    assert describe_start({}) == ""

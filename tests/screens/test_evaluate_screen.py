@@ -112,7 +112,7 @@ async def test_zoom_pan_and_typed_range_change_the_time_axis(workspace):
         await pilot.press(*"1-2", "enter")
         await pilot.pause()
         assert (screen.window.start, screen.window.end) == (1.0, 2.0)
-        assert "t 1.00–2.00 s" in screen_text(app)
+        assert "· 1.00–2.00 s ·" in screen_text(app)
 
 
 async def test_summary_lists_figures_and_events(workspace):
@@ -177,6 +177,44 @@ async def test_comparison_with_a_changed_controller_overlays_both_runs(workspace
         assert len(table.columns) == 4                       # figure, A, B, B - A
         a, b = app.session.runs[0].evaluation, app.session.runs[1].evaluation
         assert b.position_error_max[2] > a.position_error_max[2]   # gravity off: d3 sags more
+
+
+async def test_at_80x24_the_header_and_footer_fit_and_export_writes_both_compared_runs(workspace):
+    first = record_run(workspace)
+    first.name = "demo.prg #1 (ideal)"
+    app = make_app(workspace, [first])
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_evaluate(pilot)
+        screen.compare_with_controller(ControllerConfig(payload_known=False, compensate_inertia=False))
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        lines = screen_text(app).splitlines()
+        header = lines[1]
+        assert "A #1 ideal" in header and "B #2 payload unknown, no H" in header
+        duration = max(r.result.t[-1] for r in app.session.runs)
+        assert f"0.00–{duration:.2f} s" in header and "θ1 position" in header
+        footer = lines[-1]
+        for key in ("j Joints", "w World", "s Summary", "b Compare", "c Ctrl", "x Export", "? Keys",
+                    "^p palette"):
+            assert key in footer
+        await pilot.press("question_mark")                  # every other key is listed
+        await pilot.pause()
+        assert screen.query("HelpPanel")
+        await pilot.press("question_mark")
+        await pilot.pause()
+        assert not screen.query("HelpPanel")
+        await pilot.press("s")                              # the summary says where runs started
+        await pilot.pause()
+        table = screen.query_one(SummaryTable)
+        assert [str(c) for c in table.get_row_at(table.row_count - 1)[:3]] == ["started from", "HOME", "HOME"]
+        await pilot.press("x")
+        assert await wait_until(pilot, lambda: len(screen.exported) == 6)
+        names = sorted(p.name for p in screen.exported if p.suffix in (".csv", ".json"))
+        assert len(set(p.stem for p in screen.exported if p.suffix == ".json")) == 2
+        folder = workspace.results_folder
+        runs = [json.loads((folder / n).read_text())["run"] for n in names if n.endswith(".json")]
+        assert sorted(r["name"] for r in runs) == sorted(r.name for r in app.session.runs)
+        assert all(r["start_is_home"] for r in runs)
 
 
 async def test_controller_key_opens_the_settings_and_cancel_runs_nothing(workspace):
