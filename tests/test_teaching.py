@@ -335,3 +335,13 @@ def test_rewriting_the_same_content_is_not_a_change(tmp_path):
     path.write_text(path.read_text().replace("x: 1.0", "x: 2.0"))
     assert points.changed_on_disk()
     assert load_points_text(path.read_text())["P1"].x == 2.0
+
+
+def test_point_list_keeps_long_names_apart():
+    from scara_tui.language.points import Point
+    from scara_tui.widgets.point_list import MAX_NAME_WIDTH, point_line
+
+    names = ["pallet_row_end", "pallet_col_end", "pallet_first"]
+    shown = [point_line(n, Point(1.0, 2.0, 3.0, 4.0, "right"), MAX_NAME_WIDTH).plain.split(" ")[0] for n in names]
+    assert len(set(shown)) == 3                      # the ends, where these names differ, are kept
+    assert all(len(s) <= MAX_NAME_WIDTH for s in shown)
