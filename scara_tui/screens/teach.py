@@ -35,6 +35,9 @@ from ..widgets.view3d import WireframeView
 from .dialogs import ConfirmScreen, PromptScreen, keep_key_order
 from .merge_choice import MergeChoiceScreen
 
+#: Height of the message line under the jog panel; a longer warning is also shown in full as a toast.
+MESSAGE_LINES = 2
+
 #: Duration (s) of an animated move to a taught point or to the other hand.
 MOVE_DURATION = 0.5
 _FRAME = 1.0 / 30.0
@@ -142,7 +145,11 @@ class TeachScreen(Screen):
     def say(self, text: str, severity: str = "information") -> None:
         """Show a message in the panel (``information``, ``warning`` or ``error``)."""
         message = self.query_one("#teach-message", Static)
-        message.update(Text(text))
+        message.update(Text(text, overflow="ellipsis"))
+        message.tooltip = text or None
+        fits = max(message.size.width, 1) * MESSAGE_LINES
+        if len(text) > fits and severity != "information":
+            self.notify(text, severity="warning" if severity == "warning" else "error", timeout=8)
         message.set_class(severity == "warning", "-warning")
         message.set_class(severity == "error", "-error")
 

@@ -497,3 +497,17 @@ async def test_rename_to_a_bad_name_is_refused_inside_the_dialog(workspace):
         await pilot.press("n")                                # keep it
         await pilot.pause()
         assert "Kept good as it was" in message(screen)
+
+
+async def test_a_long_warning_keeps_the_layout_and_is_shown_in_full(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        box = screen.query_one("#teach-message")
+        top_before = screen.query_one(PointList).region.y
+        long_text = "pose (x=1.0 mm, y=2.0 mm, z=3.0 mm, roll=4.0°) needs joint 1 (θ1) = 150.0°, " * 3
+        screen.say(long_text, "warning")
+        await pilot.pause()
+        assert box.region.height == 2
+        assert screen.query_one(PointList).region.y == top_before
+        assert any(n.message == long_text for n in app._notifications)
