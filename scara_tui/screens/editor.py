@@ -402,8 +402,8 @@ class EditorScreen(Screen):
             if not then_run:
                 self.notify(f"{self.relative}: no problems found.")
         else:
-            self.notify(f"{self.relative}: {errors} error(s), {warnings} warning(s). "
-                        "Ctrl+N goes to the next one.", severity="error" if errors else "warning")
+            # the counts and the problem under the cursor are in the status line: no toast over
+            # the problem list
             self.action_next_problem()
         self._update_status()
         if then_run:
@@ -435,6 +435,9 @@ class EditorScreen(Screen):
         column = max(0, diag.column - 1)
         area.move_cursor((row, min(column, len(area.document.get_line(row)))), center=True)
         area.focus()
+        # the problem list may just have appeared and made the text shorter: scroll again
+        # once the new layout is known, so the cursor line stays in view
+        self.call_after_refresh(area.scroll_cursor_visible, center=True)
 
     # ------------------------------------------------------------------- run
     def action_run(self) -> None:
@@ -577,7 +580,24 @@ class EditorScreen(Screen):
             parts.append(f"{errors} error(s), {len(self.diagnostics) - errors} warning(s){stale}")
         elif self.checked_text is not None and self.checked_text == area.text:
             parts.append("checked: no problems")
-        status.update(Text("  |  ".join(parts)))
+        here = self._problem_at(row + 1)
+        if here is not None:        # the whole text of the problem on the cursor's line
+            where = f"{here.line}:{here.column}" if here.column > 0 else f"{here.line}"
+            dash = "-" if self.session.ascii_mode else "—"
+            hint = f" {dash} {here.hint}" if here.hint else ""
+            parts = [self.relative or "", f"Ln {row + 1}, Col {column + 1}",
+                     f"{where} {here.severity}: {here.message}{hint}"]
+        status.update(Text("  |  ".join(parts), no_wrap=True, overflow="ellipsis"))
+
+    def _problem_at(self, line: int) -> Diagnostic | None:
+        """The listed problem on ``line`` (the highlighted one first), or None."""
+        if not self.diagnostics or self.checked_text != self.text_area.text:
+            return None
+        if 0 <= self._problem_index < len(self.diagnostics):
+            chosen = self.diagnostics[self._problem_index]
+            if chosen.line == line:
+                return chosen
+        return next((d for d in self.diagnostics if d.line == line), None)
 
     def palette_commands(self) -> Iterable[SystemCommand]:
         yield SystemCommand("Editor: save", "write the file atomically (Ctrl+S)", self.action_save)

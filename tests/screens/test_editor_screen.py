@@ -112,6 +112,36 @@ async def test_check_marks_errors_lists_them_and_jumps(workspace):
         assert editor.text_area.has_focus
 
 
+async def test_at_80x24_the_problem_list_stays_small_and_the_cursor_line_in_view(workspace):
+    program = "".join("MOVE P1\n" if i % 2 else f'PRINT "line {i}"\n' for i in range(20))
+    (workspace / "demo.prg").write_text(program)
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        editor = await open_editor(pilot)
+        area = editor.text_area
+        await pilot.press("ctrl+end", "enter", *"MOVE hold1", "enter", *"MOVV P2")
+        long_errors = "".join(f"\nMOVV{'X' * 60}{n} P2" for n in range(8))   # 8 long problems
+        for check in range(2):
+            await pilot.press("f8")
+            await settle(pilot)
+            row = area.cursor_location[0]
+            top = area.scroll_offset.y
+            assert top <= row < top + area.size.height, (check, row, top)   # cursor line shown
+            problems = app.screen.query_one(DiagnosticsList)
+            assert problems.display and problems.size.height <= 6
+            assert area.size.height >= 10
+            status = str(app.screen.query_one("#edit-status").render())
+            assert f"Ln {row + 1}" in status and "did you mean MOVE" in status
+            if check == 0:
+                area.insert(long_errors, area.document.end)
+        assert len(editor.diagnostics) >= 9
+        assert problems.size.height <= 6 and area.size.height >= 10
+        # one screen line per problem, cut with an ellipsis
+        shown = screen_text(app).splitlines()
+        problem_lines = [line for line in shown if "error " in line and "MOVVX" in line]
+        assert problem_lines and all("…" in line for line in problem_lines), problem_lines
+
+
 async def test_check_of_a_clean_program_hides_the_list(workspace):
     app = make_app(workspace)
     async with app.run_test(size=(80, 24)) as pilot:
