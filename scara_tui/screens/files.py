@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Iterable
+from typing import Callable, Iterable
 
 from rich.text import Text
 from textual.app import ComposeResult, SystemCommand
@@ -198,18 +198,22 @@ class FilesScreen(Screen):
     def action_refresh(self) -> None:
         self.refresh_list(keep=self.selected.relative if self.selected else None)
 
+    def _apply(self, operation: Callable[[], Path], done: Callable[[str], str]) -> None:
+        """Run a file operation; report an error in plain words, or ``done(new relative path)``,
+        and show the new file selected."""
+        try:
+            path = operation()
+        except ScaraError as exc:
+            self.notify(str(exc), severity="error", timeout=8)
+            return
+        relative = path.relative_to(self.session.workspace.folder).as_posix()
+        self.notify(done(relative))
+        self.refresh_list(keep=relative)
+
     def action_new(self) -> None:
         def answered(name: str | None) -> None:
-            if not name:
-                return
-            try:
-                path = new_file(self.session.workspace, self.folder, name)
-            except ScaraError as exc:
-                self.notify(str(exc), severity="error", timeout=8)
-                return
-            relative = path.relative_to(self.session.workspace.folder).as_posix()
-            self.notify(f"Created {relative}")
-            self.refresh_list(keep=relative)
+            if name:
+                self._apply(lambda: new_file(self.session.workspace, self.folder, name), lambda new: f"Created {new}")
 
         self.app.push_screen(PromptScreen("Name of the new file (.prg is added when there is no "
                                           "extension):", "", "e.g. pick.prg"), answered)
@@ -222,16 +226,9 @@ class FilesScreen(Screen):
         suggestion = f"{stem}_copy.{suffix}" if dot and stem else f"{entry.name}_copy"
 
         def answered(name: str | None) -> None:
-            if not name:
-                return
-            try:
-                path = copy_file(self.session.workspace, entry.relative, name)
-            except ScaraError as exc:
-                self.notify(str(exc), severity="error", timeout=8)
-                return
-            relative = path.relative_to(self.session.workspace.folder).as_posix()
-            self.notify(f"Copied {entry.relative} to {relative}")
-            self.refresh_list(keep=relative)
+            if name:
+                self._apply(lambda: copy_file(self.session.workspace, entry.relative, name),
+                            lambda new: f"Copied {entry.relative} to {new}")
 
         keeps = "" if entry.is_folder else " (its suffix is kept when the name has none)"
         self.app.push_screen(PromptScreen(f"Copy {entry.relative} as{keeps}:", suggestion), answered)
@@ -246,15 +243,13 @@ class FilesScreen(Screen):
                 return
             workspace = self.session.workspace
             old = workspace.folder / entry.relative
-            try:
+
+            def rename() -> Path:
                 path = rename_file(workspace, entry.relative, name)
-            except ScaraError as exc:
-                self.notify(str(exc), severity="error", timeout=8)
-                return
-            self._file_moved(old, path)
-            relative = path.relative_to(workspace.folder).as_posix()
-            self.notify(f"Renamed {entry.relative} to {relative}")
-            self.refresh_list(keep=relative)
+                self._file_moved(old, path)
+                return path
+
+            self._apply(rename, lambda new: f"Renamed {entry.relative} to {new}")
 
         self.app.push_screen(PromptScreen(f"Rename {entry.relative} to:", entry.name), answered)
 
