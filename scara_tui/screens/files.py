@@ -213,7 +213,8 @@ class FilesScreen(Screen):
     def action_new(self) -> None:
         def answered(name: str | None) -> None:
             if name:
-                self._apply(lambda: new_file(self.session.workspace, self.folder, name), lambda new: f"Created {new}")
+                self._apply(lambda: new_file(self.session.workspace, self.folder, name),
+                            lambda new: f"Created {new}")
 
         self.app.push_screen(PromptScreen("Name of the new file (.prg is added when there is no "
                                           "extension):", "", "e.g. pick.prg"), answered)
