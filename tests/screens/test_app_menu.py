@@ -7,15 +7,11 @@ from pathlib import Path
 
 import pytest
 
-from scara_tui.app import ScaraApp
 from scara_tui.screens.dialogs import ConfirmScreen
 from scara_tui.screens.menu import MenuScreen
-from scara_tui.session import Session
-from scara_tui.workspace import Workspace, demo_folder
+from scara_tui.workspace import demo_folder
 
-
-def make_app(folder) -> ScaraApp:
-    return ScaraApp(Session(Workspace(folder)))
+from screen_support import make_app
 
 
 @pytest.fixture

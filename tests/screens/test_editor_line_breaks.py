@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from editor_support import make_app, make_workspace
+from screen_support import make_app, make_workspace
 from scara_tui.editor_check import check_text
 from scara_tui.language.lexer import tokenize
 from scara_tui.language.tokens import Kind

@@ -8,7 +8,7 @@ import json
 
 import pytest
 
-from editor_support import DEMO_PROGRAM, make_app, make_workspace, screen_text
+from screen_support import DEMO_PROGRAM, make_app, make_workspace, screen_text
 from scara_tui.recovery import RecoveryStore
 from scara_tui.screens.dialogs import ConfirmScreen
 from scara_tui.screens.editor import EditorScreen

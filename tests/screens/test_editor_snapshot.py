@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import shutil
 
-from editor_support import make_app, make_workspace
+from screen_support import make_app, make_workspace
 
 PROGRAM = """' pick and place
 SPEED 50            ; percent of the joint limits

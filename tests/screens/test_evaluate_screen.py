@@ -8,7 +8,7 @@ import shutil
 import numpy as np
 import pytest
 
-from editor_support import screen_text, wait_until
+from screen_support import screen_text, wait_until
 from scara_tui.app import ScaraApp
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.program_run import Runner

@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from editor_support import make_workspace
+from screen_support import make_workspace
 from scara_tui.workspace import Workspace, WorkspaceError
 from scara_tui.workspace_files import (check_name, classify, copy_file, delete_file, list_folder,
                                        new_file, plain_reason, preview, read_text, rename_file)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from editor_support import make_app, make_workspace, screen_text
+from screen_support import make_app, make_workspace, screen_text
 from scara_tui.screens.dialogs import ConfirmScreen, PromptScreen
 from scara_tui.screens.editor import EditorScreen
 from scara_tui.screens.file_viewer import FileViewerScreen

@@ -8,7 +8,7 @@ import time
 
 import pytest
 
-from editor_support import make_app, make_workspace
+from screen_support import make_app, make_workspace
 
 FIXED_TIME = 1_765_000_000          # shown as the files' modification time (UTC)
 

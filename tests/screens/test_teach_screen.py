@@ -8,30 +8,17 @@ import numpy as np
 import pytest
 from textual import events
 
-from scara_tui.app import ScaraApp
 from scara_tui.language.points import Point, load_points, save_points
 from scara_tui.screens.dialogs import ConfirmScreen, PromptScreen
 from scara_tui.screens.merge_choice import MergeChoiceScreen
 from scara_tui.screens.teach import TeachScreen
-from scara_tui.session import Session
 from scara_tui.widgets.point_list import PointList
 from scara_tui.widgets.readout import PoseReadout
-from scara_tui.workspace import Workspace
+
+from screen_support import make_app
 
 JOG_PLUS = "qwer"
 JOG_MINUS = "asdf"
-
-
-@pytest.fixture
-def workspace(tmp_path):
-    folder = tmp_path / "ws"
-    folder.mkdir()
-    (folder / "demo.prg").write_text("HOME\n")
-    return folder
-
-
-def make_app(folder) -> ScaraApp:
-    return ScaraApp(Session(Workspace(folder)))
 
 
 async def open_teach(app, pilot) -> TeachScreen:

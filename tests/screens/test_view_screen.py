@@ -8,24 +8,11 @@ import numpy as np
 import pytest
 from textual import events
 
-from scara_tui.app import ScaraApp
 from scara_tui.graphics import PRESETS, Camera
 from scara_tui.screens.view import ViewScreen, parse_camera
-from scara_tui.session import Session
 from scara_tui.widgets.view3d import WireframeView
-from scara_tui.workspace import Workspace
 
-
-@pytest.fixture
-def workspace(tmp_path):
-    folder = tmp_path / "ws"
-    folder.mkdir()
-    (folder / "demo.prg").write_text("HOME\n")
-    return folder
-
-
-def make_app(folder) -> ScaraApp:
-    return ScaraApp(Session(Workspace(folder)))
+from screen_support import make_app
 
 
 async def open_view(app, pilot) -> ViewScreen:

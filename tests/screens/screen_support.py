@@ -1,4 +1,4 @@
-"""Shared helpers for the EDIT / FILES / EVALUATE screen tests (not a test module)."""
+"""Shared helpers for the screen tests (not a test module)."""
 
 from __future__ import annotations
 
