@@ -11,11 +11,11 @@ from pathlib import Path
 from textual_plotext import Plot
 
 from scara_tui.engine.control import ControllerConfig
-from scara_tui.evaluation_plots import TimeWindow, joint_plot, path_plot, run_view
-from scara_tui.program_run import Runner
-from scara_tui.session import RunRecord
-from scara_tui.widgets.plots import series_style
-from scara_tui.workspace import Workspace
+from scara_tui.runs.evaluation_view import TimeWindow, joint_plot, path_plot, run_view
+from scara_tui.runs.record import RunRecord
+from scara_tui.runs.runner import Runner
+from scara_tui.tui.widgets.plots import series_style
+from scara_tui.workspace.folder import Workspace
 
 
 def main() -> None:

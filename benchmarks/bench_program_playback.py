@@ -12,10 +12,10 @@ import tempfile
 import time
 from pathlib import Path
 
-from scara_tui.app import ScaraApp
 from scara_tui.language.points import Point, save_points
-from scara_tui.session import Session
-from scara_tui.workspace import Workspace
+from scara_tui.tui.app import ScaraApp
+from scara_tui.tui.session import Session
+from scara_tui.workspace.folder import Workspace
 
 PROGRAM = """SPEED 60
 GO P1

@@ -57,7 +57,7 @@ def widget_costs(scene, renderer: Renderer, repeat: int) -> None:  # type: ignor
     from rich.text import Text
 
     from scara_tui.graphics.layers import STYLES
-    from scara_tui.widgets.view3d import strip_of
+    from scara_tui.tui.widgets.view3d import strip_of
 
     styles = {k: Style.parse(v) if v else Style() for k, v in STYLES.items()}
     frame = renderer.render_scene(scene, Camera(), 200, 60)

@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from scara_tui.playback import MAX_SPEED, MIN_SPEED, Marker, Playback
+from scara_tui.runs.playback import MAX_SPEED, MIN_SPEED, Marker, Playback
 
 
 def make(n: int = 1001, dt: float = 1e-3, segments: int = 4, labels=None) -> Playback:

@@ -7,11 +7,11 @@ import shutil
 import numpy as np
 
 from scara_tui.engine import ControllerConfig
-from scara_tui.evaluation_plots import run_view
 from scara_tui.language.points import load_points
-from scara_tui.program_run import Runner
-from scara_tui.session import RunRecord
-from scara_tui.workspace import Workspace, demo_folder
+from scara_tui.runs.evaluation_view import run_view
+from scara_tui.runs.record import RunRecord
+from scara_tui.runs.runner import Runner
+from scara_tui.workspace.folder import Workspace, demo_folder
 
 
 def test_a_run_carries_its_via_points_and_evaluation_marks_them(tmp_path):

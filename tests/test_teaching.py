@@ -11,9 +11,23 @@ from hypothesis import strategies as st
 
 from scara_tui.language.points import Point, load_points, load_points_text, save_points
 from scara_tui.teaching import (
-    STEPS, PointBook, PointsChangedOnDisk, PointsFile, StepSize, TeachError, interpolate_joints,
-    jog, jog_joint, jog_world, limit_fractions, merge_points, point_from_q, q_for_point,
-    same_point, step_increment, switch_hand,
+    STEPS,
+    PointBook,
+    PointsChangedOnDisk,
+    PointsFile,
+    StepSize,
+    TeachError,
+    interpolate_joints,
+    jog,
+    jog_joint,
+    jog_world,
+    limit_fractions,
+    merge_points,
+    point_from_q,
+    q_for_point,
+    same_point,
+    step_increment,
+    switch_hand,
 )
 
 SETTINGS = settings(max_examples=80, deadline=None)
@@ -339,7 +353,7 @@ def test_rewriting_the_same_content_is_not_a_change(tmp_path):
 
 def test_point_list_keeps_long_names_apart():
     from scara_tui.language.points import Point
-    from scara_tui.widgets.point_list import MAX_NAME_WIDTH, point_line
+    from scara_tui.tui.widgets.point_list import MAX_NAME_WIDTH, point_line
 
     names = ["pallet_row_end", "pallet_col_end", "pallet_first"]
     shown = [point_line(n, Point(1.0, 2.0, 3.0, 4.0, "right"), MAX_NAME_WIDTH).plain.split(" ")[0] for n in names]

@@ -6,7 +6,7 @@ import os
 
 import pytest
 
-from scara_tui.workspace import Workspace, WorkspaceError, demo_folder
+from scara_tui.workspace.folder import Workspace, WorkspaceError, demo_folder
 
 
 def test_resolve_refuses_escapes(tmp_path):

@@ -9,15 +9,17 @@ Quick use::
     q = robot.ik(pose, hand="right")
 """
 
-from .errors import PlanningError, RobotFileError, ScaraError, SimulationError, UnreachableError
-from .robot import Joint, LinkInertia, Robot
-from .robot_file import load_robot
-from . import dynamics
-from .batch import BatchResult, SimulationCancelled, simulate_batch
-from .control import ControllerConfig
-from .evaluate import Evaluation, evaluate
-from .result import Event, SimulationResult
-from .simulate import simulate, warm_up as warm_up_simulation
+from scara_tui.core.errors import RobotFileError, ScaraError
+from scara_tui.engine import dynamics
+from scara_tui.engine.batch import BatchResult, SimulationCancelled, simulate_batch
+from scara_tui.engine.control import ControllerConfig
+from scara_tui.engine.errors import PlanningError, SimulationError, UnreachableError
+from scara_tui.engine.evaluate import Evaluation, evaluate
+from scara_tui.engine.result import Event, SimulationResult
+from scara_tui.engine.robot import Joint, LinkInertia, Robot
+from scara_tui.engine.robot_file import load_robot
+from scara_tui.engine.simulate import simulate
+from scara_tui.engine.simulate import warm_up as warm_up_simulation
 
 __all__ = [
     "Joint", "LinkInertia", "PlanningError", "Robot", "RobotFileError", "ScaraError",

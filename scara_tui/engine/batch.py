@@ -15,11 +15,11 @@ from typing import Any, Callable, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .control import ControllerConfig, control_row, divergence_bounds, plant_row
-from .errors import SimulationError
-from .result import JOINT_NAMES, Event, SimulationResult, limit_events, saturation_events
-from .robot import Robot
-from .units import DEG_PER_RAD, MM_PER_M
+from scara_tui.core.units import DEG_PER_RAD, MM_PER_M
+from scara_tui.engine.control import ControllerConfig, control_row, divergence_bounds, plant_row
+from scara_tui.engine.errors import SimulationError
+from scara_tui.engine.result import JOINT_NAMES, Event, SimulationResult, limit_events, saturation_events
+from scara_tui.engine.robot import Robot
 
 #: Largest number of recorded values (samples x robots x 4) one run may allocate per series.
 MAX_RECORDED_VALUES = 40_000_000
@@ -168,7 +168,7 @@ def run(plants: Sequence[Robot], configs: Sequence[ControllerConfig], ref: Refer
         progress: Callable[[float], None] | None = None,
         cancel: Callable[[], bool] | None = None) -> RawRun:
     """Simulate N robots (plant ``plants[i]`` under ``configs[i]``) on one sampled reference."""
-    from . import integrate
+    from scara_tui.engine import integrate
 
     n = len(plants)
     steps = ref.t.size - 1
@@ -267,8 +267,8 @@ def _actuator_cause(raw: RawRun, i: int, plant: Robot, k: int) -> str | None:
     (at least 10 samples) always on the same side; clipping that flips between the two limits
     is the sampled loop going unstable (gains, step), not a weak actuator.
     """
-    from .dynamics import lumped_parameters
-    from .result import EFFORT_UNITS
+    from scara_tui.engine.dynamics import lumped_parameters
+    from scara_tui.engine.result import EFFORT_UNITS
 
     dt = float(raw.ref.t[1] - raw.ref.t[0]) if raw.ref.t.size > 1 else 1e-3
     start = max(0, k - max(10, int(round(SATURATION_WINDOW / dt))))

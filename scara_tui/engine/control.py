@@ -26,9 +26,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .dynamics import lumped_parameters
-from .errors import SimulationError
-from .robot import LinkInertia, Robot
+from scara_tui.engine.dynamics import lumped_parameters
+from scara_tui.engine.errors import SimulationError
+from scara_tui.engine.robot import LinkInertia, Robot
 
 #: Default closed-loop bandwidth ω (rad/s): Kp = ω², Kv = 2ω. 80 rad/s (≈13 Hz) is a typical
 #: industrial position-loop bandwidth; with the 1 kHz control rate ω·dt = 0.08 stays well inside
@@ -164,7 +164,7 @@ CONTROL_WIDTH = 33  # α, β, δ, T, M, g·M, Kp(4), Kv(4), flags(3), diag Ĥ(4)
 
 def plant_row(robot: Robot) -> NDArray[np.float64]:
     """The plant's parameters packed for the kernel, shape (PLANT_WIDTH,)."""
-    from .dynamics import COULOMB_SMOOTHING, friction_coefficients
+    from scara_tui.engine.dynamics import COULOMB_SMOOTHING, friction_coefficients
     p = lumped_parameters(robot)
     if p.tool_izz <= 0.0 or p.quill_mass <= 0.0:
         raise SimulationError(

@@ -42,10 +42,10 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .errors import SimulationError
+from scara_tui.engine.errors import SimulationError
 
 if TYPE_CHECKING:
-    from .robot import Robot
+    from scara_tui.engine.robot import Robot
 
 #: ε (rad/s, rad/s, m/s, rad/s) of the smoothed Coulomb friction ``f_c·tanh(q̇/ε)``.
 COULOMB_SMOOTHING = np.array([0.1, 0.1, 0.01, 0.1])

@@ -1,4 +1,4 @@
-"""Exceptions raised by the engine.
+"""Exceptions raised by the engine (their base, :class:`ScaraError`, is in :mod:`scara_tui.core.errors`).
 
 Every error a user can cause derives from :class:`ScaraError` and carries a message that
 names where the problem is (file and key, time and pose, joint). Front ends catch
@@ -7,30 +7,7 @@ names where the problem is (file and key, time and pose, joint). Front ends catc
 
 from __future__ import annotations
 
-
-class ScaraError(Exception):
-    """Base class of all errors a user can act on."""
-
-
-class RobotFileError(ScaraError):
-    """A robot (or other engine) description file is missing, malformed or invalid.
-
-    Parameters
-    ----------
-    path : str
-        The file, as the user named it (or ``"<builtin>"``).
-    key : str
-        Dotted key path inside the file, e.g. ``"links.link1.mass_kg"``; empty for the whole file.
-    message : str
-        What is wrong, in plain words.
-    """
-
-    def __init__(self, path: str, key: str, message: str) -> None:
-        self.path = str(path)
-        self.key = key
-        self.message = message
-        where = f"{self.path}: {key}" if key else self.path
-        super().__init__(f"{where}: {message}")
+from scara_tui.core.errors import ScaraError
 
 
 class UnreachableError(ScaraError):

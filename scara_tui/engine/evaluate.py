@@ -15,10 +15,10 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from .fileio import atomic_write_text
-from .kinematics import wrap_angle
-from .result import Event, SimulationResult
-from .units import DEG_PER_RAD, MM_PER_M
+from scara_tui.core.fileio import atomic_write_text
+from scara_tui.core.units import DEG_PER_RAD, MM_PER_M
+from scara_tui.engine.kinematics import wrap_angle
+from scara_tui.engine.result import Event, SimulationResult
 
 SCHEMA = "scara-tui/evaluation/1"
 #: Which event kinds count as violations.

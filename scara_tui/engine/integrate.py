@@ -204,7 +204,7 @@ def run_steps(ref_q, ref_v, ref_a, dt, plant, ctrl, state, k0, k1,
 
 def warm_up() -> float:
     """Compile the kernel (or load it from numba's cache) with a tiny run; returns seconds taken."""
-    from .control import CONTROL_WIDTH, PLANT_WIDTH
+    from scara_tui.engine.control import CONTROL_WIDTH, PLANT_WIDTH
     start = time.perf_counter()
     ref = np.zeros((3, 4))
     plant = np.ones((1, PLANT_WIDTH))

@@ -13,10 +13,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .errors import UnreachableError
+from scara_tui.engine.errors import UnreachableError
 
 if TYPE_CHECKING:
-    from .robot import Robot
+    from scara_tui.engine.robot import Robot
 
 #: Reason codes of :func:`ik_raw` (0 = reachable).
 REASONS = {

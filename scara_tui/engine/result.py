@@ -8,11 +8,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from .units import DEG_PER_RAD, MM_PER_M
+from scara_tui.core.units import DEG_PER_RAD, MM_PER_M
 
 if TYPE_CHECKING:
-    from .control import ControllerConfig
-    from .robot import Robot
+    from scara_tui.engine.control import ControllerConfig
+    from scara_tui.engine.robot import Robot
 
 JOINT_NAMES = ("θ1", "θ2", "d3", "θ4")
 EFFORT_UNITS = ("N·m", "N·m", "N", "N·m")

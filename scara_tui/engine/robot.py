@@ -22,7 +22,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import kinematics as _kin
+from scara_tui.engine import kinematics as _kin
 
 Hand = Literal["right", "left"]
 
@@ -220,33 +220,33 @@ class Robot:
     # --------------------------------------------------------------- dynamics
     def mass_matrix(self, q: ArrayLike) -> NDArray[np.float64]:
         """Joint-space inertia matrix H(q), shape (..., 4, 4) (payload included)."""
-        from . import dynamics
+        from scara_tui.engine import dynamics
         return dynamics.mass_matrix(self, q)
 
     def bias(self, q: ArrayLike, qd: ArrayLike) -> NDArray[np.float64]:
         """Coriolis and centrifugal vector h(q, q̇), shape (..., 4)."""
-        from . import dynamics
+        from scara_tui.engine import dynamics
         return dynamics.bias(self, q, qd)
 
     def gravity_torque(self, q: ArrayLike) -> NDArray[np.float64]:
         """Gravity vector G(q), shape (..., 4): the effort that holds the robot still."""
-        from . import dynamics
+        from scara_tui.engine import dynamics
         return dynamics.gravity_torque(self, q)
 
     def friction(self, qd: ArrayLike) -> NDArray[np.float64]:
         """Friction effort of the real plant at joint velocity ``qd``, shape (..., 4)."""
-        from . import dynamics
+        from scara_tui.engine import dynamics
         return dynamics.friction(self, qd)
 
     def inverse_dynamics(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> NDArray[np.float64]:
         """τ = H(q) q̈ + h(q, q̇) + G(q) (no friction), shape (..., 4)."""
-        from . import dynamics
+        from scara_tui.engine import dynamics
         return dynamics.inverse_dynamics(self, q, qd, qdd)
 
     def forward_dynamics(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike,
                          friction: bool = False) -> NDArray[np.float64]:
         """q̈ = H⁻¹(τ − h − G [− friction]), shape (..., 4)."""
-        from . import dynamics
+        from scara_tui.engine import dynamics
         return dynamics.forward_dynamics(self, q, qd, tau, friction=friction)
 
     # --------------------------------------------------------------- variants

@@ -13,9 +13,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import RobotFileError
-from .fileio import Fields, load_yaml_file, load_yaml_text
-from .robot import Joint, LinkInertia, Robot
+from scara_tui.core.errors import RobotFileError
+from scara_tui.core.fileio import Fields, load_yaml_file, load_yaml_text
+from scara_tui.engine.robot import Joint, LinkInertia, Robot
 
 FORMAT = "scara-robot/1"
 DEFAULT_ROBOT_NAME = "fara.robot.yaml"

@@ -12,12 +12,19 @@ from typing import Any, Callable, Sequence
 
 from numpy.typing import ArrayLike
 
-from .batch import (SimulationCancelled, _as_rows, divergence_message, progress_split, row_result, run,
-                    sample_reference)
-from .control import ControllerConfig
-from .errors import SimulationError
-from .result import SimulationResult
-from .robot import Robot
+from scara_tui.engine.batch import (
+    SimulationCancelled,
+    _as_rows,
+    divergence_message,
+    progress_split,
+    row_result,
+    run,
+    sample_reference,
+)
+from scara_tui.engine.control import ControllerConfig
+from scara_tui.engine.errors import SimulationError
+from scara_tui.engine.result import SimulationResult
+from scara_tui.engine.robot import Robot
 
 __all__ = ["SimulationCancelled", "simulate", "warm_up"]
 
@@ -82,5 +89,5 @@ def warm_up() -> float:
     machine code in about 0.2 s (plus ~0.3 s to import numba). Call it early, e.g. from a
     background thread while a screen opens. Returns the seconds taken.
     """
-    from . import integrate
+    from scara_tui.engine import integrate
     return integrate.warm_up()

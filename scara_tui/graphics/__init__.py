@@ -13,15 +13,15 @@ Quick use::
     print(render_frame(scene, Camera(), 80, 24).text())
 """
 
-from .camera import PRESETS, Camera, CameraError, preset
-from .framing import fit_camera, workspace_bounds
-from .layers import Layer
-from .projection import Viewport, seed_matrix, view_matrix
-from .raster import Frame
-from .render import Renderer, project_geometry, render_frame
-from .scene import ROBOT_PARTS, Overlays, RobotDrawing, Scene, default_scene
-from .shapes import Geometry
-from .workcell import Workcell, WorkcellObject, load_workcell
+from scara_tui.graphics.camera import PRESETS, Camera, CameraError, preset
+from scara_tui.graphics.framing import fit_camera, workspace_bounds
+from scara_tui.graphics.layers import Layer
+from scara_tui.graphics.projection import Viewport, seed_matrix, view_matrix
+from scara_tui.graphics.raster import Frame
+from scara_tui.graphics.render import Renderer, project_geometry, render_frame
+from scara_tui.graphics.scene import ROBOT_PARTS, Overlays, RobotDrawing, Scene, default_scene
+from scara_tui.graphics.shapes import Geometry
+from scara_tui.graphics.workcell import Workcell, WorkcellObject, load_workcell
 
 __all__ = [
     "Camera", "CameraError", "Frame", "Geometry", "Layer", "Overlays", "PRESETS", "ROBOT_PARTS",

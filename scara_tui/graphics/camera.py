@@ -28,7 +28,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from ..engine.errors import ScaraError
+from scara_tui.core.errors import ScaraError
 
 Projection = Literal["perspective", "orthographic"]
 PROJECTIONS: tuple[str, ...] = ("perspective", "orthographic")

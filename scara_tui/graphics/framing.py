@@ -14,10 +14,10 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..engine.robot import Robot
-from .camera import D_RANGE, RHO_RANGE, Camera
-from .projection import Viewport
-from .workcell import Workcell
+from scara_tui.engine.robot import Robot
+from scara_tui.graphics.camera import D_RANGE, RHO_RANGE, Camera
+from scara_tui.graphics.projection import Viewport
+from scara_tui.graphics.workcell import Workcell
 
 #: Fraction of the viewport's limiting side the workspace fills.
 DEFAULT_FILL = 0.88
@@ -27,7 +27,7 @@ RHO_PER_RADIUS = 3.5
 
 def robot_height(robot: Robot, quill_length: float | None = None) -> float:
     """The top of the drawn robot (m): the quill's top with the quill fully up."""
-    from .scene import RobotProportions
+    from scara_tui.graphics.scene import RobotProportions
 
     length = RobotProportions.of(robot).quill_length if quill_length is None else quill_length
     return robot.base_height + length

@@ -29,8 +29,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .camera import Camera
-from .clipping import clip_near, clip_rectangle
+from scara_tui.graphics.camera import Camera
+from scara_tui.graphics.clipping import clip_near, clip_rectangle
 
 #: Height of a terminal cell divided by its width for common monospace fonts.
 DEFAULT_CELL_ASPECT = 2.0

@@ -15,7 +15,7 @@ from typing import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from .layers import ASCII_FIXED, DOTTED_MASK, RANK
+from scara_tui.graphics.layers import ASCII_FIXED, DOTTED_MASK, RANK
 
 #: Braille dot bits by (row 0-3, column 0-1) inside a cell (Unicode U+2800 block).
 BRAILLE_BITS = np.array([[0x01, 0x08], [0x02, 0x10], [0x04, 0x20], [0x40, 0x80]], dtype=np.uint8)

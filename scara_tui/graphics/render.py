@@ -11,12 +11,12 @@ from typing import Literal, Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from .camera import Camera
-from .clipping import clip_near, clip_rectangle
-from .projection import DEFAULT_CELL_ASPECT, NEAR, Viewport, eye_to_screen, view_matrix
-from .raster import Frame, Label, Workspace, empty_frame, rasterize_ascii, rasterize_braille
-from .scene import Detail, Scene, SceneLabel
-from .shapes import Geometry
+from scara_tui.graphics.camera import Camera
+from scara_tui.graphics.clipping import clip_near, clip_rectangle
+from scara_tui.graphics.projection import DEFAULT_CELL_ASPECT, NEAR, Viewport, eye_to_screen, view_matrix
+from scara_tui.graphics.raster import Frame, Label, Workspace, empty_frame, rasterize_ascii, rasterize_braille
+from scara_tui.graphics.scene import Detail, Scene, SceneLabel
+from scara_tui.graphics.shapes import Geometry
 
 Mode = Literal["braille", "ascii"]
 MODES = ("braille", "ascii")

@@ -17,14 +17,14 @@ from typing import Iterable, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..engine.robot import Robot
-from .camera import Camera
-from .projection import Viewport
-from . import shapes
-from .framing import workspace_bounds
-from .layers import Layer
-from .shapes import Geometry
-from .workcell import Workcell
+from scara_tui.engine.robot import Robot
+from scara_tui.graphics import shapes
+from scara_tui.graphics.camera import Camera
+from scara_tui.graphics.framing import workspace_bounds
+from scara_tui.graphics.layers import Layer
+from scara_tui.graphics.projection import Viewport
+from scara_tui.graphics.shapes import Geometry
+from scara_tui.graphics.workcell import Workcell
 
 ROBOT_PARTS = ("base", "link1", "link2", "quill", "tool")
 

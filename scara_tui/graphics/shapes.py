@@ -15,7 +15,6 @@ from typing import Iterable, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-
 Chain = tuple[int, int, int]  #: (start, stop, layer): vertices[start:stop] joined in order
 
 

@@ -34,11 +34,11 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from ..engine.errors import RobotFileError
-from ..engine.fileio import Fields, load_yaml_file, load_yaml_text
-from . import shapes
-from .layers import Layer
-from .shapes import Geometry
+from scara_tui.core.errors import RobotFileError
+from scara_tui.core.fileio import Fields, load_yaml_file, load_yaml_text
+from scara_tui.graphics import shapes
+from scara_tui.graphics.layers import Layer
+from scara_tui.graphics.shapes import Geometry
 
 FORMAT = "scara-workcell/1"
 DEFAULT_WORKCELL_NAME = "default.workcell.yaml"

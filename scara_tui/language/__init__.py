@@ -11,9 +11,9 @@ The interpreter (:class:`scara_tui.language.interpreter.Session`) compiles progr
 motion plans with the engine's planners.
 """
 
-from .diagnostics import Diagnostic, ProgramError, format_diagnostic, format_diagnostics
-from .parser import parse, parse_collecting
-from .points import Point, load_points, load_points_text, points_to_text, save_points
+from scara_tui.language.diagnostics import Diagnostic, ProgramError, format_diagnostic, format_diagnostics
+from scara_tui.language.parser import parse, parse_collecting
+from scara_tui.language.points import Point, load_points, load_points_text, points_to_text, save_points
 
 __all__ = [
     "Diagnostic", "Point", "ProgramError", "format_diagnostic", "format_diagnostics",

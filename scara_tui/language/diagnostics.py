@@ -20,8 +20,8 @@ import difflib
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-from ..engine.errors import ScaraError
-from .source_files import split_lines
+from scara_tui.core.errors import ScaraError
+from scara_tui.core.text import split_lines
 
 #: Longest slice of a source line shown under a diagnostic (characters).
 _MAX_SHOWN = 100

@@ -22,8 +22,8 @@ import math
 from dataclasses import replace
 from typing import Protocol, Union
 
-from . import ast
-from .points import Point, format_number
+from scara_tui.language import ast
+from scara_tui.language.points import Point, format_number
 
 Value = Union[float, Point]
 

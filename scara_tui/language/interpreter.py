@@ -25,15 +25,16 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from ..engine.errors import PlanningError, ScaraError, UnreachableError
-from ..engine.robot import Robot
-from ..engine.trajectory import Trajectory, concatenate, dwell, joint_move, linear_path
-from . import ast
-from .diagnostics import Diagnostic, ProgramError, closest
-from .expressions import EvaluationError, Value, describe_value, integer, number, point
-from .limits import OPTION_OF, Limits
-from .parser import parse
-from .points import DEFAULT_POINTS_FILE, Point, format_number, load_points
+from scara_tui.core.errors import ScaraError
+from scara_tui.engine.errors import PlanningError, UnreachableError
+from scara_tui.engine.robot import Robot
+from scara_tui.engine.trajectory import Trajectory, concatenate, dwell, joint_move, linear_path
+from scara_tui.language import ast
+from scara_tui.language.diagnostics import Diagnostic, ProgramError, closest
+from scara_tui.language.expressions import EvaluationError, Value, describe_value, integer, number, point
+from scara_tui.language.limits import OPTION_OF, Limits
+from scara_tui.language.parser import parse
+from scara_tui.language.points import DEFAULT_POINTS_FILE, Point, format_number, load_points
 
 #: Default motion settings (a program starts with these).
 DEFAULT_SPEED_PCT = 50.0
@@ -599,7 +600,7 @@ class _Compilation:
             accel_fraction=s.accel_pct / 100.0, label=st.line)))
 
     def do_Jump(self, st: ast.Jump) -> None:
-        from ..engine.trajectory import jump_move  # lands with the trajectory package
+        from scara_tui.engine.trajectory import jump_move  # lands with the trajectory package
 
         self.flush(st)
         target = self.pt(st.target, "the JUMP target")
@@ -784,7 +785,7 @@ def _loop_count(span: float) -> str:
 
 
 def _evaluate(expr: ast.Expr, env: _Compilation) -> Value:
-    from .expressions import evaluate
+    from scara_tui.language.expressions import evaluate
 
     return evaluate(expr, env)
 
@@ -838,8 +839,8 @@ def simulate_plan(plan: Plan, controller: object | None = None, *, dt: float = 1
     ProgramError
         When the plan has no motion or would need more than ``limits.max_steps`` steps.
     """
-    from ..engine.control import ControllerConfig
-    from ..engine.simulate import simulate
+    from scara_tui.engine.control import ControllerConfig
+    from scara_tui.engine.simulate import simulate
 
     if plan.trajectory is None or plan.duration <= 0.0:
         raise ProgramError([Diagnostic(plan.file, 0, 0, "the program moves nothing; there is nothing to simulate",

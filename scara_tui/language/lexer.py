@@ -6,7 +6,7 @@ report every syntax error of a file in one pass.
 
 Lexical rules
 -------------
-* Lines end at CR LF, CR or LF only (:func:`~scara_tui.language.source_files.split_lines`).
+* Lines end at CR LF, CR or LF only (:func:`~scara_tui.core.text.split_lines`).
   Space, tab and form feed separate tokens; any other control character, and the line and
   paragraph separators (vertical tab, NEL, U+2028...) that editors show inside a line, are
   an error at their column.
@@ -23,9 +23,9 @@ from __future__ import annotations
 
 import re
 
-from .diagnostics import Diagnostic
-from .source_files import split_lines
-from .tokens import Kind, Token
+from scara_tui.core.text import split_lines
+from scara_tui.language.diagnostics import Diagnostic
+from scara_tui.language.tokens import Kind, Token
 
 _OPERATORS = set("+-*/^(),=:")
 _COMMENT = ("'", ";")

@@ -25,10 +25,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from . import ast
-from .diagnostics import Diagnostic, ProgramError, closest
-from .lexer import tokenize
-from .tokens import AXES, FUNCTIONS, RESERVED, STATEMENTS, Kind, Token
+from scara_tui.language import ast
+from scara_tui.language.diagnostics import Diagnostic, ProgramError, closest
+from scara_tui.language.lexer import tokenize
+from scara_tui.language.tokens import AXES, FUNCTIONS, RESERVED, STATEMENTS, Kind, Token
 
 #: Deepest nesting of parentheses, signs, powers and calls in one expression, and of FOR loops.
 MAX_EXPRESSION_DEPTH = 60

@@ -30,9 +30,9 @@ import numpy as np
 import yaml
 from numpy.typing import ArrayLike, NDArray
 
-from ..engine.errors import RobotFileError
-from ..engine.fileio import Fields, atomic_write_text, load_yaml_file, load_yaml_text
-from .tokens import RESERVED
+from scara_tui.core.errors import RobotFileError
+from scara_tui.core.fileio import Fields, atomic_write_text, load_yaml_file, load_yaml_text
+from scara_tui.language.tokens import RESERVED
 
 Hand = Literal["right", "left"]
 FORMAT = "scara-points/1"

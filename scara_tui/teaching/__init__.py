@@ -18,14 +18,32 @@ step sizes, points and messages.
 
 from __future__ import annotations
 
-from .jogging import (
-    JOINT_AXES, STEP_LEVELS, STEPS, WORLD_AXES, Hand, JogMode, JogResult, StepSize, axis_names, ease,
-    interpolate_joints, jog, jog_joint, jog_world, joint_text, limit_fractions, other_hand,
-    step_increment, step_text, switch_hand, world_text,
+from scara_tui.teaching.jogging import (
+    JOINT_AXES,
+    STEP_LEVELS,
+    STEPS,
+    WORLD_AXES,
+    Hand,
+    JogMode,
+    JogResult,
+    StepSize,
+    axis_names,
+    ease,
+    interpolate_joints,
+    jog,
+    jog_joint,
+    jog_world,
+    joint_text,
+    limit_fractions,
+    other_hand,
+    step_increment,
+    step_text,
+    switch_hand,
+    world_text,
 )
-from .merging import Conflict, MergeResult, merge_points
-from .point_book import PointBook, TeachError, point_from_q, q_for_point, same_point
-from .points_file import FileStamp, PointsChangedOnDisk, PointsFile, file_stamp
+from scara_tui.teaching.merging import Conflict, MergeResult, merge_points
+from scara_tui.teaching.point_book import PointBook, TeachError, point_from_q, q_for_point, same_point
+from scara_tui.teaching.points_file import FileStamp, PointsChangedOnDisk, PointsFile, file_stamp
 
 __all__ = [
     "Conflict", "FileStamp", "Hand", "JOINT_AXES", "JogMode", "JogResult", "MergeResult", "PointBook",

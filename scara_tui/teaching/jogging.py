@@ -15,7 +15,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..engine import Robot, UnreachableError
+from scara_tui.engine import Robot, UnreachableError
 
 JogMode = Literal["joint", "world"]
 Hand = Literal["right", "left"]

@@ -5,8 +5,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
-from ..language.points import Point
-from .point_book import same_point
+from scara_tui.language.points import Point
+from scara_tui.teaching.point_book import same_point
 
 
 # ----------------------------------------------------------------------------- merging

@@ -12,8 +12,8 @@ from dataclasses import replace
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..engine import Robot, ScaraError
-from ..language.points import Point, point_name_problem
+from scara_tui.engine import Robot, ScaraError
+from scara_tui.language.points import Point, point_name_problem
 
 _POINT_DECIMALS = 3                 # the points file's resolution (0.001 mm / 0.001°)
 

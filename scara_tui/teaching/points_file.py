@@ -11,9 +11,9 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..language.points import Point, load_points, save_points
-from .merging import MergeResult, merge_points
-from .point_book import PointBook, TeachError
+from scara_tui.language.points import Point, load_points, save_points
+from scara_tui.teaching.merging import MergeResult, merge_points
+from scara_tui.teaching.point_book import PointBook, TeachError
 
 
 # ----------------------------------------------------------------------------- the file

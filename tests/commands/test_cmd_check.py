@@ -6,9 +6,9 @@ import io
 import json
 from pathlib import Path
 
-from scara_tui import exitcodes
-from scara_tui.cli import main
-from scara_tui.commands.headless import Output
+from scara_tui.cli import exitcodes
+from scara_tui.cli.headless import Output
+from scara_tui.cli.main import main
 
 ROOT = Path(__file__).resolve().parents[2]
 PROGRAMS = ROOT / "programs"
@@ -92,7 +92,7 @@ def test_colour_only_on_a_terminal_and_never_with_no_color(monkeypatch):
 
 
 def test_progress_bar_only_on_a_terminal():
-    from scara_tui.commands.headless import Progress
+    from scara_tui.cli.headless import Progress
 
     tty, pipe = _Tty(), io.StringIO()
     for stream in (tty, pipe):

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from scara_tui.cli import main
+from scara_tui.cli.main import main
 from scara_tui.engine import ControllerConfig
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -11,8 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from scara_tui import exitcodes
-from scara_tui.commands.headless import MAX_PROGRAM_BYTES, read_program
+from scara_tui.cli import exitcodes
+from scara_tui.cli.headless import MAX_PROGRAM_BYTES, read_program
 from scara_tui.language.diagnostics import ProgramError
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -25,7 +25,7 @@ def scara(*args, cwd=None):
     the address-space limit, neither takes the test run down."""
     prelude = ("import resource, sys; "
                "resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30)); "
-               "from scara_tui.cli import main; sys.exit(main(sys.argv[1:]))")
+               "from scara_tui.cli.main import main; sys.exit(main(sys.argv[1:]))")
     proc = subprocess.run([sys.executable, "-c", prelude, *map(str, args)], capture_output=True,
                           text=True, timeout=60, cwd=cwd, env=dict(os.environ, NO_COLOR="1"))
     return proc.returncode, proc.stdout, proc.stderr

@@ -12,8 +12,8 @@ from pathlib import Path
 
 import pytest
 
-from scara_tui import exitcodes
-from scara_tui.cli import main
+from scara_tui.cli import exitcodes
+from scara_tui.cli.main import main
 
 ROOT = Path(__file__).resolve().parents[2]
 PROGRAMS = ROOT / "programs"
@@ -205,7 +205,7 @@ def test_frames_print_a_wireframe_at_display(capsys):
 
 
 def test_internal_errors_exit_three_without_a_traceback(capsys, monkeypatch):
-    import scara_tui.commands.run as run_module
+    import scara_tui.cli.run as run_module
 
     def broken(*args, **kwargs):
         raise RuntimeError("boom")

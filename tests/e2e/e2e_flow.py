@@ -8,7 +8,6 @@ import shutil
 from pathlib import Path
 
 import pytest
-
 from e2e_terminal import Tmux
 
 POINT = "E2E"

@@ -8,7 +8,6 @@ import json
 import re
 
 import pytest
-
 from e2e_flow import make_workspace, menu, open_editor_at_the_end, whole_flow
 from e2e_terminal import SshServer, Tmux, kill, read_pid, remote_app_command, wait_gone
 

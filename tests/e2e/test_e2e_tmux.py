@@ -4,7 +4,6 @@ EVALUATE, quit, and the files it left on disk."""
 from __future__ import annotations
 
 import pytest
-
 from e2e_flow import make_workspace, menu, open_editor_at_the_end, whole_flow
 from e2e_terminal import Tmux, app_command
 

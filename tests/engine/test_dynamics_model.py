@@ -9,8 +9,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from scara_tui.engine import LinkInertia, load_robot
-from scara_tui.engine import dynamics
+from scara_tui.engine import LinkInertia, dynamics, load_robot
 
 ROBOT = load_robot()
 FINITE_STEP = 1e-6

@@ -9,11 +9,10 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from references import SineReference
 
 from scara_tui.engine import ControllerConfig, Event, SimulationResult, load_robot, simulate
 from scara_tui.engine.evaluate import SCHEMA, evaluate
-
-from references import SineReference
 
 
 def Swing(duration: float = 2.0) -> SineReference:

@@ -9,8 +9,8 @@ import stat
 import pytest
 import yaml
 
-from scara_tui.engine.errors import RobotFileError
-from scara_tui.engine.fileio import Fields, atomic_write_text
+from scara_tui.core.errors import RobotFileError
+from scara_tui.core.fileio import Fields, atomic_write_text
 
 
 def leftovers(folder):

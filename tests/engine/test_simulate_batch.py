@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-
 import numpy as np
 import pytest
+from references import SineReference
 
 from scara_tui.engine import ControllerConfig, SimulationError, load_robot, simulate, simulate_batch
-
-from references import SineReference
 
 ROBOT = load_robot()
 
@@ -74,6 +72,7 @@ def test_mismatched_sweep_lengths_are_rejected():
 
 def test_a_diverged_row_is_evaluated_on_its_samples_before_the_divergence():
     import json
+
     from scara_tui.engine import evaluate
     configs = [ControllerConfig(), ControllerConfig(bandwidth=3000.0, saturate=False)]
     batch = simulate_batch(ROBOT, REFERENCE, configs)

@@ -20,10 +20,9 @@ from dataclasses import replace
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from references import SineReference
 
 from scara_tui.engine import ControllerConfig, load_robot, simulate
-
-from references import SineReference
 
 BASE = load_robot()
 OMEGA = 25.0

@@ -6,13 +6,11 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from references import SineReference as _Sine
 
-from scara_tui.engine import (ControllerConfig, SimulationCancelled, SimulationError, load_robot,
-                              simulate)
+from scara_tui.engine import ControllerConfig, SimulationCancelled, SimulationError, load_robot, simulate
 from scara_tui.engine.control import computed_torque
 from scara_tui.engine.result import episodes
-
-from references import SineReference as _Sine
 
 
 def SineReference(centre, amplitude, w, duration):
@@ -165,7 +163,7 @@ def test_unstable_loop_that_saturates_both_ways_still_blames_the_gains_or_step()
 
 def hand_built_divergence(effort):
     """A RawRun of one robot whose joint 1 applied ``effort`` (clipped at ±40 N·m) until sample 60."""
-    from scara_tui.engine.batch import Reference, RawRun
+    from scara_tui.engine.batch import RawRun, Reference
     robot = weak_robot(40.0)
     n = 101
     t = np.arange(n) * 1e-3
@@ -238,6 +236,7 @@ def long_hold(seconds):
 def sampling_overhead(seconds):
     """(peak memory of sampling long_hold(seconds) at 1 ms minus its output, the reference) in bytes."""
     import tracemalloc
+
     from scara_tui.engine.batch import sample_reference
     trajectory = long_hold(seconds)
     tracemalloc.start()

@@ -11,7 +11,14 @@ from hypothesis import strategies as st
 
 from scara_tui.engine import PlanningError, ScaraError, load_robot
 from scara_tui.engine.trajectory import (
-    MotionArgumentError, Trajectory, concatenate, dwell, joint_move, jump_move, linear_path)
+    MotionArgumentError,
+    Trajectory,
+    concatenate,
+    dwell,
+    joint_move,
+    jump_move,
+    linear_path,
+)
 
 ROBOT = load_robot()
 HOME = ROBOT.home()

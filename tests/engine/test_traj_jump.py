@@ -127,6 +127,7 @@ def test_refusals():
 def test_joint_space_acceleration_check_refuses_what_the_robot_cannot_do():
     """A gate motion planned for a robot with 4x the acceleration limits is refused for ROBOT."""
     from dataclasses import replace
+
     from scara_tui.engine.trajectory import Trajectory
     from scara_tui.engine.trajectory.checks import check_joint_accelerations
     brisk = replace(ROBOT, joints=tuple(replace(j, max_acceleration=4 * j.max_acceleration) for j in ROBOT.joints))

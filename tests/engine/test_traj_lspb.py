@@ -11,7 +11,13 @@ from hypothesis import strategies as st
 
 from scara_tui.engine.trajectory.errors import MotionArgumentError
 from scara_tui.engine.trajectory.lspb import (
-    Piecewise, fastest_trapezoid, join, merge, plan_via_path, stretched_trapezoid)
+    Piecewise,
+    fastest_trapezoid,
+    join,
+    merge,
+    plan_via_path,
+    stretched_trapezoid,
+)
 
 GROUPS = ((0, 1, 2), (3,))
 

@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from scara_tui.engine.errors import ScaraError
+from scara_tui.core.errors import ScaraError
 from scara_tui.graphics import Camera, CameraError, Viewport, preset, seed_matrix, view_matrix
 from scara_tui.graphics.projection import eye_to_screen, project_points, to_eye
 

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from scara_tui.commands import render as render_command
+from scara_tui.cli import render as render_command
 from scara_tui.graphics import Camera, Geometry, Layer, Renderer, default_scene, load_workcell, preset
 from scara_tui.graphics.shapes import circle
 

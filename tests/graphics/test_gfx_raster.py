@@ -9,8 +9,7 @@ from hypothesis import strategies as st
 
 from scara_tui.graphics import Layer
 from scara_tui.graphics.layers import DOTTED, DOTTED_MASK, RANK
-from scara_tui.graphics.raster import (BRAILLE_BASE, Label, changed_spans, line_dots, rasterize_ascii,
-                                       rasterize_braille)
+from scara_tui.graphics.raster import BRAILLE_BASE, Label, changed_spans, line_dots, rasterize_ascii, rasterize_braille
 
 COLS, ROWS = 30, 10          # Braille: 60 x 40 dots
 DW, DH = 2 * COLS, 4 * ROWS

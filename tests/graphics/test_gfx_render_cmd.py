@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from scara_tui import exitcodes
-from scara_tui.cli import main
+from scara_tui.cli import exitcodes
+from scara_tui.cli.main import main
 
 GOLDEN = Path(__file__).parent / "golden"
 

@@ -9,8 +9,20 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from scara_tui.graphics import (Camera, Geometry, Layer, Overlays, Renderer, RobotDrawing, Scene, Viewport,
-                                default_scene, load_workcell, preset, project_geometry)
+from scara_tui.graphics import (
+    Camera,
+    Geometry,
+    Layer,
+    Overlays,
+    Renderer,
+    RobotDrawing,
+    Scene,
+    Viewport,
+    default_scene,
+    load_workcell,
+    preset,
+    project_geometry,
+)
 from scara_tui.graphics.raster import line_dots
 from scara_tui.graphics.scene import FULL_DETAIL, Detail
 

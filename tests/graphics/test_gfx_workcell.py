@@ -8,7 +8,7 @@ import textwrap
 import numpy as np
 import pytest
 
-from scara_tui.engine.errors import RobotFileError
+from scara_tui.core.errors import RobotFileError
 from scara_tui.graphics import Layer, load_workcell
 from scara_tui.graphics.workcell import workcell_from_mapping
 

@@ -10,8 +10,8 @@ import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from scara_tui.core.errors import RobotFileError
 from scara_tui.engine import load_robot
-from scara_tui.engine.errors import RobotFileError
 from scara_tui.language.diagnostics import ProgramError
 from scara_tui.language.interpreter import Interpreter
 from scara_tui.language.limits import Limits

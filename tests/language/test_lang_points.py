@@ -10,9 +10,15 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from scara_tui.engine.errors import RobotFileError
-from scara_tui.language.points import (Point, load_points, load_points_text, point_name_problem,
-                                       points_to_text, save_points)
+from scara_tui.core.errors import RobotFileError
+from scara_tui.language.points import (
+    Point,
+    load_points,
+    load_points_text,
+    point_name_problem,
+    points_to_text,
+    save_points,
+)
 
 _coord = st.floats(-2000, 2000, allow_nan=False).map(lambda v: round(v, 3))
 _points = st.builds(Point, _coord, _coord, _coord, _coord,

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from scara_tui.app import ScaraApp
-from scara_tui.session import Session
-from scara_tui.workspace import Workspace
+from scara_tui.tui.app import ScaraApp
+from scara_tui.tui.session import Session
+from scara_tui.workspace.folder import Workspace
 
 DEMO_PROGRAM = """' pick and place
 SPEED 50

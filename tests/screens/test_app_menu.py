@@ -6,12 +6,11 @@ import shutil
 from pathlib import Path
 
 import pytest
-
-from scara_tui.screens.dialogs import ConfirmScreen
-from scara_tui.screens.menu import MenuScreen
-from scara_tui.workspace import demo_folder
-
 from screen_support import make_app
+
+from scara_tui.tui.screens.dialogs import ConfirmScreen
+from scara_tui.tui.screens.menu import MenuScreen
+from scara_tui.workspace.folder import demo_folder
 
 
 @pytest.fixture
@@ -117,7 +116,7 @@ def test_menu_snapshot(snap_compare, tmp_path, monkeypatch):
 
 
 def test_the_menu_shows_the_folder_under_home_with_a_tilde(tmp_path, monkeypatch):
-    from scara_tui.screens.menu import display_folder
+    from scara_tui.tui.screens.menu import display_folder
 
     monkeypatch.setenv("HOME", str(tmp_path / "home"))
     assert display_folder(tmp_path / "home" / "cell 1") == str(Path("~") / "cell 1")

@@ -5,11 +5,19 @@ from __future__ import annotations
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from scara_tui.editor_check import check_text, locate_yaml_key
-from scara_tui.language.source_files import split_lines
+from scara_tui.core.text import split_lines
 from scara_tui.language.tokens import FUNCTIONS, STATEMENTS
-from scara_tui.widgets.highlight import (COMMENT, FUNCTION, HAND, KEYWORD, NUMBER, STRING,
-                                         program_highlights, yaml_highlights)
+from scara_tui.runs.check import check_text, locate_yaml_key
+from scara_tui.tui.widgets.highlight import (
+    COMMENT,
+    FUNCTION,
+    HAND,
+    KEYWORD,
+    NUMBER,
+    STRING,
+    program_highlights,
+    yaml_highlights,
+)
 
 
 def spans_by_name(text: str, row: int = 0) -> dict[str, list[str]]:

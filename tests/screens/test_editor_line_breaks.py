@@ -7,14 +7,14 @@ feed inside a comment must not shift the editor's rows, highlights, marks, the l
 from __future__ import annotations
 
 import pytest
-
 from screen_support import make_app, make_workspace
-from scara_tui.editor_check import check_text
+
 from scara_tui.language.lexer import tokenize
 from scara_tui.language.tokens import Kind
-from scara_tui.screens.editor import EditorScreen
-from scara_tui.widgets.highlight import KEYWORD, program_highlights
-from scara_tui.widgets.listing import ProgramListing
+from scara_tui.runs.check import check_text
+from scara_tui.tui.screens.editor import EditorScreen
+from scara_tui.tui.widgets.highlight import KEYWORD, program_highlights
+from scara_tui.tui.widgets.listing import ProgramListing
 
 #: Each of these sits inside a comment; only CR LF, CR and LF end a line for the language.
 ODD_BREAKS = ["\f", "\v", "\x1c", "\x1d", "\x1e", "\x85", "\u2028", "\u2029"]

@@ -12,7 +12,7 @@ import time
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from scara_tui.recovery import Autosaver, RecoveryStore, text_digest
+from scara_tui.workspace.recovery import Autosaver, RecoveryStore, text_digest
 
 
 @settings(max_examples=60, deadline=None)
@@ -62,7 +62,7 @@ def test_autosaver_writes_only_when_dirty_and_changed(tmp_path):
 _CHILD = textwrap.dedent("""
     import sys, time
     from pathlib import Path
-    from scara_tui.recovery import Autosaver, RecoveryStore, install_signal_handlers, register_flusher
+    from scara_tui.workspace.recovery import Autosaver, RecoveryStore, install_signal_handlers, register_flusher
     store = RecoveryStore(Path(sys.argv[1]))
     text = {"value": "first"}
     saver = Autosaver(store, lambda: "demo.prg", lambda: text["value"], lambda: True, lambda: None)
@@ -98,7 +98,7 @@ def test_sigterm_flushes_then_asks_the_application_to_exit(tmp_path):
 
 _WRITER = textwrap.dedent("""
     import sys
-    from scara_tui.engine.fileio import atomic_write_text
+    from scara_tui.core.fileio import atomic_write_text
     path = sys.argv[1]
     n = 0
     print("ready", flush=True)

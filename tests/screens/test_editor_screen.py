@@ -7,13 +7,13 @@ import errno
 import json
 
 import pytest
-
 from screen_support import DEMO_PROGRAM, make_app, make_workspace, screen_text
-from scara_tui.recovery import RecoveryStore
-from scara_tui.screens.dialogs import ConfirmScreen
-from scara_tui.screens.editor import EditorScreen
-from scara_tui.screens.save_changes import SaveChangesScreen
-from scara_tui.widgets.diagnostics_list import DiagnosticsList
+
+from scara_tui.tui.screens.dialogs import ConfirmScreen
+from scara_tui.tui.screens.editor import EditorScreen
+from scara_tui.tui.screens.save_changes import SaveChangesScreen
+from scara_tui.tui.widgets.diagnostics_list import DiagnosticsList
+from scara_tui.workspace.recovery import RecoveryStore
 
 
 @pytest.fixture
@@ -241,7 +241,7 @@ async def test_switching_the_session_program_elsewhere_reopens_on_resume(workspa
 
 
 async def test_a_failed_save_keeps_the_text_and_says_why(workspace, monkeypatch):
-    import scara_tui.screens.editor as editor_module
+    import scara_tui.tui.screens.editor as editor_module
 
     def full_disk(path, text):
         raise OSError(errno.ENOSPC, "No space left on device")

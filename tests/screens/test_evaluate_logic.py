@@ -14,14 +14,33 @@ from scara_tui.engine import load_robot
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.engine.evaluate import evaluate
 from scara_tui.engine.result import Event, SimulationResult
-from scara_tui.evaluation_plots import (ACTUAL, COMMANDED, DESIRED, EFFORT, LIMIT, OUTLINE, VIA, RunView, TimeWindow,
-                                        comparison_rows, decimate, deviation_plot, event_rows,
-                                        export_stem, height_plot, joint_plot, parse_time_range,
-                                        path_plot, summary_rows, via_points, window_indices)
-from scara_tui.run_files import export_run, load_run
-from scara_tui.session import RunRecord
-from scara_tui.widgets.plots import square_ranges
-from scara_tui.workspace import Workspace
+from scara_tui.runs.evaluation_view import (
+    ACTUAL,
+    COMMANDED,
+    DESIRED,
+    EFFORT,
+    LIMIT,
+    OUTLINE,
+    VIA,
+    RunView,
+    TimeWindow,
+    comparison_rows,
+    decimate,
+    deviation_plot,
+    event_rows,
+    export_stem,
+    height_plot,
+    joint_plot,
+    parse_time_range,
+    path_plot,
+    summary_rows,
+    via_points,
+    window_indices,
+)
+from scara_tui.runs.record import RunRecord
+from scara_tui.runs.saved import export_run, load_run
+from scara_tui.tui.widgets.plots import square_ranges
+from scara_tui.workspace.folder import Workspace
 
 ROBOT = load_robot()
 
@@ -278,7 +297,7 @@ def test_exported_runs_load_back_with_the_same_series_and_figures(tmp_path):
 
 
 def test_run_labels_say_a_shared_program_once():
-    from scara_tui.screens.evaluate import run_labels
+    from scara_tui.tui.screens.evaluate import run_labels
 
     assert run_labels("demo.prg #1 (ideal)", None) == ("demo.prg (ideal)", "")
     assert run_labels("demo.prg #1 (ideal)", "demo.prg #3 (payload unknown, no H)") == (
@@ -288,7 +307,7 @@ def test_run_labels_say_a_shared_program_once():
 
 
 def test_start_of_a_run_is_described_from_its_record():
-    from scara_tui.evaluation_plots import describe_start
+    from scara_tui.runs.evaluation_view import describe_start
 
     assert describe_start({"start_is_home": True, "start_pose_mm_deg": [1, 2, 3, 4]}) == "HOME"
     assert describe_start({"start_is_home": False, "start_pose_mm_deg": [300, 200, 150, 45],

@@ -7,16 +7,17 @@ import shutil
 
 import numpy as np
 import pytest
-
 from screen_support import screen_text, wait_until
-from scara_tui.app import ScaraApp
+
 from scara_tui.engine.control import ControllerConfig
-from scara_tui.program_run import Runner
-from scara_tui.screens.evaluate import EvaluateScreen
-from scara_tui.session import RunRecord, Session
-from scara_tui.widgets.plots import EvaluationPlot
-from scara_tui.widgets.summary_table import EventsTable, SummaryTable
-from scara_tui.workspace import Workspace, demo_folder
+from scara_tui.runs.record import RunRecord
+from scara_tui.runs.runner import Runner
+from scara_tui.tui.app import ScaraApp
+from scara_tui.tui.screens.evaluate import EvaluateScreen
+from scara_tui.tui.session import Session
+from scara_tui.tui.widgets.plots import EvaluationPlot
+from scara_tui.tui.widgets.summary_table import EventsTable, SummaryTable
+from scara_tui.workspace.folder import Workspace, demo_folder
 
 
 @pytest.fixture
@@ -251,7 +252,7 @@ async def test_export_writes_csv_json_and_svg_plots(workspace):
 
 
 async def test_a_saved_run_shown_from_files_opens_in_evaluate(workspace):
-    from scara_tui.run_files import export_run
+    from scara_tui.runs.saved import export_run
 
     run = record_run(workspace)
     _csv, json_path = export_run(run, workspace.results_folder)
@@ -322,7 +323,7 @@ async def test_no_color_tells_the_series_apart_by_their_markers(workspace, monke
 
 
 async def test_a_saturated_run_exported_from_evaluate_loads_back_with_the_same_figures(workspace):
-    from scara_tui.run_files import load_run
+    from scara_tui.runs.saved import load_run
 
     (workspace.folder / "heavy.prg").write_text("PAYLOAD 20\nSPEED 100\nACCEL 100\nGO P1\nGO P3\n")
     run = record_run(workspace, program="heavy.prg")
@@ -349,7 +350,7 @@ async def test_a_saturated_run_exported_from_evaluate_loads_back_with_the_same_f
 
 
 async def test_planning_warnings_of_a_program_run_reach_evaluate_and_its_saved_copy(workspace):
-    from scara_tui.run_files import export_run, load_run
+    from scara_tui.runs.saved import export_run, load_run
 
     (workspace.folder / "warned.prg").write_text("DISPLAY\nGO P1\n")   # DISPLAY before any motion
     outcome = Runner(workspace).run_program(workspace.folder / "warned.prg", workspace.robot.home(),

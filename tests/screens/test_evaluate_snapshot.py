@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import pytest
-
-from scara_tui.app import ScaraApp
-from scara_tui.engine.evaluate import evaluate
-from scara_tui.session import RunRecord, Session
-from scara_tui.workspace import Workspace
 from test_evaluate_logic import synthetic_result
+
+from scara_tui.engine.evaluate import evaluate
+from scara_tui.runs.record import RunRecord
+from scara_tui.tui.app import ScaraApp
+from scara_tui.tui.session import Session
+from scara_tui.workspace.folder import Workspace
 
 
 def make_app(tmp_path) -> ScaraApp:

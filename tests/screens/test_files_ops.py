@@ -8,11 +8,21 @@ import os
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
 from screen_support import make_workspace
-from scara_tui.workspace import Workspace, WorkspaceError
-from scara_tui.workspace_files import (check_name, classify, copy_file, delete_file, list_folder,
-                                       new_file, plain_reason, preview, read_text, rename_file)
+
+from scara_tui.workspace.files import (
+    check_name,
+    classify,
+    copy_file,
+    delete_file,
+    list_folder,
+    new_file,
+    plain_reason,
+    preview,
+    read_text,
+    rename_file,
+)
+from scara_tui.workspace.folder import Workspace, WorkspaceError
 
 
 @pytest.fixture
@@ -141,7 +151,7 @@ def test_deleting_a_link_inside_removes_the_link_not_its_target(workspace):
 
 
 def test_system_errors_are_told_in_plain_words(workspace, monkeypatch):
-    import scara_tui.workspace_files as module
+    import scara_tui.workspace.files as module
 
     def failing(*_args, **_kwargs):
         raise OSError(errno.ENOSPC, "No space left on device")

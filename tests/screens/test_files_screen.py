@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import pytest
-
 from screen_support import make_app, make_workspace, screen_text
-from scara_tui.screens.dialogs import ConfirmScreen, PromptScreen
-from scara_tui.screens.editor import EditorScreen
-from scara_tui.screens.file_viewer import FileViewerScreen
-from scara_tui.screens.files import FilesScreen
+
+from scara_tui.tui.screens.dialogs import ConfirmScreen, PromptScreen
+from scara_tui.tui.screens.editor import EditorScreen
+from scara_tui.tui.screens.file_viewer import FileViewerScreen
+from scara_tui.tui.screens.files import FilesScreen
 
 
 @pytest.fixture
@@ -220,7 +220,7 @@ async def test_run_starts_the_program_on_the_program_screen(workspace):
 
 
 async def test_files_with_recovered_work_are_marked(workspace):
-    from scara_tui.recovery import RecoveryStore
+    from scara_tui.workspace.recovery import RecoveryStore
 
     RecoveryStore(workspace).save("other.prg", "HOME\nDELAY 1\n", None)
     app = make_app(workspace)

@@ -7,7 +7,6 @@ import shutil
 import time
 
 import pytest
-
 from screen_support import make_app, make_workspace
 
 FIXED_TIME = 1_765_000_000          # shown as the files' modification time (UTC)

@@ -9,16 +9,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from scara_tui import program_run
-from scara_tui.app import ScaraApp
 from scara_tui.engine.trajectory import joint_move
 from scara_tui.language.points import Point, save_points
-from scara_tui.session import Session
-from scara_tui.widgets.command_line import CommandLine
-from scara_tui.widgets.listing import ProgramListing
-from scara_tui.widgets.log_pane import LogPane
-from scara_tui.widgets.timeline import Timeline
-from scara_tui.workspace import Workspace
+from scara_tui.runs import runner as program_run
+from scara_tui.tui.app import ScaraApp
+from scara_tui.tui.session import Session
+from scara_tui.tui.widgets.command_line import CommandLine
+from scara_tui.tui.widgets.listing import ProgramListing
+from scara_tui.tui.widgets.log_pane import LogPane
+from scara_tui.tui.widgets.timeline import Timeline
+from scara_tui.workspace.folder import Workspace
 
 DEMO = """' pick and place
 SPEED 60

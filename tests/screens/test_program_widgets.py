@@ -2,16 +2,15 @@
 
 from __future__ import annotations
 
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from scara_tui.screens.controller_settings import describe_controller, parse_settings
+from scara_tui.core.errors import ScaraError
 from scara_tui.engine.control import ControllerConfig
-from scara_tui.engine.errors import ScaraError
-from scara_tui.widgets.command_line import History, complete
-from scara_tui.widgets.timeline import bar_cells, cell_of, fraction_of
-
-import pytest
+from scara_tui.tui.screens.controller_settings import describe_controller, parse_settings
+from scara_tui.tui.widgets.command_line import History, complete
+from scara_tui.tui.widgets.timeline import bar_cells, cell_of, fraction_of
 
 WORDS = ["MOVE", "GO", "JUMP", "SPEED", "SPEEDS", "DISPLAY", "P1", "P2", "pick", "place"]
 

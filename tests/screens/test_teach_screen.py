@@ -6,16 +6,15 @@ import math
 
 import numpy as np
 import pytest
+from screen_support import make_app
 from textual import events
 
 from scara_tui.language.points import Point, load_points, save_points
-from scara_tui.screens.dialogs import ConfirmScreen, PromptScreen
-from scara_tui.screens.merge_choice import MergeChoiceScreen
-from scara_tui.screens.teach import TeachScreen
-from scara_tui.widgets.point_list import PointList
-from scara_tui.widgets.readout import PoseReadout
-
-from screen_support import make_app
+from scara_tui.tui.screens.dialogs import ConfirmScreen, PromptScreen
+from scara_tui.tui.screens.merge_choice import MergeChoiceScreen
+from scara_tui.tui.screens.teach import TeachScreen
+from scara_tui.tui.widgets.point_list import PointList
+from scara_tui.tui.widgets.readout import PoseReadout
 
 JOG_PLUS = "qwer"
 JOG_MINUS = "asdf"

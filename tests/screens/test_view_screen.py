@@ -6,13 +6,12 @@ import math
 
 import numpy as np
 import pytest
+from screen_support import make_app
 from textual import events
 
 from scara_tui.graphics import PRESETS, Camera
-from scara_tui.screens.view import ViewScreen, parse_camera
-from scara_tui.widgets.view3d import WireframeView
-
-from screen_support import make_app
+from scara_tui.tui.screens.view import ViewScreen, parse_camera
+from scara_tui.tui.widgets.view3d import WireframeView
 
 
 async def open_view(app, pilot) -> ViewScreen:
@@ -207,7 +206,7 @@ def test_four_view_snapshot_80x24(workspace, snap_compare):
 async def test_trace_shows_the_last_run(workspace):
     from types import SimpleNamespace
 
-    from scara_tui.session import RunRecord
+    from scara_tui.runs.record import RunRecord
 
     app = make_app(workspace)
     s = np.linspace(0.0, 2 * math.pi, 200)

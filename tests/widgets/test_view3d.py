@@ -10,7 +10,7 @@ from textual import events
 from textual.app import App, ComposeResult
 
 from scara_tui.graphics import Camera, CameraError, Layer, Renderer, fit_camera, preset
-from scara_tui.widgets.view3d import WireframeView
+from scara_tui.tui.widgets.view3d import WireframeView
 
 
 class ViewApp(App):

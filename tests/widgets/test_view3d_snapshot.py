@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 from textual.app import App, ComposeResult
 
-from scara_tui.widgets.view3d import WireframeView
+from scara_tui.tui.widgets.view3d import WireframeView
 
 
 class SnapshotApp(App):

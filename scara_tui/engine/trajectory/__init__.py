@@ -16,13 +16,21 @@ All SI units (m, rad, s). Errors a user can cause raise
 :class:`MotionArgumentError`, also a ``ValueError``).
 """
 
-from ..errors import PlanningError
-from .base import CONTINUITY_TOL, JointSample, Sample, Segment, Trajectory, concatenate, dwell
-from .cartesian import linear_path
-from .checks import SINGULARITY_THRESHOLD
-from .errors import MotionArgumentError
-from .joint import joint_move, joint_move_time
-from .jump import DEFAULT_ARCH, jump_move
+from scara_tui.engine.errors import PlanningError
+from scara_tui.engine.trajectory.base import (
+    CONTINUITY_TOL,
+    JointSample,
+    Sample,
+    Segment,
+    Trajectory,
+    concatenate,
+    dwell,
+)
+from scara_tui.engine.trajectory.cartesian import linear_path
+from scara_tui.engine.trajectory.checks import SINGULARITY_THRESHOLD
+from scara_tui.engine.trajectory.errors import MotionArgumentError
+from scara_tui.engine.trajectory.joint import joint_move, joint_move_time
+from scara_tui.engine.trajectory.jump import DEFAULT_ARCH, jump_move
 
 __all__ = [
     "CONTINUITY_TOL", "DEFAULT_ARCH", "JointSample", "MotionArgumentError", "PlanningError", "SINGULARITY_THRESHOLD", "Sample",

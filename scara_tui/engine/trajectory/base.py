@@ -18,12 +18,12 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..errors import PlanningError
-from .errors import MotionArgumentError
-from .lspb import Piecewise
+from scara_tui.engine.errors import PlanningError
+from scara_tui.engine.trajectory.errors import MotionArgumentError
+from scara_tui.engine.trajectory.lspb import Piecewise
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from scara_tui.engine.robot import Robot
 
 #: Largest jump of q (rad or m) accepted where two trajectories are joined.
 CONTINUITY_TOL = 1e-6
@@ -422,7 +422,7 @@ def concatenate(trajectories: Sequence[Trajectory]) -> Trajectory:
 
 
 def _check_join(first: Trajectory, second: Trajectory, at: float) -> None:
-    from .checks import describe_joint_value, describe_pose
+    from scara_tui.engine.trajectory.checks import describe_joint_value, describe_pose
     jump = second._q_start - first._q_end
     worst = int(np.argmax(np.abs(jump)))
     if abs(jump[worst]) > CONTINUITY_TOL:
@@ -454,7 +454,7 @@ def dwell(q: ArrayLike, duration: float, *, robot: "Robot", label: object = None
     duration = float(duration)
     if not np.isfinite(duration) or duration < 0.0:
         raise MotionArgumentError(f"dwell duration must be a finite time ≥ 0 s, got {duration}")
-    from .checks import check_within_limits
+    from scara_tui.engine.trajectory.checks import check_within_limits
     check_within_limits(robot, q, what="dwell", label=label)
     return Trajectory(robot, Piecewise.constant(q, duration),
                       [Segment(0.0, duration, "dwell", label)])

@@ -15,16 +15,16 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..errors import PlanningError
-from ..kinematics import wrap_angle
-from .base import Segment, Trajectory
-from .checks import check_trajectory, describe_pose
-from .errors import MotionArgumentError
-from .joint import check_joints
-from .lspb import Piecewise, plan_via_path
+from scara_tui.engine.errors import PlanningError
+from scara_tui.engine.kinematics import wrap_angle
+from scara_tui.engine.trajectory.base import Segment, Trajectory
+from scara_tui.engine.trajectory.checks import check_trajectory, describe_pose
+from scara_tui.engine.trajectory.errors import MotionArgumentError
+from scara_tui.engine.trajectory.joint import check_joints
+from scara_tui.engine.trajectory.lspb import Piecewise, plan_via_path
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from scara_tui.engine.robot import Robot
 
 _TRANSLATION, _ROLL = (0, 1, 2), (3,)
 #: How close (m, rad) q_start's pose must be to the first pose.

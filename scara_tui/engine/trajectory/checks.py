@@ -15,12 +15,12 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from ..errors import PlanningError
-from ..kinematics import wrap_angle
+from scara_tui.engine.errors import PlanningError
+from scara_tui.engine.kinematics import wrap_angle
 
 if TYPE_CHECKING:
-    from ..robot import Robot
-    from .base import Sample, Trajectory
+    from scara_tui.engine.robot import Robot
+    from scara_tui.engine.trajectory.base import Sample, Trajectory
 
 #: A Cartesian path is refused where |sin θ2| (``Robot.singularity_measure``) drops below this:
 #: within about 2.9° of the stretched-out (θ2 = 0) or folded (θ2 = ±180°) arm, where J is
@@ -204,7 +204,7 @@ def _acceleration_cause(robot: "Robot", sample: "Sample", i: int, j: int) -> str
     On a world-space path q̈ = J⁻¹ẍ − J⁻¹J̇q̇: the first part scales with the tool's
     acceleration, the second with the square of its speed.
     """
-    from .base import _solve
+    from scara_tui.engine.trajectory.base import _solve
     q, qd = sample.q[i:i + 1], sample.qd[i:i + 1]
     jac = robot.jacobian(q)
     from_accel = float(_solve(jac, sample.pose_dd[i:i + 1])[0, j])

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..errors import PlanningError
+from scara_tui.engine.errors import PlanningError
 
 
 class MotionArgumentError(PlanningError, ValueError):

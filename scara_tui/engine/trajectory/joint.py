@@ -7,13 +7,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .base import Segment, Trajectory
-from .checks import check_within_limits
-from .errors import MotionArgumentError
-from .lspb import Piecewise, fastest_trapezoid, merge, stretched_trapezoid
+from scara_tui.engine.trajectory.base import Segment, Trajectory
+from scara_tui.engine.trajectory.checks import check_within_limits
+from scara_tui.engine.trajectory.errors import MotionArgumentError
+from scara_tui.engine.trajectory.lspb import Piecewise, fastest_trapezoid, merge, stretched_trapezoid
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from scara_tui.engine.robot import Robot
 
 
 def check_fraction(name: str, value: float) -> float:

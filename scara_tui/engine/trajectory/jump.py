@@ -23,15 +23,15 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import PlanningError, UnreachableError
-from .base import Segment, Trajectory
-from .checks import check_joint_accelerations, check_within_limits, describe_pose
-from .errors import MotionArgumentError
-from .joint import check_fraction, check_joints, synchronised_profile
-from .lspb import Piecewise, fastest_trapezoid, join, merge
+from scara_tui.engine.errors import PlanningError, UnreachableError
+from scara_tui.engine.trajectory.base import Segment, Trajectory
+from scara_tui.engine.trajectory.checks import check_joint_accelerations, check_within_limits, describe_pose
+from scara_tui.engine.trajectory.errors import MotionArgumentError
+from scara_tui.engine.trajectory.joint import check_fraction, check_joints, synchronised_profile
+from scara_tui.engine.trajectory.lspb import Piecewise, fastest_trapezoid, join, merge
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from scara_tui.engine.robot import Robot
 
 #: Default vertical distance (m) below the clearance height within which the tool moves across.
 DEFAULT_ARCH = 0.030

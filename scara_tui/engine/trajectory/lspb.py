@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .errors import MotionArgumentError
+from scara_tui.engine.trajectory.errors import MotionArgumentError
 
 #: Intervals shorter than this (s) are dropped when pieces are merged.
 TIME_EPS = 1e-12

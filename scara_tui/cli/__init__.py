@@ -1,0 +1,1 @@
+"""The ``scara-tui`` command line: the entry point and the headless commands."""

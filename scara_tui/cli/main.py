@@ -1,0 +1,83 @@
+"""The ``scara-tui`` entry point: the application, and the headless commands for CI.
+
+``scara-tui [FOLDER]`` opens the terminal application on a workspace folder;
+``scara-tui run|check|render ...`` work without a screen.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from scara_tui import __version__
+from scara_tui.cli import exitcodes
+
+#: Sub-command name -> module under scara_tui.commands.
+COMMANDS = {
+    "run": "scara_tui.cli.run",
+    "check": "scara_tui.cli.check",
+    "render": "scara_tui.cli.render",
+}
+
+
+def _available_commands() -> dict[str, object]:
+    modules = {}
+    for name, module_name in COMMANDS.items():
+        try:
+            modules[name] = importlib.import_module(module_name)
+        except ModuleNotFoundError as exc:
+            if exc.name != module_name:
+                raise
+    return modules
+
+
+def build_parser(modules: dict[str, object]) -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="scara-tui",
+        description="Off-line programming and dynamic simulation of 4-axis SCARA robots.",
+        epilog="Run 'scara-tui COMMAND --help' for a command's options. "
+               "With no command, the terminal application opens on FOLDER.",
+    )
+    parser.add_argument("--version", action="version", version=f"scara-tui {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name, module in modules.items():
+        command_parser = sub.add_parser(name, help=getattr(module, "HELP", None),
+                                        description=getattr(module, "HELP", None))
+        module.configure(command_parser)  # type: ignore[attr-defined]
+    return parser
+
+
+def _app_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="scara-tui", description="Open the terminal application.")
+    parser.add_argument("folder", nargs="?", default=".", help="workspace folder (default: the current one)")
+    parser.add_argument("--ascii", action="store_true", help="draw with ASCII characters instead of Braille")
+    parser.add_argument("--robot", help="robot file (default: the workspace's, else the bundled FARA)")
+    parser.add_argument("--version", action="version", version=f"scara-tui {__version__}")
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run ``scara-tui`` with ``argv`` (default: ``sys.argv[1:]``); returns the exit code."""
+    args_list = list(sys.argv[1:] if argv is None else argv)
+    modules = _available_commands()
+    try:
+        if args_list and args_list[0] in modules:
+            args = build_parser(modules).parse_args(args_list)
+            return int(modules[args.command].execute(args))  # type: ignore[attr-defined]
+        if args_list and args_list[0] in ("-h", "--help"):
+            build_parser(modules).print_help()
+            print("\napplication: scara-tui [FOLDER] [--ascii] [--robot FILE]")
+            return exitcodes.OK
+        app_args = _app_parser().parse_args(args_list)
+        from scara_tui.tui.app import run_app
+
+        return int(run_app(app_args.folder, ascii_mode=app_args.ascii, robot_path=app_args.robot) or 0)
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return exitcodes.INTERRUPTED
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

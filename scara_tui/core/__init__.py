@@ -1,0 +1,1 @@
+"""Shared foundations below every layer: errors, units, file I/O, text lines."""

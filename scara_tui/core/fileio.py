@@ -1,0 +1,328 @@
+"""Reading and writing the project's human-edited files safely.
+
+* :func:`read_bounded` reads regular files only, at most a given size: a device such as
+  ``/dev/zero`` never ends and a FIFO waits for a writer, so anything that is not a regular
+  file (after following symbolic links) is refused before it is opened; the file is opened
+  without blocking, checked again on the open descriptor, and at most ``max_bytes + 1`` bytes
+  are read, so a file that grows is still bounded.
+* YAML is always read with the safe loader; syntax errors become a :class:`RobotFileError`
+  naming the file, line and column.
+* :class:`Fields` walks a mapping and turns a missing key, a wrong type or an out-of-range
+  value into one clear error that names the file and the dotted key.
+* :func:`atomic_write_text` writes through a temporary file in the same folder and renames it
+  over the target, so a crash leaves the old file or the new one, never a truncated one. It
+  writes through symbolic links (keeping them) and writes devices and pipes directly.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import stat
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from scara_tui.core.errors import RobotFileError
+
+#: Largest robot or workcell YAML file read (bytes); such files are a few kilobytes.
+MAX_YAML_BYTES = 1_000_000
+
+_OPEN_FLAGS = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0)
+
+
+class UnreadableFile(Exception):
+    """A file cannot be read as a source: ``message`` says why in plain words (without the
+    file's name, which the caller adds); ``hint`` may say what to do."""
+
+    def __init__(self, message: str, hint: str | None = None) -> None:
+        self.message = message
+        self.hint = hint
+        super().__init__(message)
+
+
+def read_bounded(path: str | os.PathLike[str], max_bytes: int, what: str = "the file") -> bytes:
+    """The bytes of the regular file ``path``, at most ``max_bytes`` of them.
+
+    Parameters
+    ----------
+    path : path-like
+        The file; symbolic links are followed.
+    max_bytes : int
+        The largest size accepted (bytes); a larger file is refused, not truncated.
+    what : str
+        How the size message names the file ("a program", "a points file").
+
+    Raises
+    ------
+    UnreadableFile
+        Missing, a folder, not a regular file (device, FIFO, socket), too large, not
+        permitted or failing to read.
+    """
+    try:
+        status = os.stat(path)
+        _require_regular(status.st_mode)
+        descriptor = os.open(path, _OPEN_FLAGS)
+        with os.fdopen(descriptor, "rb") as handle:
+            status = os.fstat(handle.fileno())
+            _require_regular(status.st_mode)
+            if status.st_size > max_bytes:
+                raise _too_large(f"{status.st_size} bytes", what, max_bytes)
+            data = handle.read(max_bytes + 1)
+    except FileNotFoundError:
+        raise UnreadableFile("file not found") from None
+    except IsADirectoryError:
+        raise UnreadableFile("is a folder, not a file") from None
+    except PermissionError:
+        raise UnreadableFile("permission denied") from None
+    except OSError as exc:
+        raise UnreadableFile(f"cannot be read: {exc.strerror or exc}") from None
+    if len(data) > max_bytes:
+        raise _too_large(f"more than {max_bytes} bytes", what, max_bytes)
+    return data
+
+
+def _require_regular(mode: int) -> None:
+    if stat.S_ISDIR(mode):
+        raise UnreadableFile("is a folder, not a file")
+    if not stat.S_ISREG(mode):
+        raise UnreadableFile("is not a regular file (a device, a FIFO or a socket)",
+                             "save the text to a file and give that file's name")
+
+
+def _too_large(size: str, what: str, max_bytes: int) -> UnreadableFile:
+    return UnreadableFile(f"the file is {size}; {what} may be at most {max_bytes} bytes",
+                          "is this the right file?")
+
+
+def load_yaml_text(text: str, path: str) -> Any:
+    """Parse YAML text with the safe loader.
+
+    Raises
+    ------
+    RobotFileError
+        On a YAML syntax error, with ``line L, column C`` (1-based) in the message.
+    """
+    try:
+        return yaml.safe_load(text)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = exc.problem or str(exc)
+        raise RobotFileError(path, where, f"YAML syntax error: {problem}") from None
+    except yaml.YAMLError as exc:  # pragma: no cover - other YAML errors carry no mark
+        raise RobotFileError(path, "", f"YAML error: {exc}") from None
+
+
+def load_yaml_file(path: str | os.PathLike[str], max_bytes: int = MAX_YAML_BYTES,
+                   what: str = "a YAML file") -> Any:
+    """Read and parse a YAML file (a regular file of at most ``max_bytes``).
+
+    A missing, unreadable, oversized or non-regular file (a device, a FIFO) is a
+    :class:`RobotFileError` naming the file; ``what`` names the kind of file in the size message.
+    """
+    name = str(path)
+    try:
+        data = read_bounded(path, max_bytes, what)
+    except UnreadableFile as exc:
+        raise RobotFileError(name, "", exc.message) from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError:
+        raise RobotFileError(name, "", "not a UTF-8 text file") from None
+    return load_yaml_text(text, name)
+
+
+def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
+    """Write ``text`` to ``path``: atomically (temporary file, fsync, rename) for regular files.
+
+    * A symbolic link is written through: the file it points to gets the text (atomically,
+      its temporary file beside it) and the link itself is kept, even a dangling one.
+    * A target that exists but is not a regular file (a FIFO, a terminal, ``/dev/null``,
+      ``/dev/stdout``...) is opened and written directly: no temporary file, no rename, so the
+      device or pipe is never replaced by a regular file.
+    * The file's permission bits are kept when it already exists.
+
+    Raises
+    ------
+    OSError
+        When the target (or its folder) cannot be written; e.g. IsADirectoryError for a folder.
+    """
+    try:
+        # follows every link, also the kernel's own (/dev/stdout -> /proc/self/fd/1 -> pipe:[…])
+        status = os.stat(path)
+    except FileNotFoundError:
+        status = None
+    if status is not None and not stat.S_ISREG(status.st_mode):
+        with open(path, "w", encoding="utf-8", newline="") as handle:
+            handle.write(text)
+        return
+    target = Path(os.path.realpath(path))
+    folder = target.parent
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.chmod(tmp_name, status.st_mode & 0o7777 if status is not None else _new_file_mode())
+        os.replace(tmp_name, target)
+    except BaseException:
+        try:
+            os.unlink(tmp_name)
+        except OSError:
+            pass
+        raise
+    try:
+        dir_fd = os.open(folder, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(dir_fd)
+    except OSError:
+        pass
+    finally:
+        os.close(dir_fd)
+
+
+def _read_umask() -> int:
+    # os.umask can only be read by setting it; done once, at import, before any worker thread.
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+_UMASK = _read_umask()
+
+
+def _new_file_mode() -> int:
+    """0o666 less the umask: what ``open()`` would give a new file (mkstemp alone gives 0o600)."""
+    return 0o666 & ~_UMASK
+
+
+class Fields:
+    """A validating view of one mapping in a file.
+
+    Parameters
+    ----------
+    data : object
+        The parsed value; it must be a mapping.
+    path : str
+        File name for messages.
+    prefix : str
+        Dotted key of this mapping inside the file ("" for the top level).
+    """
+
+    def __init__(self, data: Any, path: str, prefix: str = "") -> None:
+        self.path = path
+        self.prefix = prefix
+        if not isinstance(data, dict):
+            raise RobotFileError(path, prefix, f"expected a mapping, got {_kind(data)}")
+        self.data = data
+
+    def key(self, name: str) -> str:
+        """The dotted key of ``name`` inside this mapping."""
+        return f"{self.prefix}.{name}" if self.prefix else name
+
+    def error(self, name: str, message: str) -> RobotFileError:
+        """An error located at key ``name``."""
+        return RobotFileError(self.path, self.key(name), message)
+
+    def has(self, name: str) -> bool:
+        return name in self.data
+
+    def sub(self, name: str) -> "Fields":
+        """The nested mapping at ``name`` (required)."""
+        if name not in self.data:
+            raise self.error(name, "missing")
+        return Fields(self.data[name], self.path, self.key(name))
+
+    def optional_sub(self, name: str) -> "Fields | None":
+        return self.sub(name) if name in self.data else None
+
+    def number(self, name: str, default: float | None = None, *, minimum: float | None = None,
+               positive: bool = False, allow_none: bool = False) -> float:
+        """A finite real number at ``name``.
+
+        ``default`` makes the key optional; ``minimum`` is inclusive; ``positive`` means > 0.
+        """
+        if name not in self.data or (allow_none and self.data[name] is None):
+            if default is None:
+                raise self.error(name, "missing")
+            return float(default)
+        value = self.data[name]
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            hint = _yaml_number_hint(value)
+            raise self.error(name, f"expected a number, got {_kind(value)}{hint}")
+        value = float(value)
+        if not math.isfinite(value):
+            raise self.error(name, "must be a finite number")
+        if positive and value <= 0:
+            raise self.error(name, f"must be greater than 0, got {value:g}")
+        if minimum is not None and value < minimum:
+            raise self.error(name, f"must be at least {minimum:g}, got {value:g}")
+        return value
+
+    def text(self, name: str, default: str | None = None, choices: tuple[str, ...] | None = None) -> str:
+        """A string at ``name``, optionally one of ``choices``."""
+        if name not in self.data:
+            if default is None:
+                raise self.error(name, "missing")
+            return default
+        value = self.data[name]
+        if not isinstance(value, str):
+            raise self.error(name, f"expected text, got {_kind(value)}")
+        if choices is not None and value not in choices:
+            raise self.error(name, f"must be one of {', '.join(choices)}, got {value!r}")
+        return value
+
+    def reject_unknown(self, allowed: set[str] | tuple[str, ...]) -> None:
+        """Fail on a key that is not ``allowed`` (catches typos like ``mas_kg``)."""
+        for name in self.data:
+            if name not in allowed:
+                hint = _closest(str(name), allowed)
+                extra = f" (did you mean {hint}?)" if hint else ""
+                raise self.error(str(name), f"unknown key{extra}")
+
+
+_EXPONENT_NUMBER = re.compile(r"([+-]?)([0-9][0-9_]*)(?:\.([0-9_]*))?[eE]([+-]?)([0-9]+)")
+
+
+def _yaml_number_hint(value: Any) -> str:
+    """A hint for numbers YAML 1.1 reads as text: an exponent needs a point and a sign.
+
+    ``1e300``, ``1.5e3`` and ``2E5`` are strings to YAML 1.1 (PyYAML); ``1.0e+300`` is a number.
+    Returns "" when ``value`` is not such a number.
+    """
+    if not isinstance(value, str):
+        return ""
+    match = _EXPONENT_NUMBER.fullmatch(value.strip())
+    if match is None:
+        return ""
+    sign, whole, fraction, exp_sign, exponent = match.groups()
+    fixed = f"{sign}{whole}.{fraction or '0'}e{exp_sign or '+'}{exponent}"
+    return f" (YAML reads {value.strip()} as text: write it as {fixed})"
+
+
+def _kind(value: Any) -> str:
+    if value is None:
+        return "nothing"
+    if isinstance(value, bool):
+        return "true/false"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, str):
+        return f"text {value!r}"
+    return type(value).__name__
+
+
+def _closest(word: str, candidates: set[str] | tuple[str, ...]) -> str | None:
+    import difflib
+
+    match = difflib.get_close_matches(word, list(candidates), n=1, cutoff=0.6)
+    return match[0] if match else None

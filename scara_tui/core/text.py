@@ -1,0 +1,37 @@
+"""Splitting text a person wrote (a program, a points file) into lines, and positions in it.
+
+Lines end at CR LF, CR or LF only -- where every editor breaks them. Python's
+``str.splitlines`` also breaks at form feed, vertical tab, the file/group/record separators,
+NEL, U+2028 and U+2029, which editors show inside a line; :func:`split_lines` does not, so
+line numbers in messages are the ones the editor shows.
+
+Reading a file (regular files only, bounded) is :func:`scara_tui.core.fileio.read_bounded`.
+"""
+
+from __future__ import annotations
+
+import re
+
+__all__ = ["position_after", "split_lines"]
+
+_LINE_BREAK = re.compile(r"\r\n|\r|\n")
+
+
+def split_lines(text: str) -> list[str]:
+    """The lines of ``text`` without their endings (CR LF, CR or LF).
+
+    Like ``str.splitlines`` otherwise: ``""`` has no lines and a final line break does not
+    start another line.
+    """
+    lines = _LINE_BREAK.split(text)
+    if lines[-1] == "":
+        lines.pop()
+    return lines
+
+
+def position_after(text: str) -> tuple[int, int]:
+    """The 1-based (line, column) of the character that would follow ``text`` (columns count
+    characters, as the lexer's do)."""
+    breaks = list(_LINE_BREAK.finditer(text))
+    start = breaks[-1].end() if breaks else 0
+    return len(breaks) + 1, len(text) - start + 1

@@ -1,0 +1,305 @@
+"""What the PROGRAM screen runs, without Textual: program files and command lines through the
+language's interpreter, the engine's simulation and evaluation.
+
+A :class:`Runner` keeps one :class:`~scara_tui.language.interpreter.Interpreter` per session,
+so a command line continues from the state a program run (or the previous command) left:
+points, variables and settings (SPEED ...) persist; the joints are taken from the caller
+(``session.q``) each time. Every run returns a :class:`RunOutcome` with what the screen shows
+(the result, the segment → line labels, DISPLAY markers, log messages) and stores.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from scara_tui.core.errors import ScaraError
+from scara_tui.core.units import pose_to_human
+from scara_tui.engine.batch import SimulationCancelled
+from scara_tui.engine.control import ControllerConfig
+from scara_tui.engine.evaluate import Evaluation, evaluate
+from scara_tui.language.interpreter import Interpreter, Plan, simulate_plan
+from scara_tui.language.points import DEFAULT_POINTS_FILE
+from scara_tui.language.tokens import FUNCTIONS, RESERVED, STATEMENTS
+from scara_tui.runs.playback import Marker
+
+#: A run or command stopped on request (the engine's exception: a ScaraError).
+RunCancelled = SimulationCancelled
+
+#: Share of the progress bar given to planning before the simulation starts.
+PLANNING_SHARE = 0.05
+
+ProgressFn = Callable[[float], None]
+CancelFn = Callable[[], bool]
+
+
+@dataclass(frozen=True)
+class Message:
+    """A line for the log: ``kind`` is "print", "warning", "error", "event" or "info"."""
+
+    kind: str
+    text: str
+    line: int | None = None
+
+
+@dataclass(frozen=True, eq=False)
+class RunOutcome:
+    """A planned and simulated program or command.
+
+    Attributes
+    ----------
+    name : str
+        The program's file name, or ``"command: <line>"``.
+    program : Path or None
+        The program file (None for a command line).
+    plan : Plan
+        The interpreter's plan (trajectory, markers, PRINT log).
+    result : SimulationResult
+    evaluation : Evaluation
+        The engine's evaluation of ``result``.
+    labels : tuple
+        Source line of each trajectory segment (``result.segment`` indexes it).
+    markers : tuple of Marker
+        DISPLAY marks, noted when playback reaches them.
+    messages : tuple of Message
+        PRINT output, warnings and simulation events, in time order.
+    final_q : ndarray, shape (4,)
+        Joints at the end of the plan (SI): where the robot is left.
+    controller : ControllerConfig
+    """
+
+    name: str
+    program: Path | None
+    plan: Plan
+    result: Any
+    evaluation: Any
+    labels: tuple[object, ...]
+    markers: tuple[Marker, ...]
+    messages: tuple[Message, ...]
+    final_q: NDArray[np.float64]
+    controller: ControllerConfig
+
+    def extra(self) -> dict[str, Any]:
+        """What RunRecord.extra keeps: source, markers, PRINT log, planning warnings (as
+        ``Diagnostic.to_dict``), controller settings."""
+        return {
+            "source": self.plan.source,
+            "file": self.plan.file,
+            "displays": [{"time_s": m.time, "line": m.line, "text": m.text} for m in self.markers],
+            "log": [{"time_s": e.time, "line": e.line, "text": e.text} for e in self.plan.log],
+            "segment_lines": list(self.labels),
+            "warnings": [d.to_dict() for d in self.plan.warnings],
+            "via_points_mm": [[t.position.x, t.position.y, t.position.z] for t in self.plan.targets],
+            "via_point_names": [t.name for t in self.plan.targets],
+            "controller": self.controller.to_dict(),
+            "planned_duration_s": self.plan.duration,
+            "start_q": [float(v) for v in self.plan.q_start],
+            "start_pose_mm_deg": [float(v) for v in pose_to_human(self.plan.robot.fk(self.plan.q_start))],
+            "start_hand": self.plan.robot.hand_of(self.plan.q_start),
+            "start_is_home": is_home(self.plan.robot, self.plan.q_start),
+        }
+
+    def summary(self) -> str:
+        """One line: duration and, when evaluated, the path deviation."""
+        text = f"{self.plan.duration:.2f} s, {self.plan.motions} motion(s)"
+        if self.evaluation is not None:
+            text += f", path deviation max {self.evaluation.path_deviation_max_mm:.2f} mm"
+        return text
+
+
+@dataclass(frozen=True)
+class CommandOutcome:
+    """A command line's effect.
+
+    Attributes
+    ----------
+    messages : tuple of Message
+    run : RunOutcome or None
+        Present when the command moved the robot.
+    replay : bool
+        The command was DISPLAY: show the animation of the motion so far again.
+    final_q : ndarray (4,)
+        The joints after the command (SI).
+    """
+
+    messages: tuple[Message, ...]
+    run: RunOutcome | None
+    replay: bool
+    final_q: NDArray[np.float64]
+
+
+def is_home(robot: Any, q: ArrayLike, tol: float = 1e-9) -> bool:
+    """Whether joints ``q`` (SI, shape (4,)) are the robot's HOME joints."""
+    return bool(np.allclose(np.asarray(q, dtype=float), robot.home(), atol=tol, rtol=0.0))
+
+
+def describe_start(robot: Any, q: ArrayLike) -> str:
+    """Where a run starts, for the log: ``from HOME`` or
+    ``from the current pose X 350.0 Y 0.0 Z 150.0 U 0.0 (right hand)`` (mm, degrees)."""
+    if is_home(robot, q):
+        return "from HOME"
+    x, y, z, u = pose_to_human(robot.fk(np.asarray(q, dtype=float)))
+    return (f"from the current pose X {x:.1f} Y {y:.1f} Z {z:.1f} U {u:.1f} "
+            f"({robot.hand_of(q)} hand)")
+
+
+def evaluate_result(result: Any) -> Evaluation:
+    """The engine's evaluation of ``result`` (what the EVALUATE screen shows)."""
+    return evaluate(result)
+
+
+def display_text(marker: Any) -> str:
+    """What the log says at a DISPLAY: the seed's meaning and where the tool is."""
+    return (f"animation of the motion so far ({marker.motions} motion(s), "
+            f"t = {marker.time:.2f} s), tool at {marker.position.describe()}")
+
+
+def plan_messages(plan: Plan, result: Any) -> list[Message]:
+    """PRINT output, warnings and the simulation's events of a run, in time order."""
+    timed: list[tuple[float, Message]] = []
+    for entry in plan.log:
+        timed.append((entry.time, Message("print", entry.text, entry.line)))
+    for diag in plan.warnings:
+        text = diag.message + (f" ({diag.hint})" if diag.hint else "")
+        timed.append((-1.0, Message("warning", text, diag.line or None)))
+    labels = plan.segment_lines()
+    for event in getattr(result, "events", ()):
+        line = labels[event.segment] if 0 <= event.segment < len(labels) else None
+        timed.append((event.time, Message("event", f"t = {event.time:.3f} s: {event.message}", line)))
+    timed.sort(key=lambda item: item[0])
+    return [message for _, message in timed]
+
+
+def _scaled(progress: ProgressFn | None, start: float, share: float) -> ProgressFn | None:
+    if progress is None:
+        return None
+    return lambda fraction: progress(start + share * min(max(fraction, 0.0), 1.0))
+
+
+class Runner:
+    """Runs programs and command lines of one workspace.
+
+    Parameters
+    ----------
+    workspace : Workspace
+        Robot, folder (points.yaml, POINTS files).
+    dt : float
+        Simulation step (s).
+    """
+
+    def __init__(self, workspace: Any, dt: float = 1e-3) -> None:
+        self.workspace = workspace
+        self.dt = dt
+        self.interpreter = Interpreter(workspace.robot, folder=workspace.folder)
+        self._points_stamp = self._points_file_stamp()
+
+    # ------------------------------------------------------------- points
+    def _points_file_stamp(self) -> tuple[int, int] | None:
+        path = Path(self.workspace.folder) / DEFAULT_POINTS_FILE
+        try:
+            info = os.stat(path)
+        except OSError:
+            return None
+        return (info.st_mtime_ns, info.st_size)
+
+    def refresh_points(self) -> None:
+        """Reload ``points.yaml`` when it changed on disk (TEACH saved a point), keeping the
+        command line's variables and settings."""
+        stamp = self._points_file_stamp()
+        if stamp == self._points_stamp:
+            return
+        self._points_stamp = stamp
+        if stamp is not None:
+            self.interpreter.execute_line(f'POINTS "{DEFAULT_POINTS_FILE}"', file="<points>")
+
+    def point_names(self) -> list[str]:
+        """Names of the points defined now (points file and assignments)."""
+        try:
+            self.refresh_points()
+        except ScaraError:
+            pass
+        return sorted(self.interpreter.points, key=str.upper)
+
+    def completion_words(self, before: str = "") -> list[str]:
+        """What Tab completes after the text ``before`` the word: at the start of a line the
+        statements, points and variables; later on functions, points, variables and the other
+        reserved words (HERE, TO, STEP, LIMZ ...)."""
+        names = self.point_names() + sorted(self.interpreter.variables, key=str.upper)
+        if not before.strip():
+            return sorted(STATEMENTS) + names
+        words = set(FUNCTIONS) | (set(RESERVED) - set(STATEMENTS)) | {"LIMZ"}
+        return sorted(words) + names
+
+    @property
+    def settings(self) -> dict[str, object]:
+        """The command line's motion settings (SPEED, ACCEL, SPEEDS ...)."""
+        return self.interpreter.settings
+
+    # --------------------------------------------------------------- runs
+    def run_program(self, path: Path, q0: ArrayLike, controller: ControllerConfig, *,
+                    progress: ProgressFn | None = None, cancel: CancelFn | None = None) -> RunOutcome:
+        """Plan, simulate and evaluate the program file ``path`` from joints ``q0``.
+
+        Raises
+        ------
+        ProgramError
+            Syntax, planning or run-time errors (located).
+        SimulationError
+            A diverging simulation; RunCancelled when ``cancel`` returned True.
+        ScaraError
+            The file cannot be read.
+        """
+        try:
+            text = Path(path).read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            reason = getattr(exc, "strerror", None) or str(exc)
+            raise ScaraError(f"{Path(path).name}: cannot read the program: {reason}") from None
+        self.interpreter.q = np.asarray(q0, dtype=float)
+        self._points_stamp = self._points_file_stamp()
+        plan = self.interpreter.execute_program(text, file=Path(path).name)
+        return self._simulate(plan, Path(path).name, Path(path), controller, progress, cancel)
+
+    def execute(self, line: str, q0: ArrayLike, controller: ControllerConfig, *,
+                progress: ProgressFn | None = None, cancel: CancelFn | None = None) -> CommandOutcome:
+        """Run one statement typed at the command line from joints ``q0``.
+
+        Raises
+        ------
+        ProgramError
+            The line does not parse or cannot be planned (the interpreter's state is unchanged).
+        """
+        self.refresh_points()
+        self.interpreter.q = np.asarray(q0, dtype=float)
+        plan = self.interpreter.execute_line(line, file="<command>")
+        if plan.trajectory is None or plan.duration <= 0.0:
+            messages = plan_messages(plan, None)
+            return CommandOutcome(tuple(messages), None, bool(plan.displays), plan.q_end.copy())
+        run = self._simulate(plan, f"command: {line.strip()}", None, controller, progress, cancel)
+        return CommandOutcome(run.messages, run, False, run.final_q)
+
+    def _simulate(self, plan: Plan, name: str, program: Path | None, controller: ControllerConfig,
+                  progress: ProgressFn | None, cancel: CancelFn | None) -> RunOutcome:
+        if progress is not None:
+            progress(PLANNING_SHARE)
+        if cancel is not None and cancel():
+            raise RunCancelled("cancelled after planning")
+        result = simulate_plan(plan, controller, dt=self.dt, limits=self.interpreter.limits,
+                               progress=_scaled(progress, PLANNING_SHARE, 1.0 - PLANNING_SHARE),
+                               cancel=cancel)
+        evaluation = evaluate_result(result)
+        if progress is not None:
+            progress(1.0)
+        markers = tuple(Marker(d.time, "display", display_text(d), d.line) for d in plan.displays)
+        return RunOutcome(name=name, program=program, plan=plan, result=result, evaluation=evaluation,
+                          labels=plan.segment_lines(), markers=markers,
+                          messages=tuple(plan_messages(plan, result)), final_q=plan.q_end.copy(),
+                          controller=controller)
+
+
+__all__ = ["CommandOutcome", "describe_start", "is_home", "Message", "RunCancelled", "RunOutcome", "Runner", "evaluate_result"]

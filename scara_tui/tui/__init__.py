@@ -1,0 +1,1 @@
+"""The Textual application: app, session, messages, screens and widgets."""

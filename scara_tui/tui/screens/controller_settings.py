@@ -1,0 +1,170 @@
+"""A modal panel for the computed-torque controller's settings (seed Fig. 8) and model error.
+
+Dismisses with the new ``ControllerConfig``, or None when cancelled.
+"""
+
+from __future__ import annotations
+
+import math
+
+from textual.app import ComposeResult
+from textual.binding import Binding
+from textual.containers import Horizontal, Vertical
+from textual.content import Content
+from textual.screen import ModalScreen
+from textual.widgets import Button, Checkbox, Input, Label
+
+from scara_tui.core.errors import ScaraError
+from scara_tui.engine.control import DEFAULT_BANDWIDTH, ControllerConfig
+
+#: (field, label) of the switches.
+SWITCHES = (
+    ("payload_known", "Payload known to the controller"),
+    ("compensate_inertia", "Inertia compensation H(q) (block 1)"),
+    ("compensate_bias", "Coriolis / centrifugal h(q, q') (block 2)"),
+    ("compensate_gravity", "Gravity G(q) (block 3)"),
+    ("saturate", "Saturate at the actuator limits"),
+)
+#: (field, label, unit) of the numbers.
+NUMBERS = (
+    ("bandwidth", "Bandwidth ω", "rad/s"),
+    ("mass_error_pct", "Model mass error", "%"),
+    ("inertia_error_pct", "Model inertia error", "%"),
+)
+
+
+def parse_settings(values: dict[str, str], switches: dict[str, bool],
+                   base: ControllerConfig) -> ControllerConfig:
+    """A ControllerConfig from the panel's texts and switches (per-joint gains kept from ``base``).
+
+    Raises
+    ------
+    ScaraError
+        With the field's label when a number is missing, not a number or out of range.
+    """
+    numbers: dict[str, float] = {}
+    for field, label, unit in NUMBERS:
+        text = values.get(field, "").strip().rstrip("%").strip()
+        try:
+            number = float(text)
+        except ValueError:
+            raise ScaraError(f"{label}: '{values.get(field, '')}' is not a number of {unit}") from None
+        if not math.isfinite(number):
+            raise ScaraError(f"{label}: must be a finite number of {unit}")
+        numbers[field] = number
+    return ControllerConfig(
+        bandwidth=numbers["bandwidth"], kp=base.kp, kv=base.kv,
+        mass_error_pct=numbers["mass_error_pct"], inertia_error_pct=numbers["inertia_error_pct"],
+        **{field: bool(switches[field]) for field, _ in SWITCHES},
+    )
+
+
+class TextCheckbox(Checkbox):
+    """A checkbox whose state reads as text, ``[x]`` or ``[ ]`` (readable without colour)."""
+
+    DEFAULT_CSS = """
+    TextCheckbox > .toggle--button { color: $foreground; background: $surface; }
+    TextCheckbox.-on > .toggle--button { color: $text-success; background: $surface; text-style: bold; }
+    """
+
+    @property
+    def _button(self) -> Content:
+        return Content.styled("[x]" if self.value else "[ ]", self.get_visual_style("toggle--button"))
+
+
+class ControllerSettingsScreen(ModalScreen[ControllerConfig | None]):
+    """Edit the controller settings used by the next runs."""
+
+    DEFAULT_CSS = """
+    ControllerSettingsScreen { align: center middle; }
+    ControllerSettingsScreen > Vertical { width: 56; max-width: 100%; height: auto; max-height: 100%;
+        border: thick $accent; background: $surface; padding: 0 1; }
+    ControllerSettingsScreen #settings-title { text-style: bold; }
+    ControllerSettingsScreen .number-row { height: 1; }
+    ControllerSettingsScreen .number-row Label { width: 22; padding-left: 1; }
+    ControllerSettingsScreen .number-row Input { width: 12; }
+    ControllerSettingsScreen .unit { width: 8; padding-left: 1; }
+    ControllerSettingsScreen #settings-error { color: $error; height: auto; }
+    ControllerSettingsScreen #settings-buttons { height: auto; align-horizontal: right; margin-top: 1; }
+    ControllerSettingsScreen Button { margin-left: 1; }
+    """
+    BINDINGS = [
+        Binding("escape", "cancel", "Cancel", id="controller.cancel"),
+        Binding("ctrl+s", "apply", "Apply", id="controller.apply"),
+        Binding("ctrl+r", "ideal", "Ideal controller", id="controller.ideal"),
+    ]
+
+    def __init__(self, config: ControllerConfig) -> None:
+        super().__init__()
+        self.config = config
+
+    def compose(self) -> ComposeResult:
+        with Vertical():
+            yield Label("Controller (computed torque, seed Fig. 8)", id="settings-title")
+            for field, label in SWITCHES:
+                yield TextCheckbox(label, getattr(self.config, field), id=f"sw-{field}", compact=True)
+            for field, label, unit in NUMBERS:
+                with Horizontal(classes="number-row"):
+                    yield Label(label)
+                    yield Input(f"{getattr(self.config, field):g}", id=f"num-{field}", compact=True)
+                    yield Label(unit, classes="unit")
+            yield Label("", id="settings-error")
+            with Horizontal(id="settings-buttons"):
+                yield Button("Ideal ^R", id="ideal", compact=True)
+                yield Button("Cancel Esc", id="cancel", compact=True)
+                yield Button("Apply ^S", variant="primary", id="apply", compact=True)
+
+    def on_mount(self) -> None:
+        for box in self.query(Input):
+            box.cursor_blink = False
+        self.query_one(Checkbox).focus()
+
+    def _read(self) -> ControllerConfig:
+        values = {field: self.query_one(f"#num-{field}", Input).value for field, _, _ in NUMBERS}
+        switches = {field: self.query_one(f"#sw-{field}", Checkbox).value for field, _ in SWITCHES}
+        return parse_settings(values, switches, self.config)
+
+    def action_apply(self) -> None:
+        try:
+            config = self._read()
+        except ScaraError as exc:
+            self.query_one("#settings-error", Label).update(str(exc))
+            return
+        self.dismiss(config)
+
+    def action_cancel(self) -> None:
+        self.dismiss(None)
+
+    def action_ideal(self) -> None:
+        ideal = ControllerConfig()
+        for field, _ in SWITCHES:
+            self.query_one(f"#sw-{field}", Checkbox).value = getattr(ideal, field)
+        for field, _, _ in NUMBERS:
+            self.query_one(f"#num-{field}", Input).value = f"{getattr(ideal, field):g}"
+
+    def on_input_submitted(self, event: Input.Submitted) -> None:
+        self.action_apply()
+
+    def on_button_pressed(self, event: Button.Pressed) -> None:
+        {"apply": self.action_apply, "cancel": self.action_cancel,
+         "ideal": self.action_ideal}[event.button.id or "cancel"]()
+
+
+def describe_controller(config: ControllerConfig) -> str:
+    """Short text of what differs from the ideal controller, e.g. ``payload unknown, mass +10 %``."""
+    parts = []
+    if not config.payload_known:
+        parts.append("payload unknown")
+    if config.mass_error_pct:
+        parts.append(f"mass {config.mass_error_pct:+g} %")
+    if config.inertia_error_pct:
+        parts.append(f"inertia {config.inertia_error_pct:+g} %")
+    for field, name in (("compensate_inertia", "no H"), ("compensate_bias", "no h"),
+                        ("compensate_gravity", "no G")):
+        if not getattr(config, field):
+            parts.append(name)
+    if config.bandwidth != DEFAULT_BANDWIDTH:
+        parts.append(f"ω {config.bandwidth:g} rad/s")
+    if not config.saturate:
+        parts.append("no saturation")
+    return ", ".join(parts) if parts else "ideal"

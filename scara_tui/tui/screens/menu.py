@@ -1,0 +1,106 @@
+"""The main menu, in the spirit of the seed's DOS OLP: one entry per mode, a function key and a
+letter each, and a summary of the robot and workspace."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from rich.text import Text
+from textual.app import ComposeResult
+from textual.binding import Binding
+from textual.containers import Horizontal, Vertical
+from textual.screen import Screen
+from textual.widgets import Footer, Header, OptionList, Static
+from textual.widgets.option_list import Option
+
+from scara_tui.tui.widgets.robot_view import make_view, session_workcell, show_robot
+from scara_tui.tui.widgets.view3d import WireframeView
+
+#: (mode, function key, letter, title, description) — the order of the seed's menu.
+MENU_ENTRIES = (
+    ("view", "f2", "v", "VIEW", "camera and wireframe"),
+    ("teach", "f3", "t", "TEACH", "jog, record points"),
+    ("program", "f4", "p", "PROGRAM", "run and animate"),
+    ("evaluate", "f5", "e", "EVALUATE", "joint and world plots"),
+    ("files", "f6", "f", "FILES", "workspace files"),
+    ("edit", "f7", "d", "EDIT", "edit a program"),
+    ("quit", "f10", "q", "QUIT", "leave scara-tui"),
+)
+
+
+class MenuScreen(Screen):
+    """The main menu."""
+
+    CSS_PATH = "menu.tcss"
+    BINDINGS = [
+        Binding(letter, f"choose('{mode}')", title.title(), show=False, id=f"menu.{mode}")
+        for mode, _key, letter, title, _ in MENU_ENTRIES
+    ]
+
+    def compose(self) -> ComposeResult:
+        yield Header()
+        with Horizontal(id="menu-body"):
+            with Vertical(id="menu-left"):
+                yield Static("MAIN MENU", id="menu-title")
+                yield OptionList(*[self._option(entry) for entry in MENU_ENTRIES], id="menu-options")
+                yield Static(id="menu-info")
+            workcell, _problem = session_workcell(self.app.session)  # type: ignore[attr-defined]
+            yield make_view(self.app.session, id="menu-view", workcell=workcell)  # type: ignore[attr-defined]
+        yield Footer()
+
+    def _option(self, entry: tuple[str, str, str, str, str]) -> Option:
+        mode, key, letter, title, description = entry
+        label = Text.assemble((f"{key.upper():>3} ", "bold"), (f"{title:<9}", "bold"),
+                              (f" {description}", "dim"))
+        available = self.app.mode_available(mode) if hasattr(self.app, "mode_available") else True
+        return Option(label, id=mode, disabled=not available)
+
+    def on_mount(self) -> None:
+        self.query_one(OptionList).focus()
+        self.refresh_info()
+
+    def on_screen_resume(self) -> None:
+        self.refresh_info()
+        show_robot(self.query_one("#menu-view", WireframeView), self.app.session)  # type: ignore[attr-defined]
+
+    def on_ascii_changed(self, ascii_mode: bool) -> None:
+        self.query_one("#menu-view", WireframeView).set_ascii(ascii_mode)
+
+    def refresh_info(self) -> None:
+        session = self.app.session  # type: ignore[attr-defined]
+        robot = session.robot
+        pose = robot.fk(session.q)
+        program = session.program.name if session.program else "(none)"
+        lines = [
+            ("Robot", robot.name),
+            ("Reach", f"{robot.inner_reach * 1000:.0f}–{robot.reach * 1000:.0f} mm, "
+                      f"z {robot.z_range[0] * 1000:.0f}–{robot.z_range[1] * 1000:.0f} mm"),
+            ("Folder", display_folder(session.workspace.folder)),
+            ("Program", f"{program} ({len(session.workspace.programs())} in folder, {len(session.runs)} runs)"),
+            ("Tool", f"{pose[0] * 1000:.0f} {pose[1] * 1000:.0f} {pose[2] * 1000:.0f} mm "
+                     f"{math.degrees(pose[3]):.0f}° {session.hand}"),
+        ]
+        text = Text(no_wrap=True, overflow="ellipsis")
+        for name, value in lines:
+            text.append(f"{name:<8}", style="bold")
+            text.append(f"{value}\n")
+        hint = "F4, r: run the demo" if session.program else "F6: make a program"
+        text.append(f"{hint} · Ctrl+P: commands", style="dim")
+        self.query_one("#menu-info", Static).update(text)
+
+    def on_option_list_option_selected(self, event: OptionList.OptionSelected) -> None:
+        if event.option.id:
+            self.action_choose(event.option.id)
+
+    def action_choose(self, mode: str) -> None:
+        self.app.open_mode(mode)  # type: ignore[attr-defined]
+
+
+def display_folder(folder: Path) -> str:
+    """``folder`` for people: under the home directory as ``~/...``, else absolute."""
+    try:
+        home = Path.home()
+        return str(Path("~") / folder.relative_to(home)) if folder != home else "~"
+    except (RuntimeError, ValueError):
+        return str(folder)

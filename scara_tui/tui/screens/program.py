@@ -1,0 +1,637 @@
+"""PROGRAM mode (seed §6.2, Fig. 10): run a program, watch the 3D animation, type commands.
+
+Layout (80x24 and up)::
+
+    header
+    ┌ 3D view ─────────────────────┐ ┌ listing (line played ▶) ┐
+    │                              │ │                          │
+    │                              │ └──────────────────────────┘
+    │                              │ ┌ log ─────────────────────┐
+    └──────────────────────────────┘ │ PRINT / DISPLAY / errors │
+    t 1.234 / 5.000 s x1 ▶ ━━━━●──── └──────────────────────────┘
+    [diagnostic of the last command, with caret and hint]
+    > MOVE P1
+    footer
+
+Planning and simulation run in a thread worker with a progress bar; Escape cancels. The
+animation is a :class:`scara_tui.runs.playback.Playback` ticked by a timer at ~25 frames per second.
+Below 72 columns the side panel hides (``l`` shows it over the view's right part).
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Iterable
+from pathlib import Path
+
+import numpy as np
+from rich.text import Text
+from textual import on, work
+from textual.actions import SkipAction
+from textual.app import ComposeResult, SystemCommand
+from textual.binding import Binding
+from textual.containers import Horizontal, Vertical
+from textual.events import Resize
+from textual.screen import Screen
+from textual.widgets import Footer, Header, ProgressBar, Static
+from textual.worker import get_current_worker
+
+from scara_tui.core.errors import ScaraError
+from scara_tui.engine.control import ControllerConfig
+from scara_tui.language.diagnostics import ProgramError, format_diagnostic
+from scara_tui.runs import runner as program_run
+from scara_tui.runs.playback import FRAME_RATE, Marker, Playback, format_speed
+from scara_tui.runs.record import RunRecord
+from scara_tui.tui.screens.controller_settings import ControllerSettingsScreen, describe_controller
+from scara_tui.tui.screens.picker import ProgramPickerScreen
+from scara_tui.tui.widgets.command_line import CommandLine, History
+from scara_tui.tui.widgets.listing import ProgramListing
+from scara_tui.tui.widgets.log_pane import LogPane
+from scara_tui.tui.widgets.program_stage import ProgramStage
+from scara_tui.tui.widgets.timeline import Timeline
+
+#: Width below which the side panel (listing + log) hides.
+NARROW_WIDTH = 72
+#: Width from which the side panel grows.
+WIDE_WIDTH = 120
+
+
+class ProgramScreen(Screen):
+    """The programming mode: run, animate, command line."""
+
+    CSS_PATH = "program.tcss"
+    BINDINGS = [
+        Binding("space", "toggle_play", "Play/Pause", id="program.play"),
+        Binding("r", "run", "Run", id="program.run"),
+        Binding("R", "run_from_home", "Run from HOME", show=False, id="program.run_home"),
+        Binding("o", "pick_program", "Open", id="program.open"),
+        Binding("c", "controller", "Controller", id="program.controller"),
+        # priority: checked before keys are queued to the focused widget, so the keys typed
+        # right after ':' already go to the command line (the action skips when it has focus)
+        Binding("colon,i", "focus_command", "Command", key_display=":", priority=True,
+                id="program.command"),
+        Binding("escape", "escape", "Cancel", show=False, priority=True, id="program.cancel"),
+        Binding("left", "step(-1)", "Step back", show=False, id="program.step_back"),
+        Binding("right", "step(1)", "Step", show=False, id="program.step"),
+        Binding("shift+left", "step(-10)", "Back 10", show=False, id="program.step_back10"),
+        Binding("shift+right", "step(10)", "Forward 10", show=False, id="program.step10"),
+        Binding("left_square_bracket,minus", "slower", "Slower", show=False, id="program.slower"),
+        Binding("right_square_bracket,plus,equals_sign", "faster", "Faster", show=False,
+                id="program.faster"),
+        Binding("home", "to_start", "Start", show=False, id="program.start"),
+        Binding("end", "to_end", "End", show=False, id="program.end"),
+        Binding("l", "toggle_side", "Side panel", show=False, id="program.side"),
+    ]
+
+    def __init__(self, name: str | None = None, id: str | None = None,
+                 classes: str | None = None) -> None:
+        super().__init__(name=name, id=id, classes=classes)
+        self.playback: Playback | None = None
+        self.outcome: program_run.RunOutcome | None = None
+        self.controller = ControllerConfig()
+        self.history = History()
+        self._runner: program_run.Runner | None = None
+        self._failed_line: str | None = None
+        self.running = False
+        self.run_kind = ""
+        self._cancel = threading.Event()
+        self._last_progress = -1.0
+        self._last_tick: float | None = None
+        self._listing_program: Path | None = None
+        self._q_at_suspend: np.ndarray | None = None
+
+    @property
+    def session(self):
+        return self.app.session  # type: ignore[attr-defined]
+
+    # ---------------------------------------------------------------- layout
+    def compose(self) -> ComposeResult:
+        yield Header()
+        with Horizontal(id="program-body"):
+            with Vertical(id="program-stage"):
+                yield ProgramStage(self.session.robot, workcell_path=self.session.workspace.workcell_path,
+                                   ascii_mode=self.session.ascii_mode, id="program-view")
+                with Horizontal(id="program-transport"):
+                    yield Static(id="program-status")
+                    yield Timeline(id="program-timeline")
+                    yield ProgressBar(total=1.0, show_eta=False, id="program-progress")
+            with Vertical(id="program-side"):
+                yield ProgramListing(ascii_mode=self.session.ascii_mode, id="program-listing")
+                yield LogPane(id="program-log")
+        yield Static(id="program-diagnostic")
+        yield Static(id="program-hint")
+        with Horizontal(id="program-command-row"):
+            yield Static(">", id="program-prompt")
+            yield CommandLine(self._completion_words, self.history, id="program-command",
+                              placeholder="statement: MOVE P1, GO P2, SPEED 50 (Tab completes)")
+        yield Footer()
+
+    def on_mount(self) -> None:
+        self.query_one("#program-listing").border_title = "program"
+        self.query_one("#program-log").border_title = "log"
+        self.query_one(Timeline).ascii_mode = self.session.ascii_mode
+        self._timer = self.set_interval(1.0 / FRAME_RATE, self._tick, pause=True)
+        self._load_listing()
+        self._show_idle()
+        self.query_one(ProgramListing).focus()
+
+    def on_screen_suspend(self) -> None:
+        self._q_at_suspend = np.array(self.session.q)
+        if self.playback is not None and self.playback.playing:
+            self._pause()
+
+    def on_screen_resume(self) -> None:
+        if self.session.program != self._listing_program and not self.running:
+            self._load_listing()
+        moved = self._q_at_suspend is None or not np.allclose(self.session.q, self._q_at_suspend)
+        if self.playback is None or moved:
+            # another mode (TEACH) moved the robot: show where it is now
+            self.query_one(ProgramStage).show_q(self.session.q)
+        self._update_status()
+
+    def on_resize(self, event: Resize) -> None:
+        self._layout_for(event.size.width)
+
+    def _layout_for(self, width: int) -> None:
+        narrow = width < NARROW_WIDTH
+        self.set_class(narrow, "-narrow")
+        self.set_class(width >= WIDE_WIDTH, "-wide")
+
+    def on_ascii_changed(self, flag: bool) -> None:
+        self.query_one(ProgramStage).set_ascii(flag)
+        self.query_one(Timeline).ascii_mode = flag
+        listing = self.query_one(ProgramListing)
+        listing.ascii_mode = flag
+        listing.refresh()
+
+    def action_toggle_side(self) -> None:
+        if self.has_class("-narrow"):
+            self.toggle_class("-side")
+        else:
+            self.toggle_class("-noside")
+
+    # --------------------------------------------------------------- listing
+    def _load_listing(self) -> None:
+        listing = self.query_one(ProgramListing)
+        path = self.session.program
+        self._listing_program = path
+        if path is None:
+            listing.set_source("")
+            listing.border_title = "no program (o: open)"
+            return
+        try:
+            text = path.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            listing.set_source("")
+            listing.border_title = path.name
+            self._log("error", f"cannot read {path.name}: {getattr(exc, 'strerror', None) or exc}")
+            return
+        listing.set_source(text)
+        listing.border_title = path.name
+
+    def action_pick_program(self) -> None:
+        if self.running:
+            self.notify("A run is in progress (Esc cancels it).", severity="warning")
+            return
+        self.app.push_screen(ProgramPickerScreen(self.session.workspace.programs(), self.session.program),
+                             self._program_picked)
+
+    def _program_picked(self, path: Path | None) -> None:
+        if path is None:
+            return
+        self.select_program(path)
+
+    def select_program(self, path: Path) -> None:
+        """Make ``path`` the session's program and list it."""
+        self.session.program = path
+        self.app.update_titles()  # type: ignore[attr-defined]
+        self._load_listing()
+
+    # ------------------------------------------------------------------- log
+    def _log(self, kind: str, text: str, line: object = None) -> None:
+        self.query_one(LogPane).add(kind, text, line)
+
+    def _log_messages(self, messages: Iterable[program_run.Message]) -> None:
+        for message in messages:
+            self._log(message.kind, message.text, message.line)
+
+    # ---------------------------------------------------------------- running
+    def action_run_from_home(self) -> None:
+        """Run the program from HOME, as ``scara-tui run`` does (the robot first goes HOME)."""
+        self.action_run(from_home=True)
+
+    def action_run(self, from_home: bool = False) -> None:
+        """Plan, simulate and play the session's program from the robot's current pose
+        (or from HOME)."""
+        if self.running:
+            self.notify("A run is in progress (Esc cancels it).", severity="warning")
+            return
+        path = self.session.program
+        if path is None:
+            self.notify("No program: press o to pick one.", severity="warning")
+            return
+        self._load_listing()            # the file may have been edited since it was listed
+        self._clear_diagnostic()
+        robot = self.session.robot
+        q0 = robot.home() if from_home else np.array(self.session.q)
+        self._log("info", f"run {path.name} {program_run.describe_start(robot, q0)} "
+                          f"({describe_controller(self.controller)})")
+        self._start("program")
+        self._run_program_worker(path, np.array(q0, dtype=float), self.controller)
+
+    def _start(self, kind: str) -> None:
+        self.running = True
+        self.run_kind = kind
+        self._cancel.clear()
+        self._last_progress = -1.0
+        if self.playback is not None:
+            self.playback.pause()
+        self._timer.pause()
+        self.query_one(ProgressBar).update(total=1.0, progress=0.0)
+        self.add_class("-running")
+        self._update_status()
+
+    def _finish(self) -> None:
+        self.running = False
+        self.remove_class("-running")
+        self._update_status()
+
+    def _progress_from_thread(self, fraction: float) -> None:
+        if fraction - self._last_progress >= 0.01 or fraction >= 1.0:
+            self._last_progress = fraction
+            self.app.call_from_thread(self.query_one(ProgressBar).update, progress=fraction)
+
+    def _cancelled(self) -> bool:
+        worker = get_current_worker()
+        return self._cancel.is_set() or worker.is_cancelled
+
+    @work(thread=True, exclusive=True, group="program-run", exit_on_error=False)
+    def _run_program_worker(self, path: Path, q0: np.ndarray, controller: ControllerConfig) -> None:
+        try:
+            outcome = self.runner.run_program(path, q0, controller,
+                                              progress=self._progress_from_thread,
+                                              cancel=self._cancelled)
+        except program_run.RunCancelled:
+            self.app.call_from_thread(self._run_cancelled)
+        except ProgramError as exc:
+            self.app.call_from_thread(self._run_failed, exc)
+        except ScaraError as exc:
+            self.app.call_from_thread(self._run_failed, exc)
+        except Exception as exc:  # noqa: BLE001 - shown to the user, never a traceback
+            self.app.call_from_thread(self._run_failed, exc)
+        else:
+            self.app.call_from_thread(self._run_finished, outcome)
+
+    def _run_cancelled(self) -> None:
+        self._finish()
+        self._log("warning", "run cancelled")
+        self.notify("Run cancelled.")
+
+    def _run_failed(self, exc: Exception) -> None:
+        self._finish()
+        if isinstance(exc, ProgramError):
+            for diag in exc.diagnostics:
+                self._log(diag.severity if diag.severity in ("error", "warning") else "error",
+                          diag.message + (f" ({diag.hint})" if diag.hint else ""), diag.line or None)
+            first = exc.first
+            if first.line:
+                self.query_one(ProgramListing).current = first.line
+            self.notify(f"{first.location()}: {first.message}", severity="error", timeout=8)
+        elif isinstance(exc, ScaraError):
+            self._log("error", str(exc))
+            self.notify(str(exc).splitlines()[0], severity="error", timeout=8)
+        else:
+            self._log("error", f"internal error: {type(exc).__name__}: {exc}")
+            self.notify(f"internal error: {exc}", severity="error", timeout=8)
+
+    def _run_finished(self, outcome: program_run.RunOutcome) -> None:
+        self._finish()
+        self._log_messages(outcome.messages)
+        self.session.add_run(RunRecord(
+            name=self._record_name(outcome), program=outcome.program, result=outcome.result,
+            evaluation=outcome.evaluation, extra=outcome.extra()))
+        self._log("info", f"stored as run #{len(self.session.runs)}: {outcome.summary()}")
+        if outcome.final_q is not None:
+            self.session.set_q(outcome.final_q)
+        self.show_outcome(outcome, play=True)
+
+    def _record_name(self, outcome: program_run.RunOutcome) -> str:
+        return (f"{outcome.name} #{len(self.session.runs) + 1} "
+                f"({describe_controller(outcome.controller)})")
+
+    def show_outcome(self, outcome: program_run.RunOutcome, play: bool = True) -> None:
+        """Play ``outcome``'s animation from the start."""
+        self.outcome = outcome
+        self.playback = Playback.from_result(outcome.result, outcome.labels, outcome.markers)
+        timeline = self.query_one(Timeline)
+        duration = self.playback.duration
+        timeline.marks = tuple((m.time - self.playback.start) / duration
+                               for m in outcome.markers if duration > 0)
+        self.query_one(ProgramStage).set_run(outcome.result)
+        if outcome.program is None:
+            self.query_one(ProgramListing).current = None
+        if play:
+            self._play()
+        else:
+            self._show_frame()
+
+    # --------------------------------------------------------------- commands
+    @property
+    def runner(self) -> program_run.Runner:
+        """The interpreter session shared by program runs and the command line."""
+        if self._runner is None:
+            self._runner = program_run.Runner(self.session.workspace)
+        return self._runner
+
+    def _completion_words(self, before: str) -> list[str]:
+        return self.runner.completion_words(before)
+
+    def action_focus_command(self) -> None:
+        command_line = self.query_one(CommandLine)
+        if command_line.has_focus:
+            raise SkipAction()          # ':' and 'i' are typed into the command line
+        self.set_focus(command_line)    # at once, not call_later
+
+    @on(CommandLine.Submitted, "#program-command")
+    def _command_submitted(self, event: CommandLine.Submitted) -> None:
+        line = event.value.strip()
+        command_line = self.query_one(CommandLine)
+        if not line:
+            return
+        if self.running:
+            self._show_diagnostic(Text("A run is in progress: wait or press Esc to cancel it."))
+            return
+        self.history.add(line)
+        command_line.value = ""
+        self._clear_diagnostic()
+        self._log("command", line)
+        self._start("command")
+        self._command_worker(line, np.array(self.session.q), self.controller)
+
+    @on(CommandLine.CompletionOptions)
+    def _completion_options(self, event: CommandLine.CompletionOptions) -> None:
+        hint = self.query_one("#program-hint", Static)
+        if len(event.options) > 1:
+            hint.update("  ".join(event.options[:20]))
+            hint.add_class("-shown")
+        elif not event.options:
+            hint.update("no completion")
+            hint.add_class("-shown")
+        else:
+            hint.remove_class("-shown")
+
+    @work(thread=True, exclusive=True, group="program-run", exit_on_error=False)
+    def _command_worker(self, line: str, q0: np.ndarray, controller: ControllerConfig) -> None:
+        try:
+            outcome = self.runner.execute(line, q0, controller, progress=self._progress_from_thread,
+                                       cancel=self._cancelled)
+        except program_run.RunCancelled:
+            self.app.call_from_thread(self._run_cancelled)
+        except ProgramError as exc:
+            self.app.call_from_thread(self._command_failed, exc, line)
+        except ScaraError as exc:
+            self.app.call_from_thread(self._command_failed, exc, line)
+        except Exception as exc:  # noqa: BLE001 - shown to the user, never a traceback
+            self.app.call_from_thread(self._command_failed, exc, line)
+        else:
+            self.app.call_from_thread(self._command_finished, outcome)
+
+    def _command_failed(self, exc: Exception, line: str) -> None:
+        self._finish()
+        if isinstance(exc, ProgramError):
+            text = "\n".join(format_diagnostic(d, line) for d in exc.diagnostics)
+            self._log("error", exc.first.message)
+        elif isinstance(exc, ScaraError):
+            text = str(exc)
+            self._log("error", text)
+        else:
+            text = f"internal error: {type(exc).__name__}: {exc}"
+            self._log("error", text)
+        self._show_diagnostic(Text(text))
+        command_line = self.query_one(CommandLine)
+        self._failed_line = line
+        command_line.value = line
+        command_line.select_all()       # kept for editing; typing replaces it (arrows edit it)
+        command_line.focus()
+
+    @on(CommandLine.Changed, "#program-command")
+    def _command_edited(self, event: CommandLine.Changed) -> None:
+        if self._failed_line is not None and event.value != self._failed_line:
+            self._failed_line = None
+            self._clear_diagnostic()    # the error was about the old text
+
+    def _command_finished(self, outcome: program_run.CommandOutcome) -> None:
+        self._finish()
+        self._log_messages(outcome.messages)
+        if outcome.run is not None:
+            run = outcome.run
+            self.session.add_run(RunRecord(name=self._record_name(run), program=None, result=run.result,
+                                           evaluation=run.evaluation, extra=run.extra()))
+            if run.final_q is not None:
+                self.session.set_q(run.final_q)
+            self.show_outcome(run, play=True)
+        elif outcome.replay and self.playback is not None:
+            self.playback.seek(self.playback.start)
+            self._play()
+        elif outcome.final_q is not None:
+            self.session.set_q(outcome.final_q)
+            self.query_one(ProgramStage).show_q(self.session.q)
+        self._update_status()
+
+    def _show_diagnostic(self, text: Text) -> None:
+        box = self.query_one("#program-diagnostic", Static)
+        box.update(text)
+        box.add_class("-shown")
+
+    def _clear_diagnostic(self) -> None:
+        self.query_one("#program-diagnostic", Static).remove_class("-shown")
+        self.query_one("#program-hint", Static).remove_class("-shown")
+
+    def action_escape(self) -> None:
+        if self.running:
+            self.cancel_run()
+            return
+        playing = self.playback is not None and self.playback.playing
+        if playing:
+            self._pause()               # Esc stops what moves: the animation
+        command_line = self.query_one(CommandLine)
+        if not command_line.has_focus:
+            if playing:
+                return
+            raise SkipAction()
+        self._clear_diagnostic()
+        self.set_focus(self.query_one(ProgramListing))
+
+    def cancel_run(self) -> None:
+        """Ask the running plan/simulation to stop (it stops within a few hundred steps)."""
+        self._cancel.set()
+        self.workers.cancel_group(self, "program-run")
+        self._log("warning", "cancelling ...")
+
+    # --------------------------------------------------------------- playback
+    def _play(self) -> None:
+        if self.playback is None:
+            return
+        self.playback.play()
+        self._last_tick = time.monotonic()
+        if self.playback.playing:
+            self._timer.resume()
+        self._show_frame()
+
+    def _pause(self) -> None:
+        if self.playback is not None:
+            self.playback.pause()
+        self._timer.pause()
+        self._show_frame()
+
+    def _tick(self) -> None:
+        playback = self.playback
+        if playback is None or not playback.playing:
+            self._timer.pause()
+            return
+        now = time.monotonic()
+        elapsed = now - (self._last_tick or now)
+        self._last_tick = now
+        for marker in playback.tick(elapsed):
+            self._note_marker(marker)
+        if not playback.playing:
+            self._timer.pause()
+        self._show_frame()
+
+    def _note_marker(self, marker: Marker) -> None:
+        self._log(marker.kind if marker.kind in ("display", "print") else "event",
+                  marker.text, marker.line)
+
+    def action_toggle_play(self) -> None:
+        if self.playback is None:
+            self.notify("Nothing to play yet: r runs the program.", severity="warning")
+            return
+        if self.playback.playing:
+            self._pause()
+        else:
+            self._play()
+
+    def action_step(self, frames: int) -> None:
+        if self.playback is None:
+            return
+        self._timer.pause()
+        self.playback.step(frames)
+        self._show_frame()
+
+    def action_slower(self) -> None:
+        if self.playback is not None:
+            self.playback.slower()
+            self._update_status()
+
+    def action_faster(self) -> None:
+        if self.playback is not None:
+            self.playback.faster()
+            self._update_status()
+
+    def action_to_start(self) -> None:
+        if self.playback is not None:
+            self._timer.pause()
+            self.playback.to_start()
+            self._show_frame()
+
+    def action_to_end(self) -> None:
+        if self.playback is not None:
+            self._timer.pause()
+            self.playback.to_end()
+            self._show_frame()
+
+    def seek(self, time_s: float) -> None:
+        """Pause and show the run at ``time_s`` (s)."""
+        if self.playback is None:
+            return
+        self._pause()
+        self.playback.seek(time_s)
+        self._show_frame()
+
+    @on(Timeline.Scrubbed)
+    def _scrubbed(self, event: Timeline.Scrubbed) -> None:
+        if self.playback is None:
+            return
+        self._pause()
+        self.playback.seek_fraction(event.fraction)
+        self._show_frame()
+
+    @on(ProgramListing.LineSelected)
+    def _line_selected(self, event: ProgramListing.LineSelected) -> None:
+        if self.playback is None or self.outcome is None or self.outcome.program is None:
+            return
+        when = self.playback.first_time_of_line(event.line)
+        if when is None:
+            self.notify(f"Line {event.line} moves nothing.", timeout=3)
+            return
+        self.seek(when)
+
+    def _show_frame(self) -> None:
+        playback = self.playback
+        if playback is None:
+            self._update_status()
+            return
+        index = playback.index
+        self.query_one(ProgramStage).show_index(index, playback.trace_indices(index))
+        if self.outcome is not None and self.outcome.program is not None:
+            line = playback.line
+            self.query_one(ProgramListing).current = line if isinstance(line, int) else None
+        self.query_one(Timeline).fraction = playback.fraction
+        self._update_status()
+
+    def _show_idle(self) -> None:
+        self.query_one(ProgramStage).show_q(self.session.q)
+        self._update_status()
+
+    def _update_status(self) -> None:
+        status = self.query_one("#program-status", Static)
+        if self.running:
+            status.update(Text("running… Esc cancels", style="bold"), layout=False)
+            return
+        playback = self.playback
+        if playback is None:
+            program = self.session.program.name if self.session.program else "a program (o)"
+            status.update(Text(f"r runs {program}", style="dim"), layout=False)
+            return
+        glyph = (">" if playback.playing else "||") if self.session.ascii_mode else (
+            "▶" if playback.playing else "⏸")
+        status.update(Text(f"{glyph} {playback.time:6.2f}/{playback.end:.2f}s "
+                           f"x{format_speed(playback.speed)}"), layout=False)
+
+    # ---------------------------------------------------------------- palette
+    def action_controller(self) -> None:
+        self.app.push_screen(ControllerSettingsScreen(self.controller), self._controller_chosen)
+
+    def _controller_chosen(self, config: ControllerConfig | None) -> None:
+        if config is not None:
+            self.set_controller(config)
+
+    def set_controller(self, config: ControllerConfig) -> None:
+        """Use ``config`` for the next runs."""
+        self.controller = config
+        self._log("info", f"controller: {describe_controller(config)}")
+
+    def _toggled(self, field: str) -> None:
+        from dataclasses import replace
+
+        self.set_controller(replace(self.controller, **{field: not getattr(self.controller, field)}))
+
+    def palette_commands(self) -> Iterable[SystemCommand]:
+        yield SystemCommand("Run program (r)", "plan, simulate and animate the program from the "
+                            "robot's current pose", self.action_run)
+        yield SystemCommand("Run program from HOME (R)", "as `scara-tui run` does: start at HOME",
+                            self.action_run_from_home)
+        yield SystemCommand("Open program (o)", "pick the program to run", self.action_pick_program)
+        yield SystemCommand("Controller settings (c)", "payload, model error, compensations, bandwidth",
+                            self.action_controller)
+        yield SystemCommand("Controller: toggle payload known", "the model sees the payload or not",
+                            lambda: self._toggled("payload_known"))
+        for field, name in (("compensate_inertia", "inertia"), ("compensate_bias", "Coriolis/centrifugal"),
+                            ("compensate_gravity", "gravity")):
+            yield SystemCommand(f"Controller: toggle {name} compensation", "seed Fig. 8 block",
+                                lambda f=field: self._toggled(f))
+        yield SystemCommand("Controller: ideal (reset)", "perfect model, all compensations",
+                            lambda: self.set_controller(ControllerConfig()))
+        if self.running:
+            yield SystemCommand("Cancel the run (Esc)", "stop planning/simulating", self.cancel_run)

@@ -1,0 +1,520 @@
+"""TEACH (seed §6.1, Fig. 9): jog the robot axis by axis and record taught points.
+
+A teach pendant on screen: a +/− button (and key) per axis in joint mode (θ1, θ2, d3, θ4) or
+world mode (X, Y, Z, roll), a step size from 0.1 to 50 mm/°, the hand (elbow) switch, the live
+readout with each joint's limits, and the taught points beside the wireframe. The logic lives
+in :mod:`scara_tui.teaching`; this screen wires it to the session, the view and the keys.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+import numpy as np
+from numpy.typing import NDArray
+from rich.text import Text
+from textual import events
+from textual.app import ComposeResult, SystemCommand
+from textual.binding import Binding
+from textual.containers import Horizontal, Vertical
+from textual.markup import escape
+from textual.screen import ModalScreen, Screen
+from textual.widgets import Footer, Header, OptionList, Static
+
+from scara_tui.engine import ScaraError
+from scara_tui.language.points import point_name_problem
+from scara_tui.teaching import (
+    STEPS,
+    JogMode,
+    MergeResult,
+    PointsChangedOnDisk,
+    PointsFile,
+    TeachError,
+    axis_names,
+    interpolate_joints,
+    jog,
+    point_from_q,
+    q_for_point,
+    step_text,
+    switch_hand,
+)
+from scara_tui.tui.screens.dialogs import ConfirmScreen, PromptScreen, keep_key_order
+from scara_tui.tui.screens.merge_choice import MergeChoiceScreen
+from scara_tui.tui.widgets.jog_panel import JOG_KEYS, JogPanel
+from scara_tui.tui.widgets.point_list import PointList
+from scara_tui.tui.widgets.readout import PoseReadout
+from scara_tui.tui.widgets.robot_view import (
+    make_view,
+    session_workcell,
+    show_points,
+    show_robot,
+    view_set_ascii,
+)
+from scara_tui.tui.widgets.view3d import WireframeView
+
+#: Height of the message line under the jog panel; a longer warning is also shown in full as a toast.
+MESSAGE_LINES = 2
+
+#: Duration (s) of an animated move to a taught point or to the other hand.
+MOVE_DURATION = 0.5
+_FRAME = 1.0 / 30.0
+
+
+def _name_problem(name: str) -> str | None:
+    issue = point_name_problem(name)
+    return f"{name!r} cannot name a point: {issue}" if issue else None
+
+
+def _jog_bindings() -> list[Binding]:
+    bindings = []
+    for axis, (plus, minus) in enumerate(JOG_KEYS):
+        bindings.append(Binding(plus, f"jog({axis}, 1)", f"axis {axis + 1}+", show=False,
+                                id=f"teach.jog_{axis + 1}_plus"))
+        bindings.append(Binding(minus, f"jog({axis}, -1)", f"axis {axis + 1}−", show=False,
+                                id=f"teach.jog_{axis + 1}_minus"))
+    return bindings
+
+
+class TeachScreen(Screen):
+    """Jog, record and manage taught points."""
+
+    CSS_PATH = "teach.tcss"
+    BINDINGS = [
+        *_jog_bindings(),
+        Binding("m", "toggle_mode", "Joint/World", show=False, id="teach.mode"),
+        *[Binding(str(i + 1), f"set_step({i})", "Step", show=False, key_display="1-5",
+                  id=f"teach.step_{i + 1}") for i in range(len(STEPS))],
+        Binding("h", "switch_hand", "Hand", id="teach.hand"),
+        Binding("p", "record", "Record", id="teach.record"),
+        Binding("g", "goto", "Go to", id="teach.goto"),
+        Binding("o", "overwrite", "Overwrite", id="teach.overwrite"),
+        Binding("n", "rename", "Rename", id="teach.rename"),
+        Binding("x,delete", "delete", "Delete", key_display="x", id="teach.delete"),
+        Binding("ctrl+s", "save", "Save", id="teach.save"),
+        Binding("ctrl+r", "reload", "Reload", show=False, id="teach.reload"),
+        Binding("escape", "stop", "Stop", show=False, id="teach.stop"),
+    ]
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.mode: JogMode = "joint"
+        self.step_index = 1
+        self.points: PointsFile | None = None
+        self.load_problem: str | None = None
+        self._move: tuple[NDArray[np.float64], NDArray[np.float64], int, str] | None = None
+        self._move_timer = None
+        self.move_duration = MOVE_DURATION
+        self._workcell_problem: str | None = None
+        self._under_dialog = False
+
+    # ------------------------------------------------------------------ layout
+    def compose(self) -> ComposeResult:
+        yield Header()
+        with Horizontal(id="teach-body"):
+            workcell, self._workcell_problem = session_workcell(self.session)
+            yield make_view(self.session, id="teach-view", workcell=workcell)
+            with Vertical(id="teach-panel"):
+                yield JogPanel(id="teach-jog")
+                yield PoseReadout(id="teach-readout")
+                yield Static("", id="teach-message")
+                yield PointList(id="teach-points")
+        yield Footer()
+
+    @property
+    def session(self):  # type: ignore[no-untyped-def]
+        return self.app.session  # type: ignore[attr-defined]
+
+    async def on_key(self, event: events.Key) -> None:
+        await keep_key_order(self, event)
+
+    @property
+    def step(self):  # type: ignore[no-untyped-def]
+        return STEPS[self.step_index]
+
+    @property
+    def moving(self) -> bool:
+        """True while an animated move is running."""
+        return self._move is not None
+
+    def on_mount(self) -> None:
+        self._open_points()
+        self.set_focus(self.query_one(PointList))
+        self.refresh_robot()
+        self.refresh_points()
+        if self.load_problem:
+            self.say(f"Could not read the points: {self.load_problem}", "error")
+        elif self._workcell_problem:
+            self.say(self._workcell_problem, "warning")
+        else:
+            self.say("Jog with the keys on the buttons; p records the pose as a point.")
+
+    def _open_points(self) -> None:
+        path = self.session.workspace.points_path
+        try:
+            self.points = PointsFile(path)
+            self.load_problem = None
+        except ScaraError as exc:
+            self.points = PointsFile(path, load=False)
+            self.load_problem = str(exc)
+            self.say(f"Could not read the points: {exc}", "error")
+
+    # ------------------------------------------------------------------ display
+    def say(self, text: str, severity: str = "information") -> None:
+        """Show a message in the panel (``information``, ``warning`` or ``error``)."""
+        message = self.query_one("#teach-message", Static)
+        message.update(Text(text, overflow="ellipsis"))
+        message.tooltip = text or None
+        fits = max(message.size.width, 1) * MESSAGE_LINES
+        if len(text) > fits and severity != "information":
+            self.notify(text, severity="warning" if severity == "warning" else "error", timeout=8)
+        message.set_class(severity == "warning", "-warning")
+        message.set_class(severity == "error", "-error")
+
+    def refresh_robot(self) -> None:
+        """Readout, jog labels and view from ``session.q``."""
+        session = self.session
+        self.query_one(JogPanel).show(self.mode, self.step, session.hand)
+        self.query_one(PoseReadout).show(session.robot, session.q, session.ascii_mode)
+        show_robot(self.query_one("#teach-view", WireframeView), session)
+
+    def refresh_points(self, select: str | None = None) -> None:
+        assert self.points is not None
+        point_list = self.query_one(PointList)
+        point_list.show(self.points.book.items(), select)
+        point_list.border_title = self.points_title()
+        show_points(self.query_one("#teach-view", WireframeView), self.points.book.items())
+        if not len(self.points.book):
+            point_list.border_subtitle = "p records a point"
+
+    def points_title(self) -> str:
+        """``points.yaml`` with `` *`` while there are unsaved changes."""
+        assert self.points is not None
+        return self.points.name + (" *" if self.points.book.modified else "")
+
+    def on_ascii_changed(self, ascii_mode: bool) -> None:
+        view_set_ascii(self.query_one("#teach-view", WireframeView), ascii_mode)
+        self.refresh_robot()
+
+    # ------------------------------------------------------------------ jogging
+    def on_jog_panel_jog(self, message: JogPanel.Jog) -> None:
+        self.action_jog(message.axis, message.direction)
+
+    def on_jog_panel_command(self, message: JogPanel.Command) -> None:
+        if message.name == "mode":
+            self.action_toggle_mode()
+        elif message.name == "step":
+            self.action_set_step((self.step_index + 1) % len(STEPS))
+        elif message.name == "hand":
+            self.action_switch_hand()
+
+    def action_jog(self, axis: int, direction: int) -> None:
+        if self.moving:
+            self.say("The robot is moving (Esc stops it).", "warning")
+            return
+        session = self.session
+        result = jog(session.robot, session.q, self.mode, axis, direction, self.step)
+        if result.moved:
+            session.set_q(result.q)
+            self.refresh_robot()
+        if result.message:
+            self.say(result.message, "warning")
+        else:
+            name = axis_names(self.mode)[axis]
+            self.say(f"{name}{'+' if direction > 0 else '−'} {step_text(self.mode, axis, self.step)}")
+
+    def action_toggle_mode(self) -> None:
+        self.mode = "world" if self.mode == "joint" else "joint"
+        self.refresh_robot()
+        self.say("World mode: X, Y, Z, R move the tool along the world axes." if self.mode == "world"
+                 else "Joint mode: each key moves one joint.")
+
+    def action_set_step(self, index: int) -> None:
+        self.step_index = max(0, min(len(STEPS) - 1, int(index)))
+        self.refresh_robot()
+        self.say(f"Step {self.step.label}")
+
+    def action_switch_hand(self) -> None:
+        if self.moving:
+            return
+        session = self.session
+        result = switch_hand(session.robot, session.q)
+        if not result.moved:
+            self.say(result.message or "", "warning")
+            return
+        target = "left" if session.hand == "right" else "right"
+        self.start_move(result.q, f"the {target} hand")
+
+    # ------------------------------------------------------------------ animated moves
+    def start_move(self, q_goal: NDArray[np.float64], label: str) -> None:
+        """Move the robot to ``q_goal`` in ``move_duration`` s (at 30 frames/s), without blocking.
+
+        Progress counts frames, not wall time, so every frame of the move is shown even when
+        the machine is busy.
+        """
+        self.action_stop(quiet=True)
+        self._move = (self.session.q.copy(), np.asarray(q_goal, dtype=float), 0, label)
+        self._move_timer = self.set_interval(_FRAME, self._move_tick)
+        self.say(f"Moving to {label}…")
+
+    def _move_tick(self) -> None:
+        if self._move is None:
+            return
+        q_start, q_goal, frame, label = self._move
+        frame += 1
+        self._move = (q_start, q_goal, frame, label)
+        s = frame * _FRAME / self.move_duration
+        self.session.set_q(interpolate_joints(q_start, q_goal, s))
+        self.refresh_robot()
+        if s >= 1.0:
+            self.session.set_q(q_goal)
+            self.action_stop(quiet=True)
+            self.refresh_robot()
+            self.say(f"At {label}.")
+
+    def action_stop(self, quiet: bool = False) -> None:
+        if self._move_timer is not None:
+            self._move_timer.stop()
+            self._move_timer = None
+        was_moving = self._move is not None
+        self._move = None
+        if was_moving and not quiet:
+            self.say("Stopped.", "warning")
+
+    # ------------------------------------------------------------------ points
+    def _selected(self) -> str | None:
+        name = self.query_one(PointList).selected_name
+        if name is None:
+            self.say("No point selected: record one with p.", "warning")
+        return name
+
+    def on_option_list_option_selected(self, event: OptionList.OptionSelected) -> None:
+        if isinstance(event.option_list, PointList):
+            event.stop()
+            self.action_goto()
+
+    def on_option_list_option_highlighted(self, event: OptionList.OptionHighlighted) -> None:
+        if isinstance(event.option_list, PointList) and event.option.id and self.points is not None:
+            name = event.option.id
+            if name in self.points.book:
+                event.option_list.border_subtitle = f"{name}: {self.points.book[name].describe()}"
+
+    def action_record(self) -> None:
+        assert self.points is not None
+        default = self.points.book.default_name()
+        self.app.push_screen(PromptScreen("Record the current pose as point:", default,
+                                          validate=_name_problem), self._record_named)
+
+    def _record_named(self, name: str | None) -> None:
+        if not name or self.points is None:
+            return
+        book = self.points.book
+        point = point_from_q(self.session.robot, self.session.q)
+        existing = book.find(name)
+        if existing is not None:
+            self.app.push_screen(
+                ConfirmScreen(escape(f"{existing} exists already:\n  {book[existing].describe()}\n"
+                              f"Overwrite it with the current pose?\n  {point.describe()}"),
+                              yes="Overwrite", no="Keep it"),
+                lambda yes: self._record(existing, point, True) if yes else self.say(f"Kept {existing} as it was."))
+            return
+        self._record(name, point, False)
+
+    def _record(self, name: str, point, overwrite: bool) -> None:  # type: ignore[no-untyped-def]
+        assert self.points is not None
+        try:
+            stored = self.points.book.record(name, point, overwrite=overwrite)
+        except TeachError as exc:
+            self.say(str(exc), "error")
+            return
+        self.refresh_points(select=stored)
+        self.say(f"{'Overwrote' if overwrite else 'Recorded'} {stored} = {point.describe()} (Ctrl+S saves)")
+
+    def action_overwrite(self) -> None:
+        name = self._selected()
+        if name is None or self.points is None:
+            return
+        point = point_from_q(self.session.robot, self.session.q)
+        self.app.push_screen(
+            ConfirmScreen(escape(f"Overwrite {name}\n  {self.points.book[name].describe()}\nwith the current pose\n"
+                          f"  {point.describe()}?"), yes="Overwrite", no="Keep it"),
+            lambda yes: self._record(name, point, True) if yes else self.say(f"Kept {name} as it was."))
+
+    def action_rename(self) -> None:
+        name = self._selected()
+        if name is None:
+            return
+
+        def renamed(new: str | None) -> None:
+            if not new or new == name or self.points is None:
+                return
+            try:
+                stored = self.points.book.rename(name, new)
+            except TeachError as exc:
+                self.say(str(exc), "error")
+                return
+            self.refresh_points(select=stored)
+            self.say(f"Renamed {name} to {stored}.")
+
+        def problem(new: str) -> str | None:
+            issue = point_name_problem(new)
+            if issue:
+                return f"{new!r} cannot name a point: {issue}"
+            clash = self.points.book.find(new) if self.points is not None else None
+            return f"a point named {clash} exists already" if clash not in (None, name) else None
+
+        self.app.push_screen(PromptScreen(escape(f"Rename {name} to:"), name, validate=problem), renamed)
+
+    def action_delete(self) -> None:
+        name = self._selected()
+        if name is None or self.points is None:
+            return
+
+        def confirmed(yes: bool | None) -> None:
+            if not yes or self.points is None:
+                return
+            self.points.book.delete(name)
+            self.refresh_points()
+            self.say(f"Deleted {name}.")
+
+        self.app.push_screen(ConfirmScreen(escape(f"Delete point {name}?\n  {self.points.book[name].describe()}"),
+                                           yes="Delete", no="Keep"), confirmed)
+
+    def action_goto(self) -> None:
+        name = self._selected()
+        if name is None or self.points is None:
+            return
+        try:
+            q_goal = q_for_point(self.session.robot, self.points.book[name], self.session.q)
+        except ScaraError as exc:
+            self.say(f"Cannot go to {name}: {exc}", "error")
+            return
+        self.start_move(q_goal, name)
+
+    # ------------------------------------------------------------------ file
+    def action_save(self) -> None:
+        if self.points is None:
+            return
+        if self.load_problem:
+            self.app.push_screen(
+                ConfirmScreen(escape(f"{self.points.name} could not be read:\n{self.load_problem}\n"
+                              "Replace it with the points shown here?"), yes="Replace", no="Cancel"),
+                lambda yes: self._save(force=True) if yes else None)
+            return
+        self._save()
+
+    def _save(self, force: bool = False) -> None:
+        assert self.points is not None
+        try:
+            self.points.save(force=force)
+        except PointsChangedOnDisk as exc:
+            self.app.push_screen(
+                MergeChoiceScreen(escape(f"{exc}.\nMerge their points with yours (nothing is lost; "
+                                  "conflicting points are kept as NAME_theirs), reload theirs "
+                                  "and drop your changes, or overwrite theirs?")),
+                self._after_save_choice)
+            return
+        except ScaraError as exc:
+            self.say(str(exc), "error")
+            return
+        self.load_problem = None
+        self.refresh_points()
+        self.say(f"Saved {len(self.points.book)} points to {self.points.name}.")
+
+    def _after_save_choice(self, choice: str | None) -> None:
+        if choice == "merge":
+            result = self._merge()
+            if result is not None:
+                self._save()
+                self.say(f"Merged and saved: {result.summary()}", "warning" if result.conflicts else "information")
+        elif choice == "reload":
+            self._reload()
+        elif choice == "overwrite":
+            self._save(force=True)
+        else:
+            self.say("Not saved.", "warning")
+
+    def _merge(self) -> MergeResult | None:
+        assert self.points is not None
+        try:
+            result = self.points.merge()
+        except ScaraError as exc:
+            self.say(f"Cannot merge: {exc}", "error")
+            return None
+        self.refresh_points()
+        return result
+
+    def action_reload(self) -> None:
+        if self.points is not None and self.points.book.modified:
+            self.app.push_screen(ConfirmScreen(escape(f"Reload {self.points.name} and drop your unsaved changes?"),
+                                               yes="Reload", no="Keep mine"),
+                                 lambda yes: self._reload() if yes else None)
+            return
+        self._reload()
+
+    def _reload(self) -> None:
+        self._open_points()
+        self.refresh_points()
+        if self.load_problem is None:
+            self.say(f"Reloaded {len(self.points.book) if self.points else 0} points.")
+
+    def on_screen_resume(self) -> None:
+        if self.points is None:
+            return
+        self.refresh_robot()
+        if self._under_dialog:            # back from one of our own dialogs, not from elsewhere
+            self._under_dialog = False
+            return
+        self.check_disk()
+
+    def check_disk(self) -> None:
+        """Notice a points file changed by someone else: reload it, or offer to merge."""
+        assert self.points is not None
+        try:
+            changed = self.points.changed_on_disk()
+        except ScaraError as exc:
+            self.say(str(exc), "error")
+            return
+        if not changed:
+            return
+        if not self.points.book.modified:
+            self._reload()
+            self.say(f"{self.points.name} changed on disk; reloaded it.", "warning")
+            return
+
+        def chosen(choice: str | None) -> None:
+            if choice == "merge":
+                result = self._merge()
+                if result is not None:
+                    self.say(f"Merged (not saved yet): {result.summary()}",
+                             "warning" if result.conflicts else "information")
+            elif choice == "reload":
+                self._reload()
+            else:
+                self.say(f"{self.points.name} changed on disk; saving will ask again.", "warning")  # type: ignore[union-attr]
+
+        self.app.push_screen(
+            MergeChoiceScreen(escape(f"{self.points.name} changed on disk while you have unsaved points.\n"
+                              "Merge the file's points with yours, or reload and drop yours?"),
+                              overwrite=False), chosen)
+
+    def on_screen_suspend(self) -> None:
+        self._under_dialog = isinstance(self.app.screen, ModalScreen)
+        if self._under_dialog:
+            return
+        self.action_stop(quiet=True)
+        if self.points is not None and self.points.book.modified:
+            self.app.notify(f"{self.points.name} has unsaved points (Ctrl+S in TEACH saves them).",
+                            severity="warning")
+
+    # ------------------------------------------------------------------ app hooks
+    def unsaved_changes(self) -> list[str]:
+        if self.points is not None and self.points.book.modified:
+            return [f"TEACH: unsaved taught points in {self.points.name}"]
+        return []
+
+    def palette_commands(self) -> Iterable[SystemCommand]:
+        yield SystemCommand("Teach: save points", "write the taught points to the points file", self.action_save)
+        yield SystemCommand("Teach: reload points", "read the points file again", self.action_reload)
+        yield SystemCommand("Teach: record point", "record the current pose", self.action_record)
+        yield SystemCommand("Teach: joint/world jog", "switch the jog mode", self.action_toggle_mode)
+        yield SystemCommand("Teach: switch hand", "same pose with the other elbow", self.action_switch_hand)

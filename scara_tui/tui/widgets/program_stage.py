@@ -1,0 +1,119 @@
+"""The PROGRAM screen's 3D stage: the wireframe view of a run at the playback cursor, with the
+desired and actual tool traces, and the tool position in the frame's subtitle.
+
+Wraps the graphics helper's :class:`~scara_tui.tui.widgets.view3d.WireframeView`.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from textual.app import ComposeResult
+from textual.containers import Container
+
+from scara_tui.core.errors import ScaraError
+from scara_tui.core.units import pose_to_human
+from scara_tui.engine.robot import Robot
+from scara_tui.graphics import load_workcell
+from scara_tui.tui.widgets.view3d import WireframeView
+
+
+def describe_pose(pose: ArrayLike) -> str:
+    """``X 350.0 Y 0.0 Z 200.0 U 0.0`` (mm, degrees) of an SI pose."""
+    x, y, z, u = pose_to_human(pose)
+    return f"X {x:.1f} Y {y:.1f} Z {z:.1f} U {u:.1f}"
+
+
+class ProgramStage(Container):
+    """The view of the robot along a run.
+
+    Parameters
+    ----------
+    robot : Robot
+    workcell_path : Path or None
+        The workspace's workcell file (None: the bundled workcell).
+    ascii_mode : bool
+    """
+
+    DEFAULT_CSS = """
+    ProgramStage { border: round $primary 60%; border-title-align: left;
+                   border-subtitle-align: right; height: 1fr; }
+    """
+
+    def __init__(self, robot: Robot, *, workcell_path: Path | None = None, ascii_mode: bool = False,
+                 id: str | None = None, classes: str | None = None) -> None:
+        super().__init__(id=id, classes=classes)
+        self.robot = robot
+        self.workcell_path = workcell_path
+        self.ascii_mode = ascii_mode
+        self.result: Any = None
+        self.q: NDArray[np.float64] = robot.home()
+        self.trace_desired: NDArray[np.float64] = np.zeros((0, 3))
+        self.trace_actual: NDArray[np.float64] = np.zeros((0, 3))
+
+    def compose(self) -> ComposeResult:
+        try:
+            workcell = load_workcell(self.workcell_path)
+        except ScaraError as exc:
+            self.notify(f"workcell not drawn: {exc}", severity="warning", timeout=8)
+            workcell = None
+        yield WireframeView(self.robot, workcell, ascii_mode=self.ascii_mode, id="stage-view")
+
+    @property
+    def view(self) -> WireframeView:
+        return self.query_one("#stage-view", WireframeView)
+
+    def on_mount(self) -> None:
+        self.border_title = "3D"
+        self._draw()
+
+    # ------------------------------------------------------------ commands
+    def set_ascii(self, flag: bool) -> None:
+        self.ascii_mode = flag
+        self._draw()
+
+    def set_run(self, result: Any) -> None:
+        """The run whose samples :meth:`show_index` shows."""
+        self.result = result
+
+    def show_q(self, q: ArrayLike) -> None:
+        """The robot at joints ``q`` (SI), without traces."""
+        self.q = np.asarray(q, dtype=float).copy()
+        self.trace_desired = np.zeros((0, 3))
+        self.trace_actual = np.zeros((0, 3))
+        self._draw()
+
+    def show_index(self, index: int, trace: ArrayLike) -> None:
+        """The run's sample ``index``: actual joints, desired and actual tool traces up to it.
+
+        Parameters
+        ----------
+        index : int
+            Sample of ``result``.
+        trace : array_like of int
+            Samples the traces pass through (thinned, ending at ``index``).
+        """
+        result = self.result
+        if result is None:
+            return
+        idx = np.asarray(trace, dtype=int)
+        self.q = np.asarray(result.q[index], dtype=float)
+        self.trace_desired = np.asarray(result.x_d[idx, :3], dtype=float)
+        self.trace_actual = np.asarray(result.x[idx, :3], dtype=float)
+        self._draw()
+
+    # -------------------------------------------------------------- drawing
+    def _draw(self) -> None:
+        if not self.is_mounted:
+            return
+        self.border_subtitle = describe_pose(self.robot.fk(self.q))
+        view = self.view
+        view.set_ascii(self.ascii_mode)
+        view.set_configuration(self.q)
+        if len(self.trace_actual):
+            view.set_trace(self.trace_desired, self.trace_actual)
+        else:
+            view.set_trace(None, None)

@@ -1,0 +1,80 @@
+"""Live readout of the robot's joints (with a bar between each joint's limits) and tool pose."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike
+from rich.text import Text
+from textual.widget import Widget
+
+from scara_tui.engine import Robot
+from scara_tui.teaching import JOINT_AXES, limit_fractions
+
+#: Within this share of a joint's range from a limit, the bar is drawn as a warning.
+NEAR_LIMIT = 0.05
+
+
+def limit_bar(fraction: float, width: int, ascii_mode: bool = False) -> str:
+    """A bar ``├───●──┤`` (or ``|---o--|``) of ``width`` characters marking ``fraction`` (0..1)."""
+    width = max(width, 3)
+    inner = width - 2
+    left, right, fill, mark = ("|", "|", "-", "o") if ascii_mode else ("├", "┤", "─", "●")
+    position = min(inner - 1, max(0, int(round(fraction * (inner - 1)))))
+    cells = [fill] * inner
+    cells[position] = mark
+    return left + "".join(cells) + right
+
+
+class PoseReadout(Widget):
+    """Four joint lines with limit bars and two world-pose lines (mm, degrees).
+
+    Call :meth:`show` with the robot and joints whenever they change.
+    """
+
+    DEFAULT_CSS = """
+    PoseReadout { height: 6; width: 1fr; }
+    """
+
+    def __init__(self, *, id: str | None = None, classes: str | None = None) -> None:
+        super().__init__(id=id, classes=classes)
+        self._robot: Robot | None = None
+        self._q = np.zeros(4)
+        self._ascii = False
+
+    def show(self, robot: Robot, q: ArrayLike, ascii_mode: bool = False) -> None:
+        self._robot = robot
+        self._q = np.asarray(q, dtype=float).copy()
+        self._ascii = ascii_mode
+        self.refresh()
+
+    def render(self) -> Text:
+        robot = self._robot
+        text = Text(no_wrap=True, overflow="crop")
+        if robot is None:
+            return text
+        q = self._q
+        fractions = limit_fractions(robot, q)
+        bar_width = max(6, self.size.width - 14)
+        for j, name in enumerate(JOINT_AXES):
+            value = f"{q[j] * 1000:7.1f}mm" if j == 2 else f"{math.degrees(q[j]):7.1f}° "
+            near = min(fractions[j], 1 - fractions[j]) < NEAR_LIMIT
+            style = "bold red" if near else ""
+            text.append(f"{name} ", style="bold")
+            text.append(value, style=style)
+            text.append(" ")
+            text.append(limit_bar(float(fractions[j]), bar_width, self._ascii), style="red" if near else "dim")
+            text.append("!" if near else " ", style="bold red")
+            text.append("\n")
+        pose = robot.fk(q)
+        text.append("X ", style="bold")
+        text.append(f"{pose[0] * 1000:7.1f}  ")
+        text.append("Y ", style="bold")
+        text.append(f"{pose[1] * 1000:7.1f}  ")
+        text.append("Z ", style="bold")
+        text.append(f"{pose[2] * 1000:6.1f} mm\n")
+        text.append("R ", style="bold")
+        text.append(f"{math.degrees(pose[3]):7.1f}°  ")
+        text.append(f"{robot.hand_of(q)} hand")
+        return text

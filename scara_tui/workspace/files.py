@@ -1,0 +1,360 @@
+"""File management inside a workspace (no Textual here): list, new, copy, rename, delete, preview.
+
+Every path goes through :meth:`Workspace.resolve`, so nothing here reaches outside the
+workspace folder (no ``..``, no absolute paths, no symlink that leads out). New names are
+plain file names (no folders, no separators). System errors become
+:class:`~scara_tui.workspace.folder.WorkspaceError` with the reason in plain words.
+"""
+
+from __future__ import annotations
+
+import errno
+import os
+import shutil
+from dataclasses import dataclass
+from pathlib import Path, PurePosixPath
+
+from scara_tui.workspace.folder import (
+    POINTS_FILE,
+    PROGRAM_SUFFIX,
+    RESULTS_FOLDER,
+    ROBOT_FILE,
+    WORKCELL_FILE,
+    Workspace,
+    WorkspaceError,
+)
+
+#: Longest file shown in the preview pane (characters).
+PREVIEW_CHARS = 20_000
+
+KINDS = ("folder", "program", "points", "robot", "workcell", "result", "text", "other",
+         "outside link")
+
+_NEW_PROGRAM = """' {name}
+' Points come from points.yaml (taught in TEACH); units: mm, degrees.
+SPEED 50
+HOME
+"""
+
+_REASONS = {
+    errno.EACCES: "permission denied",
+    errno.EPERM: "the system does not allow it (permission)",
+    errno.ENOSPC: "the disk is full",
+    errno.EDQUOT: "the disk quota is exhausted",
+    errno.EROFS: "the file system is read-only",
+    errno.EEXIST: "a file with that name already exists",
+    errno.ENOENT: "it does not exist (any more)",
+    errno.ENOTEMPTY: "the folder is not empty",
+    errno.EISDIR: "it is a folder",
+    errno.ENOTDIR: "it is not a folder",
+    errno.ENAMETOOLONG: "the name is too long",
+    errno.EBUSY: "it is in use",
+    errno.EIO: "an input/output error occurred on the disk",
+}
+
+
+def plain_reason(exc: OSError) -> str:
+    """What an OSError means, in words a user can act on."""
+    if exc.errno in _REASONS:
+        return _REASONS[exc.errno]
+    return (exc.strerror or str(exc)).lower()
+
+
+def _failure(action: str, name: str, exc: OSError) -> WorkspaceError:
+    return WorkspaceError(f"cannot {action} {name}: {plain_reason(exc)}")
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One row of the file manager.
+
+    Attributes
+    ----------
+    name : str
+        The file or folder name.
+    relative : str
+        Path relative to the workspace (POSIX separators).
+    kind : str
+        One of :data:`KINDS`.
+    size : int or None
+        Bytes (files only).
+    modified : float or None
+        Modification time, seconds since the epoch.
+    """
+
+    name: str
+    relative: str
+    kind: str
+    size: int | None
+    modified: float | None
+
+    @property
+    def is_folder(self) -> bool:
+        return self.kind == "folder"
+
+    @property
+    def usable(self) -> bool:
+        """False for links that lead outside the workspace."""
+        return self.kind != "outside link"
+
+
+def classify(relative: str | PurePosixPath, is_folder: bool = False) -> str:
+    """The kind of a workspace file from its name and place."""
+    if is_folder:
+        return "folder"
+    path = PurePosixPath(relative)
+    name = path.name.lower()
+    if name.endswith(PROGRAM_SUFFIX):
+        return "program"
+    if name == POINTS_FILE or name.endswith(".points.yaml"):
+        return "points"
+    if name == ROBOT_FILE or name.endswith(".robot.yaml"):
+        return "robot"
+    if name == WORKCELL_FILE or name.endswith(".workcell.yaml"):
+        return "workcell"
+    if path.parts[:1] == (RESULTS_FOLDER,) or name.endswith((".json", ".csv", ".svg")):
+        return "result"
+    if name.endswith((".yaml", ".yml", ".txt", ".md")):
+        return "text"
+    return "other"
+
+
+def _folder_path(workspace: Workspace, folder: str) -> Path:
+    path = workspace.resolve(folder) if folder else workspace.folder
+    if not path.is_dir():
+        raise WorkspaceError(f"{folder or '.'}: is not a folder in the workspace")
+    return path
+
+
+def list_folder(workspace: Workspace, folder: str = "") -> list[Entry]:
+    """The entries of a workspace folder: folders first, then files, by name.
+
+    Hidden entries (names starting with ``.``, e.g. recovery files and temporary files of
+    atomic saves) are left out. Links leading outside the workspace are listed with kind
+    ``"outside link"`` and cannot be used.
+    """
+    base = _folder_path(workspace, folder)
+    entries: list[Entry] = []
+    try:
+        children = list(os.scandir(base))
+    except OSError as exc:
+        raise _failure("list", folder or "the workspace", exc) from None
+    for child in children:
+        if child.name.startswith("."):
+            continue
+        relative = f"{folder}/{child.name}" if folder else child.name
+        try:
+            workspace.resolve(relative)
+        except WorkspaceError:
+            entries.append(Entry(child.name, relative, "outside link", None, None))
+            continue
+        try:
+            info = os.stat(child.path)
+        except OSError:
+            entries.append(Entry(child.name, relative, "other", None, None))
+            continue
+        is_folder = child.is_dir()
+        entries.append(Entry(child.name, relative, classify(relative, is_folder),
+                             None if is_folder else info.st_size, info.st_mtime))
+    entries.sort(key=lambda e: (not e.is_folder, e.name.lower()))
+    return entries
+
+
+def check_name(name: str) -> str:
+    """A new file name, stripped; refuses names that are not one plain file name.
+
+    Raises
+    ------
+    WorkspaceError
+        For empty names, ``.``/``..``, separators, leading dots, control characters.
+    """
+    name = name.strip()
+    if not name:
+        raise WorkspaceError("the name is empty")
+    if name in (".", ".."):
+        raise WorkspaceError(f"'{name}' is not a file name")
+    if "/" in name or "\\" in name:
+        raise WorkspaceError(f"'{name}': give a plain file name, without folders or '/'")
+    if name.startswith("."):
+        raise WorkspaceError(f"'{name}': names starting with '.' are hidden and not allowed")
+    if any(not ch.isprintable() for ch in name):
+        raise WorkspaceError(f"{name!r}: the name contains control characters")
+    if len(name.encode("utf-8")) > 255:
+        raise WorkspaceError("the name is too long (at most 255 bytes)")
+    return name
+
+
+def _inside(workspace: Workspace, relative: str) -> Path:
+    """The path of ``relative`` as named (a link stays a link), after checking it stays inside."""
+    workspace.resolve(relative)
+    return workspace.folder / relative
+
+
+def parent_folder(relative: str) -> str:
+    """The folder holding ``relative`` ("" for the workspace itself)."""
+    parent = str(PurePosixPath(relative).parent)
+    return "" if parent == "." else parent
+
+
+def _target(workspace: Workspace, folder_relative: str, name: str) -> tuple[str, Path]:
+    name = check_name(name)
+    relative = f"{folder_relative}/{name}" if folder_relative else name
+    path = _inside(workspace, relative)
+    if path.exists() or path.is_symlink():
+        raise WorkspaceError(f"{relative}: a file with that name already exists")
+    return relative, path
+
+
+def new_file(workspace: Workspace, folder: str, name: str, text: str | None = None) -> Path:
+    """Create a new file (``.prg`` added to names without a suffix) and return its path.
+
+    A new program gets a short commented template unless ``text`` is given.
+    """
+    name = check_name(name)
+    if "." not in name:
+        name += PROGRAM_SUFFIX
+    _folder_path(workspace, folder)
+    relative, path = _target(workspace, folder, name)
+    if text is None:
+        text = _NEW_PROGRAM.format(name=name) if name.endswith(PROGRAM_SUFFIX) else ""
+    try:
+        with open(path, "x", encoding="utf-8", newline="") as handle:
+            handle.write(text)
+    except OSError as exc:
+        try:
+            if path.exists() and path.stat().st_size == 0 and text:
+                path.unlink()
+        except OSError:
+            pass
+        raise _failure("create", relative, exc) from None
+    return path
+
+
+def source_suffix(name: str) -> str:
+    """The whole suffix of a file name (``.robot.yaml`` for ``fara.robot.yaml``; "" for none)."""
+    stem, dot, rest = name.lstrip(".").partition(".")
+    return f".{rest}" if dot and stem and rest else ""
+
+
+def copy_file(workspace: Workspace, relative: str, new_name: str) -> Path:
+    """Copy a file (or a folder with its contents) beside itself under a new name.
+
+    A file copied under a name without a suffix keeps the source's suffix (all of it:
+    ``fara.robot.yaml`` copied as ``mine`` becomes ``mine.robot.yaml``), as New adds ``.prg``.
+    """
+    source = workspace.resolve(relative)
+    if not source.exists():
+        raise WorkspaceError(f"{relative}: it does not exist (any more)")
+    new_name = check_name(new_name)
+    if not source.is_dir() and "." not in new_name:
+        new_name += source_suffix(source.name)
+    _target_relative, target = _target(workspace, parent_folder(relative), new_name)
+    try:
+        if source.is_dir():
+            shutil.copytree(source, target, symlinks=True)
+        else:
+            shutil.copy2(source, target)
+    except OSError as exc:
+        raise _failure("copy", relative, exc) from None
+    except shutil.Error as exc:  # copytree collects per-file errors
+        raise WorkspaceError(f"cannot copy {relative}: {exc.args[0][0][2] if exc.args and exc.args[0] else exc}") from None
+    return target
+
+
+def rename_file(workspace: Workspace, relative: str, new_name: str) -> Path:
+    """Rename a file or folder in place (same folder)."""
+    source = _inside(workspace, relative)
+    if not (source.exists() or source.is_symlink()):
+        raise WorkspaceError(f"{relative}: it does not exist (any more)")
+    _target_relative, target = _target(workspace, parent_folder(relative), new_name)
+    try:
+        os.rename(source, target)
+    except OSError as exc:
+        raise _failure("rename", relative, exc) from None
+    return target
+
+
+def delete_file(workspace: Workspace, relative: str) -> None:
+    """Delete a file, or a folder with everything in it (links inside are removed, not followed)."""
+    if not relative or relative in (".", "/"):
+        raise WorkspaceError("the workspace folder itself cannot be deleted")
+    path = _inside(workspace, relative)
+    if path.resolve() == workspace.folder:
+        raise WorkspaceError("the workspace folder itself cannot be deleted")
+    try:
+        if path.is_dir() and not path.is_symlink():
+            shutil.rmtree(path)
+        else:
+            path.unlink()
+    except FileNotFoundError:
+        raise WorkspaceError(f"cannot delete {relative}: it does not exist (any more)") from None
+    except OSError as exc:
+        raise _failure("delete", relative, exc) from None
+
+
+def describe_contents(workspace: Workspace, relative: str) -> str:
+    """What a delete would remove, for the confirmation: ``"demo.prg (1.2 kB)"``, ``"results/ (3 files)"``."""
+    path = workspace.resolve(relative)
+    if path.is_dir():
+        count = sum(len(files) for _root, _dirs, files in os.walk(path))
+        return f"the folder {relative}/ and the {count} file(s) in it"
+    try:
+        size = path.stat().st_size
+    except OSError:
+        return relative
+    return f"{relative} ({format_size(size)})"
+
+
+def format_size(size: int | None) -> str:
+    """``"512 B"``, ``"1.2 kB"``, ``"3.4 MB"``."""
+    if size is None:
+        return ""
+    if size < 1000:
+        return f"{size} B"
+    if size < 1_000_000:
+        return f"{size / 1000:.1f} kB"
+    return f"{size / 1_000_000:.1f} MB"
+
+
+def read_text(workspace: Workspace, relative: str) -> str:
+    """The whole text of a workspace file (for the editor).
+
+    Raises
+    ------
+    WorkspaceError
+        For folders, binary files, unreadable or missing files.
+    """
+    path = workspace.resolve(relative)
+    if path.is_dir():
+        raise WorkspaceError(f"{relative}: is a folder, not a file")
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise _failure("read", relative, exc) from None
+    if b"\x00" in data[:8192]:
+        raise WorkspaceError(f"{relative}: is a binary file, not text")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError:
+        raise WorkspaceError(f"{relative}: is not a UTF-8 text file") from None
+
+
+def preview(workspace: Workspace, relative: str) -> str:
+    """A text preview of a file or folder for the SHOW pane (never raises for file content)."""
+    path = workspace.resolve(relative)
+    if path.is_dir():
+        entries = list_folder(workspace, relative)
+        if not entries:
+            return f"{relative}/ is empty"
+        return "\n".join(f"{e.name}{'/' if e.is_folder else ''}  {format_size(e.size)}" for e in entries)
+    try:
+        with open(path, "rb") as handle:
+            data = handle.read(PREVIEW_CHARS + 1)
+    except OSError as exc:
+        return f"cannot read {relative}: {plain_reason(exc)}"
+    if b"\x00" in data[:8192]:
+        return f"{relative}: binary file, {format_size(path.stat().st_size)}"
+    text = data[:PREVIEW_CHARS].decode("utf-8", errors="replace")
+    if len(data) > PREVIEW_CHARS:
+        text += "\n… (preview truncated)"
+    return text
