@@ -9,8 +9,9 @@ import time
 from pathlib import Path
 
 from scara_tui.engine import load_robot
-from scara_tui.language.interpreter import Interpreter, simulate_plan
+from scara_tui.language.interpreter import Interpreter
 from scara_tui.language.parser import parse
+from scara_tui.runs.simulation import simulate_plan
 
 ROOT = Path(__file__).resolve().parents[1]
 

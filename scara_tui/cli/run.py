@@ -38,12 +38,11 @@ from scara_tui.cli.headless import (
 from scara_tui.core.errors import ScaraError
 from scara_tui.core.fileio import atomic_write_text
 from scara_tui.engine import ControllerConfig, evaluate
-from scara_tui.engine.errors import SimulationError
 from scara_tui.engine.evaluate import Evaluation
 from scara_tui.engine.result import JOINT_NAMES, SimulationResult
-from scara_tui.language.diagnostics import Diagnostic, ProgramError
-from scara_tui.language.interpreter import Plan, simulate_plan
+from scara_tui.language.interpreter import Plan
 from scara_tui.language.points import Point
+from scara_tui.runs.simulation import simulate_plan
 
 HELP = "plan, simulate and evaluate a robot program headless (for CI)"
 SCHEMA = "scara-tui/run-report/1"
@@ -157,10 +156,6 @@ def _run(args: argparse.Namespace, out: Output, err: Output) -> int:
     started = clock.perf_counter()
     try:
         result = simulate_plan(plan, controller, dt=args.dt, limits=limits, progress=progress)
-    except SimulationError as exc:
-        line = plan.line_at(exc.time) if exc.time is not None else None
-        raise ProgramError([Diagnostic(loaded.name, line or 0, 0, f"the simulation failed: {exc}")],
-                           plan.source) from None
     finally:
         progress.close()
     elapsed = clock.perf_counter() - started

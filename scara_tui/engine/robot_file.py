@@ -13,7 +13,6 @@ from pathlib import Path
 
 import numpy as np
 
-from scara_tui.core.errors import RobotFileError
 from scara_tui.core.fileio import Fields, load_yaml_file, load_yaml_text
 from scara_tui.engine.robot import Joint, LinkInertia, Robot
 

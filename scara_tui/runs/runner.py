@@ -24,10 +24,11 @@ from scara_tui.core.units import pose_to_human
 from scara_tui.engine.batch import SimulationCancelled
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.engine.evaluate import Evaluation, evaluate
-from scara_tui.language.interpreter import Interpreter, Plan, simulate_plan
+from scara_tui.language.interpreter import Interpreter, Plan
 from scara_tui.language.points import DEFAULT_POINTS_FILE
 from scara_tui.language.tokens import FUNCTIONS, RESERVED, STATEMENTS
 from scara_tui.runs.playback import Marker
+from scara_tui.runs.simulation import simulate_plan
 
 #: A run or command stopped on request (the engine's exception: a ScaraError).
 RunCancelled = SimulationCancelled

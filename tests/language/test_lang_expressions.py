@@ -3,13 +3,10 @@ point arithmetic, functions in degrees, and located errors."""
 
 from __future__ import annotations
 
-import math
-
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from scara_tui.language import ast
 from scara_tui.language.expressions import EvaluationError, evaluate
 from scara_tui.language.parser import parse
 from scara_tui.language.points import Point

@@ -1,0 +1,74 @@
+"""Simulating a plan: the one step from the language's plan to the engine's result, shared by
+PROGRAM, EVALUATE's rerun and ``scara-tui run``.
+
+A diverging simulation becomes a :class:`~scara_tui.language.diagnostics.ProgramError` at
+the program line that was running at that moment, so every front end shows it the same way.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+from scara_tui.engine.batch import SimulationCancelled
+from scara_tui.engine.control import ControllerConfig
+from scara_tui.engine.errors import SimulationError
+from scara_tui.engine.result import SimulationResult
+from scara_tui.engine.simulate import simulate
+from scara_tui.language.diagnostics import Diagnostic, ProgramError
+from scara_tui.language.interpreter import Plan
+from scara_tui.language.limits import OPTION_OF, Limits
+
+ProgressFn = Callable[[float], None]
+CancelFn = Callable[[], bool]
+
+
+def simulate_plan(plan: Plan, controller: ControllerConfig | None = None, *, dt: float = 1e-3,
+                  limits: Limits = Limits(), progress: ProgressFn | None = None,
+                  cancel: CancelFn | None = None) -> SimulationResult:
+    """Run a plan through the engine's dynamic simulation.
+
+    Parameters
+    ----------
+    plan : Plan
+    controller : ControllerConfig, optional
+        Default: the engine's default controller.
+    dt : float
+        Control and integration step (s).
+    limits : Limits
+        ``max_steps`` bounds duration / dt.
+    progress, cancel : callable, optional
+        Called with the fraction done; asked whether to stop.
+
+    Returns
+    -------
+    SimulationResult
+
+    Raises
+    ------
+    ProgramError
+        When the plan has no motion, would need more than ``limits.max_steps`` steps, or the
+        simulation diverged (at the line running then).
+    SimulationCancelled
+        When ``cancel`` returned True.
+    """
+    if plan.trajectory is None or plan.duration <= 0.0:
+        raise ProgramError([Diagnostic(plan.file, 0, 0, "the program moves nothing; there is nothing to simulate",
+                                       "add a MOVE, GO, JUMP, HOME or DELAY")], plan.source)
+    if not (dt > 0 and math.isfinite(dt)):
+        raise ProgramError([Diagnostic(plan.file, 0, 0, f"dt must be a positive time in seconds, got {dt!r}")])
+    steps = plan.duration / dt
+    if steps > limits.max_steps:
+        raise ProgramError([Diagnostic(
+            plan.file, 0, 0, f"simulating {plan.duration:.1f} s at dt = {dt:g} s needs {steps:.0f} steps, more "
+                             f"than the bound of {limits.max_steps}",
+            f"use a larger --dt or raise the bound with {OPTION_OF['max_steps']}")], plan.source)
+    try:
+        return simulate(plan.robot, plan.trajectory, controller or ControllerConfig(), dt=dt,
+                        q0=plan.q_start, payload_schedule=plan.payload_schedule, progress=progress, cancel=cancel)
+    except SimulationCancelled:
+        raise
+    except SimulationError as exc:
+        line = plan.line_at(exc.time) if exc.time is not None else None
+        raise ProgramError([Diagnostic(plan.file, line or 0, 0, f"the simulation failed: {exc}")],
+                           plan.source) from None
