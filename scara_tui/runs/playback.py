@@ -7,18 +7,25 @@ it from a timer at :data:`FRAME_RATE` frames per second; whatever the simulation
 tick shows one sample (the one at the cursor), so the animation runs at the frame rate and
 not at the integrator's rate.
 
+Wall time comes from the playback's ``clock`` (default :func:`time.monotonic`): ``tick()``
+without an argument advances by the clock's time since the last tick (or since ``play()``).
+Tests pass a clock they move by hand, so an animation advances exactly as far as they say,
+however busy the machine is.
+
 Example::
 
     pb = Playback.from_result(result, labels=[seg.label for seg in trajectory.segments])
     pb.play()
-    crossed = pb.tick(0.04)      # advance by 40 ms of wall time (x speed)
+    crossed = pb.tick()          # advance by the wall time since play() (x speed)
+    crossed = pb.tick(0.04)      # or by an explicit 40 ms of wall time
     pb.index, pb.segment, pb.line
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+import time as _time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -73,11 +80,15 @@ class Playback:
         Noted when playback passes their time.
     frame_rate : float
         Frames per second used by :meth:`step` (one step = one frame of real time).
+    clock : callable, optional
+        Returns the wall time in seconds (default :func:`time.monotonic`); :meth:`tick`
+        without an argument advances by how far it moved since the last tick or ``play()``.
     """
 
     def __init__(self, t: ArrayLike, segment: ArrayLike | None = None,
                  labels: Sequence[object] = (), markers: Sequence[Marker] = (),
-                 frame_rate: float = FRAME_RATE) -> None:
+                 frame_rate: float = FRAME_RATE,
+                 clock: Callable[[], float] = _time.monotonic) -> None:
         times = np.asarray(t, dtype=float).reshape(-1)
         if times.size == 0:
             raise ValueError("a playback needs at least one sample")
@@ -96,13 +107,16 @@ class Playback:
         self._time = self.start
         self.playing = False
         self._speed = 1.0
+        self.clock: Callable[[], float] = clock
+        self._last_clock: float | None = None
 
     @classmethod
     def from_result(cls, result: Any, labels: Sequence[object] = (),
-                    markers: Sequence[Marker] = (), frame_rate: float = FRAME_RATE) -> "Playback":
+                    markers: Sequence[Marker] = (), frame_rate: float = FRAME_RATE,
+                    clock: Callable[[], float] = _time.monotonic) -> "Playback":
         """A playback over a ``SimulationResult`` (uses its ``t`` and ``segment``)."""
         segment = getattr(result, "segment", None)
-        return cls(result.t, segment, labels, markers, frame_rate)
+        return cls(result.t, segment, labels, markers, frame_rate, clock=clock)
 
     # ------------------------------------------------------------------ state
     @property
@@ -181,10 +195,14 @@ class Playback:
 
     # -------------------------------------------------------------- controls
     def play(self) -> None:
-        """Start playing; from the start again when at the end."""
+        """Start playing; from the start again when at the end.
+
+        The clock's time now is where the next argument-less :meth:`tick` counts from (time
+        spent paused does not count)."""
         if self.at_end:
             self._time = self.start
         self.playing = self.duration > 0
+        self._last_clock = self.clock()
 
     def pause(self) -> None:
         self.playing = False
@@ -242,12 +260,19 @@ class Playback:
         smaller = [s for s in SPEED_STEPS if s < self._speed - 1e-12]
         return self.set_speed(smaller[-1] if smaller else MIN_SPEED)
 
-    def tick(self, wall_seconds: float) -> list[Marker]:
+    def tick(self, wall_seconds: float | None = None) -> list[Marker]:
         """Advance while playing by ``wall_seconds`` x speed; stop at the end.
+
+        Without ``wall_seconds``, by the clock's time since the last argument-less tick (or
+        since :meth:`play`). Either way at most :data:`MAX_TICK` of wall time counts.
 
         Returns the markers passed on the way (time in (old, new]; at the very start, a
         marker at time 0 is included when playback starts there).
         """
+        if wall_seconds is None:
+            now = self.clock()
+            wall_seconds = 0.0 if self._last_clock is None else now - self._last_clock
+            self._last_clock = now
         if not self.playing:
             return []
         wall = min(max(float(wall_seconds), 0.0), MAX_TICK)
