@@ -7,8 +7,10 @@ Quick use::
     from scara_tui.language import parse, ProgramError, load_points
     program = parse(text, "demo.prg")          # raises ProgramError with every syntax error
 
-The interpreter (:class:`scara_tui.language.interpreter.Session`) compiles programs to
-motion plans with the engine's planners.
+The interpreter (:class:`scara_tui.language.interpreter.Interpreter`) compiles programs to
+motion plans (:class:`scara_tui.language.plan.Plan`) with the engine's planners; the compiler
+behind it is :mod:`scara_tui.language.compiler`, the state it keeps between command lines
+:mod:`scara_tui.language.state`.
 """
 
 from scara_tui.language.diagnostics import Diagnostic, ProgramError, format_diagnostic, format_diagnostics

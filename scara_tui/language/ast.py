@@ -1,7 +1,7 @@
 """The syntax tree of a robot program: immutable nodes that know their line and column.
 
 Expressions evaluate to a number or a point (see :mod:`scara_tui.language.expressions`);
-statements are executed by :mod:`scara_tui.language.interpreter`. Names are kept as written
+statements are executed by :mod:`scara_tui.language.compiler`. Names are kept as written
 (``name``) and compared by their upper-case ``key``.
 """
 

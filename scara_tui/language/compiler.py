@@ -1,0 +1,469 @@
+"""The compiler: executes a program's statements into a :class:`~scara_tui.language.plan.Plan`.
+
+:func:`compile_program` walks the syntax tree statement by statement (a ``do_<Statement>``
+method each), evaluating expressions against the :class:`~scara_tui.language.state.ProgramState`
+it changes, and calls the engine's planners for every motion: MOVE (straight lines, blended
+under CP ON), GO and HOME (joint moves), JUMP (arches) and DELAY (dwells). Each planning error
+becomes a diagnostic at the statement's line, with a hint from :mod:`scara_tui.language.hints`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from scara_tui.core.errors import ScaraError
+from scara_tui.engine.errors import PlanningError, UnreachableError
+from scara_tui.engine.robot import Robot
+from scara_tui.engine.trajectory import Trajectory, concatenate, dwell, joint_move, jump_move, linear_path
+from scara_tui.language import ast
+from scara_tui.language.diagnostics import Diagnostic, ProgramError
+from scara_tui.language.expressions import (
+    EvaluationError,
+    Value,
+    describe_value,
+    evaluate,
+    integer,
+    number,
+    point,
+)
+from scara_tui.language.hints import UNREACHABLE_HINTS, planning_hint
+from scara_tui.language.limits import OPTION_OF, Limits
+from scara_tui.language.plan import DisplayMarker, LogEntry, MotionTarget, PayloadChange, Plan
+from scara_tui.language.points import Point, format_number, load_points
+from scara_tui.language.state import ProgramState
+
+#: Sanity bounds of SPEEDS / ACCELS (the planners check the joints' own limits).
+MAX_SPEEDS_MM_S = 5000.0
+MAX_ACCELS_MM_S2 = 100_000.0
+MAX_PAYLOAD_KG = 1000.0
+#: Coordinates beyond these are refused before any kinematics (mm, degrees).
+MAX_COORDINATE_MM = 100_000.0
+MAX_ROLL_DEG = 100_000.0
+
+
+def compile_program(program: ast.Program, state: ProgramState, *, robot: Robot, limits: Limits,
+                    folder: Path | None) -> Plan:
+    """Execute ``program`` from ``state`` into a plan; ``state`` ends as the program leaves it.
+
+    Parameters
+    ----------
+    program : ast.Program
+    state : ProgramState
+        Changed in place (pass a copy to keep the original).
+    robot : Robot
+        Its payload is the payload at the start (unless ``state`` says otherwise).
+    limits : Limits
+        Runaway bounds.
+    folder : Path or None
+        The program's folder (resolved): POINTS files are read from it, never outside it.
+
+    Raises
+    ------
+    ProgramError
+        The first planning or run-time error, at its statement.
+    """
+    run = Compilation(program, state, robot=robot, limits=limits, folder=folder)
+    try:
+        with np.errstate(all="ignore"):
+            run.block(program.statements)
+            run.flush(None)
+    except _Fail as failure:
+        raise ProgramError([failure.diag], program.source) from None
+    return run.plan()
+
+
+class _Fail(Exception):
+    def __init__(self, diag: Diagnostic) -> None:
+        self.diag = diag
+
+
+@dataclass
+class _PendingPath:
+    """Consecutive MOVEs collected under CP ON, planned as one blended path at the flush."""
+
+    poses: list[NDArray[np.float64]]
+    lines: list[int]
+    hand: str
+    first: ast.Statement
+    last_point: Point
+
+
+class Compilation:
+    """One execution of a program's statements into trajectory pieces (see :func:`compile_program`)."""
+
+    def __init__(self, program: ast.Program, state: ProgramState, *, robot: Robot, limits: Limits,
+                 folder: Path | None) -> None:
+        self.robot = robot
+        self.limits = limits
+        self.folder = folder
+        self.program = program
+        self.file = program.file
+        self.state = state
+        self.q_start = state.q.copy()
+        self.start_payload = state.payload
+        self.pieces: list[Trajectory] = []
+        self.time = 0.0
+        self.pending: _PendingPath | None = None
+        self.pending_logs: list[int] = []
+        self.log: list[LogEntry] = []
+        self.displays: list[DisplayMarker] = []
+        self.payloads: list[PayloadChange] = []
+        self.warnings: list[Diagnostic] = []
+        self.statements = 0
+        self.motions = 0
+        self.targets: list[MotionTarget] = []
+
+    # ------------------------------------------------------------ results
+    def plan(self) -> Plan:
+        trajectory = None
+        if self.pieces:
+            trajectory = self.pieces[0] if len(self.pieces) == 1 else concatenate(self.pieces)
+        mass, izz = self.start_payload
+        start_robot = self.robot.with_payload(mass, izz)
+        changes = tuple(self.payloads)
+        if changes and changes[0].time <= 0.0:
+            first_at_zero = [c for c in changes if c.time <= 0.0][-1]
+            start_robot = self.robot.with_payload(first_at_zero.mass, first_at_zero.izz)
+            changes = tuple(c for c in changes if c.time > 0.0)
+        return Plan(self.file, self.program.source, trajectory, start_robot, self.q_start,
+                    self.state.q.copy(), changes, tuple(self.displays), tuple(self.log),
+                    tuple(self.warnings), self.statements, self.motions, tuple(self.targets))
+
+    # ---------------------------------------------------------- utilities
+    def fail(self, node: ast.Node, message: str, hint: str | None = None, length: int = 1) -> _Fail:
+        return _Fail(Diagnostic(self.file, node.line, node.column, message, hint, length=length))
+
+    def hand(self) -> str:
+        return self.robot.hand_of(self.state.q)
+
+    def here(self, node: ast.Here | None = None) -> Point:
+        if self.pending is not None:
+            return self.pending.last_point
+        pose = self.robot.fk(self.state.q)
+        q = self.state.q
+        pose[3] = q[0] + q[1] - q[3]
+        return Point.from_pose_si(pose, self.hand())  # type: ignore[arg-type]
+
+    # Environment protocol of expressions.evaluate
+    def lookup(self, node: ast.Name) -> Value:
+        return self.state.lookup(node, self.folder)
+
+    def pallet_point(self, node: ast.Call, number_: int, column: int, row: int | None) -> Point:
+        return self.state.pallet_point(node, number_, column, row)
+
+    def evaluating(self, fn: Callable[[], object]) -> object:
+        try:
+            return fn()
+        except EvaluationError as exc:
+            raise _Fail(Diagnostic(self.file, exc.node.line, exc.node.column, exc.message, exc.hint)) from None
+
+    def num(self, expr: ast.Expr, what: str) -> float:
+        return self.evaluating(lambda: number(expr, self, what))  # type: ignore[return-value]
+
+    def pt(self, expr: ast.Expr, what: str) -> Point:
+        value: Point = self.evaluating(lambda: point(expr, self, what))  # type: ignore[assignment]
+        if max(abs(value.x), abs(value.y), abs(value.z)) > MAX_COORDINATE_MM or abs(value.roll) > MAX_ROLL_DEG:
+            raise self.fail(expr, f"{what} {value.describe()} is far outside any robot's workspace",
+                            f"coordinates are in mm (at most {format_number(MAX_COORDINATE_MM)}) and degrees")
+        return value
+
+    def count_statement(self, node: ast.Node) -> None:
+        self.statements += 1
+        if self.statements > self.limits.max_statements:
+            raise self.fail(node, f"the program executes more than {self.limits.max_statements} statements "
+                                  f"(a runaway loop?)",
+                            f"raise the bound with {OPTION_OF['max_statements']} if this is intended")
+
+    def count_motion(self, node: ast.Node, count: int = 1) -> None:
+        self.motions += count
+        if self.motions > self.limits.max_moves:
+            raise self.fail(node, f"the program plans more than {self.limits.max_moves} motions",
+                            f"raise the bound with {OPTION_OF['max_moves']} if this is intended")
+
+    def add_target(self, st: ast.Statement, node: ast.Expr | None, target: Point) -> None:
+        name = node.name if isinstance(node, ast.Name) else None
+        self.targets.append(MotionTarget(st.line, name, target))
+
+    def add_piece(self, node: ast.Node, piece: Trajectory) -> None:
+        self.pieces.append(piece)
+        self.time += float(piece.duration)
+        self.state.q = piece.end_q()
+        if self.time > self.limits.max_motion_time:
+            raise self.fail(node, f"the program plans more than {format_number(self.limits.max_motion_time)} s "
+                                  f"of motion ({self.time:.1f} s by this statement)",
+                            f"raise the bound with {OPTION_OF['max_motion_time']} if this is intended")
+
+    def planning(self, node: ast.Statement, what: str, fn: Callable[[], Trajectory]) -> Trajectory:
+        try:
+            return fn()
+        except UnreachableError as exc:
+            raise self.fail(node, f"{what}: {exc}", UNREACHABLE_HINTS.get(exc.reason), length=len(what.split()[0]))
+        except PlanningError as exc:
+            raise self.fail(node, f"{what}: {exc}", planning_hint(str(exc), what.startswith("MOVE")),
+                            length=len(what.split()[0]))
+
+    def ik(self, node: ast.Statement, what: str, target: Point, hand: str) -> NDArray[np.float64]:
+        try:
+            return self.robot.ik(target.pose_si(), hand, q_ref=self.state.q)  # type: ignore[arg-type]
+        except UnreachableError as exc:
+            hint = UNREACHABLE_HINTS.get(exc.reason)
+            raise self.fail(node, f"{what}: {target.describe()} cannot be reached: {exc}", hint,
+                            length=len(what.split()[0])) from None
+
+    # ---------------------------------------------------------- execution
+    def block(self, statements: Sequence[ast.Statement]) -> None:
+        for st in statements:
+            self.count_statement(st)
+            self.execute(st)
+
+    def execute(self, st: ast.Statement) -> None:
+        method = getattr(self, "do_" + type(st).__name__)
+        method(st)
+
+    def warn(self, node: ast.Node, message: str, hint: str | None = None, length: int = 1) -> None:
+        if len(self.warnings) < 100 and not any(w.line == node.line and w.message == message for w in self.warnings):
+            self.warnings.append(Diagnostic(self.file, node.line, node.column, message, hint, "warning", length))
+
+    def do_Assign(self, st: ast.Assign) -> None:
+        value = self.evaluating(lambda: evaluate(st.value, self))
+        if st.key in self.state.file_points:
+            self.state.file_points.discard(st.key)
+            taught = self.state.values[st.key][0]
+            self.warn(st, f"{st.name} = ... replaces the taught point {taught} from {self.state.points_source}",
+                      "give the computed point another name", length=len(st.name))
+        self.state.values[st.key] = (st.name, value)  # type: ignore[assignment]
+
+    def do_Move(self, st: ast.Move) -> None:
+        targets = [self.pt(t, "a MOVE target") for t in st.targets]
+        self.count_motion(st, len(targets))
+        hand = self.pending.hand if self.pending is not None else self.hand()
+        for node, target in zip(st.targets, targets):
+            if target.hand is not None and target.hand != hand:
+                raise self.fail(node, f"MOVE cannot change the arm from the {hand} hand to the {target.hand} "
+                                      f"hand on a straight line",
+                                "use GO or JUMP to change hands, then MOVE")
+            if not (self.robot.ik_mask(target.pose_si(), hand)[1] == 0):
+                self.ik(st, "MOVE", target, hand)
+        poses = [t.pose_si() for t in targets]
+        if self.pending is None:
+            start = self.robot.fk(self.state.q)
+            self.pending = _PendingPath([start], [], hand, st, targets[-1])
+        self.pending.poses.extend(poses)
+        self.pending.lines.extend([st.line] * len(poses))
+        self.pending.last_point = targets[-1].with_hand(hand)  # type: ignore[arg-type]
+        for node, target in zip(st.targets, targets):
+            self.add_target(st, node, target.with_hand(hand))  # type: ignore[arg-type]
+        if not self.state.cp:
+            self.flush(st)
+
+    def flush(self, st: ast.Statement | None) -> None:
+        """Plan the MOVEs collected so far (one blended path)."""
+        pending = self.pending
+        if pending is None:
+            return
+        self.pending = None
+        s = self.state
+        first_line = pending.first.line
+        last_line = pending.lines[-1]
+        what = "MOVE" if first_line == last_line else f"MOVE (the blended path of lines {first_line}-{last_line})"
+        piece = self.planning(pending.first, what, lambda: linear_path(
+            self.robot, np.array(pending.poses), hand=pending.hand, q_start=s.q,
+            speed=s.speeds_mm_s / 1000.0, accel=s.accels_mm_s2 / 1000.0, label=list(pending.lines)))
+        self.add_piece(pending.first, piece)
+        for index in self.pending_logs:
+            entry = self.log[index]
+            self.log[index] = LogEntry(self.time, entry.line, entry.text)
+        self.pending_logs.clear()
+
+    def do_Go(self, st: ast.Go) -> None:
+        self.flush(st)
+        target = self.pt(st.target, "the GO target")
+        self.count_motion(st)
+        hand = target.hand or self.hand()
+        q_goal = self.ik(st, "GO", target, hand)
+        s = self.state
+        self.add_target(st, st.target, target.with_hand(hand))  # type: ignore[arg-type]
+        self.add_piece(st, self.planning(st, "GO", lambda: joint_move(
+            self.robot, s.q, q_goal, speed_fraction=s.speed_pct / 100.0,
+            accel_fraction=s.accel_pct / 100.0, label=st.line)))
+
+    def do_Jump(self, st: ast.Jump) -> None:
+        self.flush(st)
+        target = self.pt(st.target, "the JUMP target")
+        s = self.state
+        limz = self.num(st.limz, "LIMZ") if st.limz is not None else self.state.limz(self.robot)
+        self.count_motion(st)
+        hand = target.hand or self.hand()
+        self.ik(st, "JUMP", target, hand)
+        here = self.here()
+        top = self.robot.z_range[1] * 1000.0
+        if limz > top + 1e-6:
+            raise self.fail(st.limz or st, f"LIMZ {format_number(limz)} mm is above the top of the quill's "
+                                           f"stroke ({format_number(top)} mm)", f"use LIMZ {format_number(top)} or lower")
+        highest = max(here.z, target.z)
+        if limz < highest - 1e-6:
+            which = "the start" if here.z >= target.z else "the target"
+            raise self.fail(st.limz or st, f"LIMZ {format_number(limz)} mm is below {which} "
+                                           f"(z = {format_number(highest)} mm); JUMP rises to LIMZ first",
+                            f"raise LIMZ to at least {format_number(highest)} or use GO")
+        self.add_target(st, st.target, target.with_hand(hand))  # type: ignore[arg-type]
+        self.add_piece(st, self.planning(st, "JUMP", lambda: jump_move(
+            self.robot, s.q, target.pose_si(), hand=hand, clearance_z=limz / 1000.0,
+            speed_fraction=s.speed_pct / 100.0, accel_fraction=s.accel_pct / 100.0, label=st.line)))
+
+    def do_Home(self, st: ast.Home) -> None:
+        self.flush(st)
+        self.count_motion(st)
+        s = self.state
+        home = self.robot.home()
+        home_pose = self.robot.fk(home)
+        home_pose[3] = home[0] + home[1] - home[3]
+        self.add_target(st, None, Point.from_pose_si(home_pose, self.robot.hand_of(home)))
+        self.add_piece(st, self.planning(st, "HOME", lambda: joint_move(
+            self.robot, s.q, home, speed_fraction=s.speed_pct / 100.0,
+            accel_fraction=s.accel_pct / 100.0, label=st.line)))
+
+    def do_Setting(self, st: ast.Setting) -> None:
+        value = self.num(st.value, st.setting)
+        s = self.state
+        if st.setting in ("SPEED", "ACCEL"):
+            if not 0.0 < value <= 100.0:
+                raise self.fail(st.value, f"{st.setting} is a percentage of the robot's limits: more than 0, "
+                                          f"at most 100, got {format_number(value)}")
+            if st.setting == "SPEED":
+                s.speed_pct = value
+            else:
+                s.accel_pct = value
+        elif st.setting in ("SPEEDS", "ACCELS"):
+            bound = MAX_SPEEDS_MM_S if st.setting == "SPEEDS" else MAX_ACCELS_MM_S2
+            unit = "mm/s" if st.setting == "SPEEDS" else "mm/s²"
+            if not 0.0 < value <= bound:
+                raise self.fail(st.value, f"{st.setting} must be more than 0 and at most {format_number(bound)} "
+                                          f"{unit}, got {format_number(value)}")
+            self.flush(st)
+            if st.setting == "SPEEDS":
+                s.speeds_mm_s = value
+            else:
+                s.accels_mm_s2 = value
+        else:
+            lo, hi = (v * 1000.0 for v in self.robot.z_range)
+            if not lo - 1e-6 <= value <= hi + 1e-6:
+                raise self.fail(st.value, f"LIMZ {format_number(value)} mm is outside the quill's stroke "
+                                          f"({format_number(lo)} .. {format_number(hi)} mm)")
+            s.limz_mm = value
+
+    def do_Delay(self, st: ast.Delay) -> None:
+        seconds = self.num(st.seconds, "DELAY")
+        if seconds < 0:
+            raise self.fail(st.seconds, f"DELAY needs a time of 0 s or more, got {format_number(seconds)}")
+        if seconds > self.limits.max_motion_time:
+            raise self.fail(st.seconds, f"DELAY {format_number(seconds)} s is longer than the "
+                                        f"{format_number(self.limits.max_motion_time)} s a program may run",
+                            f"raise the bound with {OPTION_OF['max_motion_time']} if this is intended")
+        self.flush(st)
+        if seconds > 0:
+            self.add_piece(st, self.planning(st, "DELAY", lambda: dwell(
+                self.state.q, seconds, robot=self.robot, label=st.line)))
+
+    def do_Print(self, st: ast.Print) -> None:
+        parts = []
+        for item in st.items:
+            if isinstance(item, ast.Text):
+                parts.append(item.value)
+            else:
+                parts.append(describe_value(self.evaluating(lambda: evaluate(item, self))))  # type: ignore[arg-type]
+        if self.pending is not None:
+            self.pending_logs.append(len(self.log))
+        self.log.append(LogEntry(self.time, st.line, "".join(parts)))
+
+    def do_Display(self, st: ast.Display) -> None:
+        self.flush(st)
+        if not self.pieces:
+            self.warn(st, "DISPLAY before any motion has nothing to show", length=7)
+        self.displays.append(DisplayMarker(self.time, st.line, self.motions, self.here()))
+
+    def do_Payload(self, st: ast.Payload) -> None:
+        mass = self.num(st.mass, "the payload mass")
+        izz = self.num(st.izz, "the payload inertia") if st.izz is not None else 0.0
+        if not 0.0 <= mass <= MAX_PAYLOAD_KG:
+            raise self.fail(st.mass, f"the payload mass must be from 0 to {format_number(MAX_PAYLOAD_KG)} kg, "
+                                     f"got {format_number(mass)}")
+        if not 0.0 <= izz <= 100.0:
+            raise self.fail(st.izz or st, f"the payload inertia must be from 0 to 100 kg·m², got {format_number(izz)}")
+        self.flush(st)
+        self.state.payload = (mass, izz)
+        self.payloads.append(PayloadChange(self.time, st.line, mass, izz))
+
+    def do_ContinuousPath(self, st: ast.ContinuousPath) -> None:
+        if not st.on:
+            self.flush(st)
+        self.state.cp = st.on
+
+    def do_PointsFile(self, st: ast.PointsFile) -> None:
+        folder = self.folder
+        if folder is None:
+            raise self.fail(st, "POINTS needs a program folder; this program has none",
+                            "run the program from a file in its workspace")
+        relative = Path(st.path)
+        if not st.path or relative.is_absolute() or ".." in relative.parts:
+            raise self.fail(st, f"POINTS \"{st.path}\": name a file inside the program's folder "
+                                f"(no absolute path, no '..')")
+        path = (folder / relative).resolve()
+        if path != folder and folder not in path.parents:
+            raise self.fail(st, f"POINTS \"{st.path}\" leads outside the program's folder")
+        try:
+            loaded = load_points(path)
+        except ScaraError as exc:
+            hint = "check the file name (it is relative to the program's folder)" if not path.exists() else None
+            raise self.fail(st, f"POINTS: {exc}", hint, length=6) from None
+        self.state.replace_file_points(loaded, st.path)
+
+    def do_PalletDef(self, st: ast.PalletDef) -> None:
+        n = self.evaluating(lambda: integer(st.number, self, "the pallet number", 1, 16))
+        first = self.pt(st.first, "the pallet's first place")
+        row_end = self.pt(st.row_end, "the end of the pallet's first row")
+        column_end = self.pt(st.column_end, "the end of the pallet's first column")
+        columns = self.evaluating(lambda: integer(st.columns, self, "the number of columns", 1, 1000))
+        rows = self.evaluating(lambda: integer(st.rows, self, "the number of rows", 1, 1000))
+        self.state.pallets[n] = (first, row_end, column_end, columns, rows)  # type: ignore[index]
+
+    def do_For(self, st: ast.For) -> None:
+        start = self.num(st.start, "the loop's start")
+        stop = self.num(st.stop, "the loop's end")
+        step = self.num(st.step, "STEP") if st.step is not None else 1.0
+        if step == 0:
+            raise self.fail(st.step or st, "STEP 0 would loop forever", "use a positive or negative STEP")
+        span = (stop - start) / step   # may overflow to ±inf (never NaN: both are finite)
+        remaining = self.limits.max_statements - self.statements
+        if span < -1e-9:
+            iterations = 0
+        elif span >= remaining:   # more than allowed, and maybe too many to count exactly
+            raise self.fail(st, f"FOR {st.var} runs {_loop_count(span)} times: more than the "
+                                f"{self.limits.max_statements} statements a program may execute",
+                            f"raise the bound with {OPTION_OF['max_statements']} if this is intended", length=3)
+        else:
+            iterations = math.floor(span + 1e-9) + 1
+        if iterations * (len(st.body) + 1) > remaining:
+            raise self.fail(st, f"FOR {st.var} runs {iterations} times: more than the "
+                                f"{self.limits.max_statements} statements a program may execute",
+                            f"raise the bound with {OPTION_OF['max_statements']} if this is intended", length=3)
+        for k in range(iterations):
+            self.state.values[st.key] = (st.var, start + k * step)
+            self.block(st.body)
+            self.count_statement(st)
+        self.state.values[st.key] = (st.var, start + iterations * step)
+
+
+def _loop_count(span: float) -> str:
+    """How many times a loop spanning ``span`` steps runs, as a message says it."""
+    if not math.isfinite(span):
+        return "too many"
+    if span < 1e12:
+        return str(math.floor(span + 1e-9) + 1)
+    return f"about {span:.3g}"

@@ -1,0 +1,149 @@
+"""The plan a program compiles to: its trajectory and what happens along it.
+
+A :class:`Plan` is what :class:`~scara_tui.language.interpreter.Interpreter` returns for a
+program or a command line: the trajectory (segments labelled with source lines), the payload
+schedule, the DISPLAY markers, the PRINT log, the warnings and every motion's target. It is a
+plain value: the run service (:mod:`scara_tui.runs.simulation`) simulates it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from scara_tui.engine.robot import Robot
+from scara_tui.engine.trajectory import Trajectory
+from scara_tui.language.diagnostics import Diagnostic
+from scara_tui.language.points import Point
+
+
+@dataclass(frozen=True)
+class DisplayMarker:
+    """A DISPLAY statement: where the animation of the motion so far should be shown.
+
+    Attributes
+    ----------
+    time : float
+        Planned time (s) at which DISPLAY was reached.
+    line : int
+        Its source line.
+    motions : int
+        Motions planned before it.
+    position : Point
+        Where the tool is at ``time`` (mm, degrees, hand).
+    """
+
+    time: float
+    line: int
+    motions: int
+    position: Point
+
+
+@dataclass(frozen=True)
+class MotionTarget:
+    """Where a motion statement sends the tool: a MOVE via point, a GO, JUMP or HOME target.
+
+    Attributes
+    ----------
+    line : int
+        The statement's source line.
+    name : str or None
+        The point's name when the target was written as one (``GO P1``), else None.
+    position : Point
+        The target (mm, degrees, hand).
+    """
+
+    line: int
+    name: str | None
+    position: Point
+
+
+@dataclass(frozen=True)
+class LogEntry:
+    """A PRINT: its planned time (s), source line and text."""
+
+    time: float
+    line: int
+    text: str
+
+
+@dataclass(frozen=True)
+class PayloadChange:
+    """A PAYLOAD statement: from ``time`` (s) the tool carries ``mass`` kg, ``izz`` kg·m²."""
+
+    time: float
+    line: int
+    mass: float
+    izz: float
+
+
+@dataclass(frozen=True, eq=False)
+class Plan:
+    """A compiled program (or command line), ready to simulate.
+
+    Attributes
+    ----------
+    file : str
+        The program's name as given.
+    source : str
+        The program's text.
+    trajectory : Trajectory or None
+        The whole motion (None when the program moves nothing); each segment's ``label`` is
+        the source line of the statement that planned it.
+    robot : Robot
+        The robot with the payload it carries at t = 0.
+    q_start, q_end : ndarray (4,)
+        Joints at the start and at the end (SI).
+    payload_changes : tuple of PayloadChange
+        Every PAYLOAD after t = 0 (one at t = 0 is folded into ``robot``).
+    displays : tuple of DisplayMarker
+    log : tuple of LogEntry
+    warnings : tuple of Diagnostic
+    statements : int
+        Statements executed (loop iterations counted).
+    motions : int
+        Motions planned (each MOVE via point, GO, JUMP, HOME).
+    targets : tuple of MotionTarget
+        The target of every motion, in program order.
+    """
+
+    file: str
+    source: str
+    trajectory: Trajectory | None
+    robot: Robot
+    q_start: NDArray[np.float64]
+    q_end: NDArray[np.float64]
+    payload_changes: tuple[PayloadChange, ...]
+    displays: tuple[DisplayMarker, ...]
+    log: tuple[LogEntry, ...]
+    warnings: tuple[Diagnostic, ...]
+    statements: int
+    motions: int
+    targets: tuple[MotionTarget, ...] = ()
+
+    @property
+    def duration(self) -> float:
+        """Planned cycle time (s)."""
+        return 0.0 if self.trajectory is None else float(self.trajectory.duration)
+
+    @property
+    def payload_schedule(self) -> tuple[tuple[float, float, float], ...]:
+        """(t s, mass kg, izz kg·m²) for :func:`scara_tui.engine.simulate`."""
+        return tuple((c.time, c.mass, c.izz) for c in self.payload_changes)
+
+    def line_at(self, time: float) -> int | None:
+        """The source line whose motion is under way at ``time`` (s), or None."""
+        if self.trajectory is None:
+            return None
+        for seg in self.trajectory.segments:
+            if seg.start <= time <= seg.end and isinstance(seg.label, int):
+                return seg.label
+        return None
+
+    def segment_lines(self) -> tuple[int | None, ...]:
+        """Source line of each trajectory segment (index = ``SimulationResult.segment``)."""
+        if self.trajectory is None:
+            return ()
+        return tuple(s.label if isinstance(s.label, int) else None for s in self.trajectory.segments)
