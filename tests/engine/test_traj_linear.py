@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from scara_tui.engine import PlanningError, load_robot
 from scara_tui.engine.kinematics import wrap_angle
 from scara_tui.engine.trajectory import SINGULARITY_THRESHOLD, MotionArgumentError, linear_path
-from scara_tui.engine.trajectory.lspb import fastest_trapezoid
+from scara_tui.engine.trajectory.trapezoid import fastest_trapezoid
 
 ROBOT = load_robot()
 

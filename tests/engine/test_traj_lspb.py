@@ -10,14 +10,9 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from scara_tui.engine.trajectory.errors import MotionArgumentError
-from scara_tui.engine.trajectory.lspb import (
-    Piecewise,
-    fastest_trapezoid,
-    join,
-    merge,
-    plan_via_path,
-    stretched_trapezoid,
-)
+from scara_tui.engine.trajectory.piecewise import Piecewise, join, merge
+from scara_tui.engine.trajectory.trapezoid import fastest_trapezoid, stretched_trapezoid
+from scara_tui.engine.trajectory.via_path import plan_via_path
 
 GROUPS = ((0, 1, 2), (3,))
 

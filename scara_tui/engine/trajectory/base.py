@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from scara_tui.engine.errors import PlanningError
 from scara_tui.engine.trajectory.errors import MotionArgumentError
-from scara_tui.engine.trajectory.lspb import Piecewise
+from scara_tui.engine.trajectory.piecewise import Piecewise
 
 if TYPE_CHECKING:
     from scara_tui.engine.robot import Robot

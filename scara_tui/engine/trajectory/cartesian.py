@@ -21,7 +21,8 @@ from scara_tui.engine.trajectory.base import Segment, Trajectory
 from scara_tui.engine.trajectory.checks import check_trajectory, describe_pose
 from scara_tui.engine.trajectory.errors import MotionArgumentError
 from scara_tui.engine.trajectory.joint import check_joints
-from scara_tui.engine.trajectory.lspb import Piecewise, plan_via_path
+from scara_tui.engine.trajectory.piecewise import Piecewise
+from scara_tui.engine.trajectory.via_path import plan_via_path
 
 if TYPE_CHECKING:
     from scara_tui.engine.robot import Robot

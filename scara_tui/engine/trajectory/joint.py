@@ -10,7 +10,8 @@ from numpy.typing import ArrayLike, NDArray
 from scara_tui.engine.trajectory.base import Segment, Trajectory
 from scara_tui.engine.trajectory.checks import check_within_limits
 from scara_tui.engine.trajectory.errors import MotionArgumentError
-from scara_tui.engine.trajectory.lspb import Piecewise, fastest_trapezoid, merge, stretched_trapezoid
+from scara_tui.engine.trajectory.piecewise import Piecewise, merge
+from scara_tui.engine.trajectory.trapezoid import fastest_trapezoid, stretched_trapezoid
 
 if TYPE_CHECKING:
     from scara_tui.engine.robot import Robot

@@ -27,7 +27,8 @@ from scara_tui.engine.trajectory.base import Segment, Trajectory
 from scara_tui.engine.trajectory.checks import check_joint_accelerations, check_within_limits, describe_pose
 from scara_tui.engine.trajectory.errors import MotionArgumentError
 from scara_tui.engine.trajectory.joint import check_fraction, check_joints, synchronised_profile
-from scara_tui.engine.trajectory.lspb import Piecewise, fastest_trapezoid, join, merge
+from scara_tui.engine.trajectory.piecewise import Piecewise, join, merge
+from scara_tui.engine.trajectory.trapezoid import fastest_trapezoid
 
 if TYPE_CHECKING:
     from scara_tui.engine.robot import Robot
