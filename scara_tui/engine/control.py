@@ -26,6 +26,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from scara_tui.engine import kernel_layout as layout
 from scara_tui.engine.dynamics import lumped_parameters
 from scara_tui.engine.errors import SimulationError
 from scara_tui.engine.robot import LinkInertia, Robot
@@ -157,13 +158,11 @@ def computed_torque(robot: Robot, config: ControllerConfig, q: ArrayLike, qd: Ar
 
 
 # ----------------------------------------------------------------------- kernel parameter rows
-# Layout of the rows handed to the integration kernel (scara_tui.engine.integrate).
-PLANT_WIDTH = 22   # α−T, β, δ−T, 1/T, 1/M, g·M, viscous(4), coulomb(4), 1/ε(4), effort max(4)
-CONTROL_WIDTH = 33  # α, β, δ, T, M, g·M, Kp(4), Kv(4), flags(3), diag Ĥ(4), clip(4), bounds(8)
-
-
 def plant_row(robot: Robot) -> NDArray[np.float64]:
-    """The plant's parameters packed for the kernel, shape (PLANT_WIDTH,)."""
+    """The plant's parameters packed for the kernel, shape (PLANT_WIDTH,).
+
+    Layout and units: :mod:`scara_tui.engine.kernel_layout` (the ``P_`` offsets).
+    """
     from scara_tui.engine.dynamics import COULOMB_SMOOTHING, friction_coefficients
     p = lumped_parameters(robot)
     if p.tool_izz <= 0.0 or p.quill_mass <= 0.0:
@@ -171,10 +170,18 @@ def plant_row(robot: Robot) -> NDArray[np.float64]:
             f"robot {robot.name!r} cannot be simulated: the tool's rotary inertia "
             f"({p.tool_izz} kg·m²) and the quill's mass ({p.quill_mass} kg) must be positive")
     viscous, coulomb = friction_coefficients(robot)
-    return np.concatenate([
-        [p.alpha - p.tool_izz, p.beta, p.delta - p.tool_izz, 1.0 / p.tool_izz, 1.0 / p.quill_mass, p.weight],
-        viscous, coulomb, 1.0 / COULOMB_SMOOTHING, robot.effort_max,
-    ])
+    row = np.full(layout.PLANT_WIDTH, np.nan)
+    row[layout.P_ARM_ALPHA] = p.alpha - p.tool_izz
+    row[layout.P_BETA] = p.beta
+    row[layout.P_ARM_DELTA] = p.delta - p.tool_izz
+    row[layout.P_INV_TOOL_IZZ] = 1.0 / p.tool_izz
+    row[layout.P_INV_QUILL_MASS] = 1.0 / p.quill_mass
+    row[layout.P_WEIGHT] = p.weight
+    row[layout.per_joint(layout.P_VISCOUS)] = viscous
+    row[layout.per_joint(layout.P_COULOMB)] = coulomb
+    row[layout.per_joint(layout.P_INV_SMOOTHING)] = 1.0 / COULOMB_SMOOTHING
+    row[layout.per_joint(layout.P_EFFORT_MAX)] = robot.effort_max
+    return row
 
 
 def divergence_bounds(robot: Robot) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -186,14 +193,28 @@ def divergence_bounds(robot: Robot) -> tuple[NDArray[np.float64], NDArray[np.flo
 
 
 def control_row(robot: Robot, config: ControllerConfig) -> NDArray[np.float64]:
-    """The controller's model, gains and switches packed for the kernel, shape (CONTROL_WIDTH,)."""
+    """The controller's model, gains and switches packed for the kernel, shape (CONTROL_WIDTH,).
+
+    Layout and units: :mod:`scara_tui.engine.kernel_layout` (the ``C_`` offsets).
+    """
     model = controller_model(robot, config)
     p = lumped_parameters(model)
     kp, kv = config.gains()
-    flags = [float(config.compensate_inertia), float(config.compensate_bias), float(config.compensate_gravity)]
-    clip = robot.effort_max if config.saturate else np.full(4, np.inf)
     pos_bound, vel_bound = divergence_bounds(robot)
-    return np.concatenate([
-        [p.alpha, p.beta, p.delta, p.tool_izz, p.quill_mass, p.weight], kp, kv, flags,
-        constant_inertia_estimate(model), clip, pos_bound, vel_bound,
-    ])
+    row = np.full(layout.CONTROL_WIDTH, np.nan)
+    row[layout.C_ALPHA] = p.alpha
+    row[layout.C_BETA] = p.beta
+    row[layout.C_DELTA] = p.delta
+    row[layout.C_TOOL_IZZ] = p.tool_izz
+    row[layout.C_QUILL_MASS] = p.quill_mass
+    row[layout.C_WEIGHT] = p.weight
+    row[layout.per_joint(layout.C_KP)] = kp
+    row[layout.per_joint(layout.C_KV)] = kv
+    row[layout.C_COMP_INERTIA] = float(config.compensate_inertia)
+    row[layout.C_COMP_BIAS] = float(config.compensate_bias)
+    row[layout.C_COMP_GRAVITY] = float(config.compensate_gravity)
+    row[layout.per_joint(layout.C_INERTIA_DIAG)] = constant_inertia_estimate(model)
+    row[layout.per_joint(layout.C_CLIP)] = robot.effort_max if config.saturate else np.inf
+    row[layout.per_joint(layout.C_POS_BOUND)] = pos_bound
+    row[layout.per_joint(layout.C_VEL_BOUND)] = vel_bound
+    return row

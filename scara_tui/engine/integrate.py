@@ -13,8 +13,9 @@ pure-Python scalar closed form needs ~70-85 ms for the 10 s / 1 ms run before an
 robot-step (target 0.5). This kernel: ~0.3 µs per step for one robot, ~0.33 µs per robot-step
 in a batch of 1000; compiling takes ~2 s once, loading from the cache ~0.2 s.
 
-The kernel works on packed parameter rows, see :func:`scara_tui.engine.control.plant_row` and
-:func:`scara_tui.engine.control.control_row` for their layout. Per step k (time t_k = k·dt):
+The kernel works on packed parameter rows (:func:`scara_tui.engine.control.plant_row`,
+:func:`scara_tui.engine.control.control_row`), read by the offsets named in
+:mod:`scara_tui.engine.kernel_layout`. Per step k (time t_k = k·dt):
 
 1. the controller computes τ_k from the state at t_k and the reference sampled at t_k;
 2. τ_k as commanded is recorded, then clipped at the actuator limits (when the row says so)
@@ -33,6 +34,38 @@ import time
 import numpy as np
 from numba import njit
 
+from scara_tui.engine import kernel_layout
+from scara_tui.engine.kernel_layout import (
+    C_ALPHA,
+    C_BETA,
+    C_CLIP,
+    C_COMP_BIAS,
+    C_COMP_GRAVITY,
+    C_COMP_INERTIA,
+    C_DELTA,
+    C_INERTIA_DIAG,
+    C_KP,
+    C_KV,
+    C_POS_BOUND,
+    C_QUILL_MASS,
+    C_TOOL_IZZ,
+    C_VEL_BOUND,
+    C_WEIGHT,
+    CONTROL_WIDTH,
+    FINGERPRINT,
+    P_ARM_ALPHA,
+    P_ARM_DELTA,
+    P_BETA,
+    P_COULOMB,
+    P_EFFORT_MAX,
+    P_INV_QUILL_MASS,
+    P_INV_SMOOTHING,
+    P_INV_TOOL_IZZ,
+    P_VISCOUS,
+    P_WEIGHT,
+    PLANT_WIDTH,
+)
+
 
 @njit(cache=True)
 def _tanh(x):  # pragma: no cover - compiled
@@ -43,31 +76,34 @@ def _tanh(x):  # pragma: no cover - compiled
 @njit(cache=True)
 def _accel(q2, v1, v2, v3, v4, t1, t2, t3, t4, p):  # pragma: no cover - compiled
     """Plant accelerations (4 floats) at joint-2 angle q2 and rates v under efforts t."""
-    beta = p[1]
+    beta = p[P_BETA]
     c2 = math.cos(q2)
     bs = beta * math.sin(q2)
-    r4 = t4 - p[9] * v4 - p[13] * _tanh(v4 * p[17])
-    r1 = t1 + bs * (2.0 * v1 + v2) * v2 - p[6] * v1 - p[10] * _tanh(v1 * p[14]) + r4
-    r2 = t2 - bs * v1 * v1 - p[7] * v2 - p[11] * _tanh(v2 * p[15]) + r4
-    a = p[0] + 2.0 * beta * c2
-    b = p[2] + beta * c2
-    d = p[2]
+    r4 = t4 - p[P_VISCOUS + 3] * v4 - p[P_COULOMB + 3] * _tanh(v4 * p[P_INV_SMOOTHING + 3])
+    r1 = (t1 + bs * (2.0 * v1 + v2) * v2 - p[P_VISCOUS] * v1 - p[P_COULOMB] * _tanh(v1 * p[P_INV_SMOOTHING])
+          + r4)
+    r2 = (t2 - bs * v1 * v1 - p[P_VISCOUS + 1] * v2 - p[P_COULOMB + 1] * _tanh(v2 * p[P_INV_SMOOTHING + 1])
+          + r4)
+    a = p[P_ARM_ALPHA] + 2.0 * beta * c2
+    b = p[P_ARM_DELTA] + beta * c2
+    d = p[P_ARM_DELTA]
     inv_det = 1.0 / (a * d - b * b)
     x1 = (d * r1 - b * r2) * inv_det
     x2 = (a * r2 - b * r1) * inv_det
-    x3 = (t3 + p[5] - p[8] * v3 - p[12] * _tanh(v3 * p[16])) * p[4]
-    return x1, x2, x3, x1 + x2 + r4 * p[3]
+    x3 = (t3 + p[P_WEIGHT] - p[P_VISCOUS + 2] * v3 - p[P_COULOMB + 2] * _tanh(v3 * p[P_INV_SMOOTHING + 2])
+          ) * p[P_INV_QUILL_MASS]
+    return x1, x2, x3, x1 + x2 + r4 * p[P_INV_TOOL_IZZ]
 
 
 @njit(cache=True)
 def _effort(q1, q2, q3, q4, v1, v2, v3, v4, rq, rv, ra, c):  # pragma: no cover - compiled
     """Computed-torque law, eq. (6), before clipping (4 floats)."""
-    u1 = ra[0] + c[10] * (rv[0] - v1) + c[6] * (rq[0] - q1)
-    u2 = ra[1] + c[11] * (rv[1] - v2) + c[7] * (rq[1] - q2)
-    u3 = ra[2] + c[12] * (rv[2] - v3) + c[8] * (rq[2] - q3)
-    u4 = ra[3] + c[13] * (rv[3] - v4) + c[9] * (rq[3] - q4)
-    alpha, beta, delta, tool, mass = c[0], c[1], c[2], c[3], c[4]
-    if c[14] != 0.0:
+    u1 = ra[0] + c[C_KV] * (rv[0] - v1) + c[C_KP] * (rq[0] - q1)
+    u2 = ra[1] + c[C_KV + 1] * (rv[1] - v2) + c[C_KP + 1] * (rq[1] - q2)
+    u3 = ra[2] + c[C_KV + 2] * (rv[2] - v3) + c[C_KP + 2] * (rq[2] - q3)
+    u4 = ra[3] + c[C_KV + 3] * (rv[3] - v4) + c[C_KP + 3] * (rq[3] - q4)
+    alpha, beta, delta, tool, mass = c[C_ALPHA], c[C_BETA], c[C_DELTA], c[C_TOOL_IZZ], c[C_QUILL_MASS]
+    if c[C_COMP_INERTIA] != 0.0:
         c2 = math.cos(q2)
         h11 = alpha + 2.0 * beta * c2
         h12 = delta + beta * c2
@@ -76,25 +112,25 @@ def _effort(q1, q2, q3, q4, v1, v2, v3, v4, rq, rv, ra, c):  # pragma: no cover 
         t3 = mass * u3
         t4 = tool * (u4 - u1 - u2)
     else:
-        t1 = c[17] * u1
-        t2 = c[18] * u2
-        t3 = c[19] * u3
-        t4 = c[20] * u4
-    if c[15] != 0.0:
+        t1 = c[C_INERTIA_DIAG] * u1
+        t2 = c[C_INERTIA_DIAG + 1] * u2
+        t3 = c[C_INERTIA_DIAG + 2] * u3
+        t4 = c[C_INERTIA_DIAG + 3] * u4
+    if c[C_COMP_BIAS] != 0.0:
         bs = beta * math.sin(q2)
         t1 -= bs * (2.0 * v1 + v2) * v2
         t2 += bs * v1 * v1
-    if c[16] != 0.0:
-        t3 -= c[5]
+    if c[C_COMP_GRAVITY] != 0.0:
+        t3 -= c[C_WEIGHT]
     return t1, t2, t3, t4
 
 
 @njit(cache=True)
 def _limit(t, j, p, c, flags, k, n):  # pragma: no cover - compiled
     """Flag an effort over the actuator's limit and clip it when the control row says so."""
-    if abs(t) > p[18 + j]:
+    if abs(t) > p[P_EFFORT_MAX + j]:
         flags[n, k, j] = 1
-    clip = c[21 + j]
+    clip = c[C_CLIP + j]
     if t > clip:
         return clip
     if t < -clip:
@@ -196,7 +232,7 @@ def run_steps(ref_q, ref_v, ref_a, dt, plant, ctrl, state, k0, k1,
             ok = True
             for i in range(4):
                 # "not (a <= b)" is also true for NaN
-                if not (abs(rq[i] - s[i]) <= c[25 + i] and abs(rv[i] - s[4 + i]) <= c[29 + i]):
+                if not (abs(rq[i] - s[i]) <= c[C_POS_BOUND + i] and abs(rv[i] - s[4 + i]) <= c[C_VEL_BOUND + i]):
                     ok = False
             if not ok:
                 diverged[n] = j
@@ -204,12 +240,12 @@ def run_steps(ref_q, ref_v, ref_a, dt, plant, ctrl, state, k0, k1,
 
 def warm_up() -> float:
     """Compile the kernel (or load it from numba's cache) with a tiny run; returns seconds taken."""
-    from scara_tui.engine.control import CONTROL_WIDTH, PLANT_WIDTH
     start = time.perf_counter()
     ref = np.zeros((3, 4))
     plant = np.ones((1, PLANT_WIDTH))
     ctrl = np.ones((1, CONTROL_WIDTH))
-    ctrl[0, 21:] = np.inf
+    for offset in (C_CLIP, C_POS_BOUND, C_VEL_BOUND):
+        ctrl[0, kernel_layout.per_joint(offset)] = np.inf
     out = np.zeros((1, 3, 4))
     flags = np.zeros((1, 3, 4), dtype=np.int8)
     diverged = np.full(1, -1, dtype=np.int64)
@@ -218,3 +254,26 @@ def warm_up() -> float:
     run_steps(ref, ref, ref, 1e-3, plant, ctrl, state, 0, 2, out, out.copy(), tau, cmd, flags, diverged)
     final_effort(ref, ref, ref, plant, ctrl, state, 2, tau, cmd, flags, diverged)
     return time.perf_counter() - start
+
+
+@njit(cache=True)
+def _compiled_fingerprint():  # pragma: no cover - compiled
+    """:data:`kernel_layout.FINGERPRINT` as it was when this machine code was compiled."""
+    return FINGERPRINT
+
+
+_KERNELS = (_tanh, _accel, _effort, _limit, final_effort, run_steps, _compiled_fingerprint)
+
+
+def _drop_stale_cache() -> None:
+    """Recompile everything if numba's cache holds code built for another kernel layout.
+
+    The cache is keyed on this file only, so an edit of kernel_layout.py alone would otherwise
+    leave the kernel reading the old offsets.
+    """
+    if _compiled_fingerprint() != FINGERPRINT:
+        for kernel in _KERNELS:
+            kernel.recompile()
+
+
+_drop_stale_cache()
