@@ -31,12 +31,51 @@ class UnreachableError(ScaraError):
         super().__init__(message)
 
 
-class PlanningError(ScaraError):
-    """A motion cannot be planned (singularity, workspace, limits); the message says where."""
+#: Why a motion cannot be planned: the values of :attr:`PlanningError.reason`.
+PLANNING_REASONS = {
+    "workspace": "the path leaves the workspace (beyond the outer reach, or into the inner dead zone)",
+    "stroke": "a height is outside the quill's stroke",
+    "joint_limit": "a joint is outside its position limits",
+    "singularity": "a straight line crosses a singularity (the arm stretched out or folded)",
+    "hand_change": "a straight line would change the arm's hand",
+    "theta1_wrap": "a straight line would take joint 1 through ±180°",
+    "joint_speed": "a joint's speed exceeds its limit",
+    "joint_accel": "a joint's acceleration exceeds its limit (from the tool's acceleration)",
+    "arm_turning_accel": "a joint's acceleration exceeds its limit, mostly from the tool's speed "
+                         "(the arm turning)",
+    "discontinuity": "a motion does not start where the previous one ends",
+    "robot_mismatch": "motions planned for different robots are joined",
+    "argument": "a motion was asked for with invalid arguments",
+}
 
-    def __init__(self, message: str, time: float | None = None, joint: int | None = None) -> None:
+
+class PlanningError(ScaraError):
+    """A motion cannot be planned (singularity, workspace, limits); the message says where.
+
+    Attributes
+    ----------
+    reason : str
+        Why, one of the keys of :data:`PLANNING_REASONS` (for front ends to choose what to
+        suggest; the message is for people).
+    time : float or None
+        Time (s, from the start of the motion) of the problem, when it has one.
+    joint : int or None
+        Index (0-3) of the joint at fault, when there is one.
+    cause : str or None
+        For a joint's speed or acceleration that exceeds its limit before a later problem on
+        the same motion (its rates blow up on the way to a singularity): that problem's
+        reason, which the message names too. None otherwise.
+    """
+
+    def __init__(self, message: str, *, reason: str, time: float | None = None,
+                 joint: int | None = None, cause: str | None = None) -> None:
+        for value in (reason, cause):
+            if value is not None and value not in PLANNING_REASONS:
+                raise ValueError(f"unknown planning reason {value!r}")
+        self.reason = reason
         self.time = time
         self.joint = joint
+        self.cause = cause
         super().__init__(message)
 
 

@@ -32,7 +32,7 @@ from scara_tui.language.expressions import (
     number,
     point,
 )
-from scara_tui.language.hints import UNREACHABLE_HINTS, planning_hint
+from scara_tui.language.hints import planning_hint, unreachable_hint
 from scara_tui.language.limits import OPTION_OF, Limits
 from scara_tui.language.plan import DisplayMarker, LogEntry, MotionTarget, PayloadChange, Plan
 from scara_tui.language.points import Point, format_number, load_points
@@ -200,21 +200,26 @@ class Compilation:
                             f"raise the bound with {OPTION_OF['max_motion_time']} if this is intended")
 
     def planning(self, node: ast.Statement, what: str, fn: Callable[[], Trajectory]) -> Trajectory:
+        """``fn()``, the planner call of a ``what`` statement (a planning error fails at ``node``)."""
         try:
             return fn()
         except UnreachableError as exc:
-            raise self.fail(node, f"{what}: {exc}", UNREACHABLE_HINTS.get(exc.reason), length=len(what.split()[0]))
+            raise self.motion_fail(node, what, f"{what}: {exc}", unreachable_hint(exc)) from None
         except PlanningError as exc:
-            raise self.fail(node, f"{what}: {exc}", planning_hint(str(exc), what.startswith("MOVE")),
-                            length=len(what.split()[0]))
+            raise self.motion_fail(node, what, f"{what}: {exc}",
+                                   planning_hint(exc, straight_line=what.startswith("MOVE"))) from None
 
     def ik(self, node: ast.Statement, what: str, target: Point, hand: str) -> NDArray[np.float64]:
+        """The joints that reach ``target`` with ``hand`` (an unreachable one fails at ``node``)."""
         try:
             return self.robot.ik(target.pose_si(), hand, q_ref=self.state.q)  # type: ignore[arg-type]
         except UnreachableError as exc:
-            hint = UNREACHABLE_HINTS.get(exc.reason)
-            raise self.fail(node, f"{what}: {target.describe()} cannot be reached: {exc}", hint,
-                            length=len(what.split()[0])) from None
+            raise self.motion_fail(node, what, f"{what}: {target.describe()} cannot be reached: {exc}",
+                                   unreachable_hint(exc)) from None
+
+    def motion_fail(self, node: ast.Statement, what: str, message: str, hint: str | None) -> _Fail:
+        """A failure marked under the statement's keyword (the first word of ``what``)."""
+        return self.fail(node, message, hint, length=len(what.split()[0]))
 
     # ---------------------------------------------------------- execution
     def block(self, statements: Sequence[ast.Statement]) -> None:
@@ -305,7 +310,8 @@ class Compilation:
         top = self.robot.z_range[1] * 1000.0
         if limz > top + 1e-6:
             raise self.fail(st.limz or st, f"LIMZ {format_number(limz)} mm is above the top of the quill's "
-                                           f"stroke ({format_number(top)} mm)", f"use LIMZ {format_number(top)} or lower")
+                                           f"stroke ({format_number(top)} mm)",
+                            f"use LIMZ {format_number(top)} or lower")
         highest = max(here.z, target.z)
         if limz < highest - 1e-6:
             which = "the start" if here.z >= target.z else "the target"

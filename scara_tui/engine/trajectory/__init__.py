@@ -12,8 +12,9 @@ Public API::
     Trajectory.sample_joints(t) -> JointSample (q, qd, qdd, segment): joints only, little memory
 
 All SI units (m, rad, s). Errors a user can cause raise
-:class:`~scara_tui.engine.errors.PlanningError` (bad arguments: its subclass
-:class:`MotionArgumentError`, also a ``ValueError``).
+:class:`~scara_tui.engine.errors.PlanningError`, whose ``reason`` says why (one of
+:data:`~scara_tui.engine.errors.PLANNING_REASONS`; bad arguments: its subclass
+:class:`MotionArgumentError`, also a ``ValueError``, reason ``"argument"``).
 """
 
 from scara_tui.engine.errors import PlanningError
@@ -33,7 +34,7 @@ from scara_tui.engine.trajectory.joint import joint_move, joint_move_time
 from scara_tui.engine.trajectory.jump import DEFAULT_ARCH, jump_move
 
 __all__ = [
-    "CONTINUITY_TOL", "DEFAULT_ARCH", "JointSample", "MotionArgumentError", "PlanningError", "SINGULARITY_THRESHOLD", "Sample",
-    "Segment", "Trajectory", "concatenate", "dwell", "joint_move", "joint_move_time",
+    "CONTINUITY_TOL", "DEFAULT_ARCH", "JointSample", "MotionArgumentError", "PlanningError",
+    "SINGULARITY_THRESHOLD", "Sample", "Segment", "Trajectory", "concatenate", "dwell", "joint_move", "joint_move_time",
     "jump_move", "linear_path",
 ]

@@ -406,7 +406,8 @@ def concatenate(trajectories: Sequence[Trajectory]) -> Trajectory:
     for i, tr in enumerate(trajs):
         if i:
             if tr.robot is not robot and tr.robot != robot:
-                raise PlanningError(f"motion {i + 1} is planned for a different robot", offset)
+                raise PlanningError(f"motion {i + 1} is planned for a different robot",
+                                    reason="robot_mismatch", time=offset)
             _check_join(trajs[i - 1], tr, offset)
         p = tr._path
         breaks.append(p.breaks[1:] + offset)
@@ -432,7 +433,7 @@ def _check_join(first: Trajectory, second: Trajectory, at: float) -> None:
             f"previous one ends: joint {worst + 1} jumps from "
             f"{describe_joint_value(worst, first._q_end[worst])} to "
             f"{describe_joint_value(worst, second._q_start[worst])}",
-            time=at, joint=worst)
+            reason="discontinuity", time=at, joint=worst)
 
 
 def dwell(q: ArrayLike, duration: float, *, robot: "Robot", label: object = None) -> Trajectory:

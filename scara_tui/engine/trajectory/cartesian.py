@@ -18,7 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 from scara_tui.engine.errors import PlanningError
 from scara_tui.engine.kinematics import wrap_angle
 from scara_tui.engine.trajectory.base import Segment, Trajectory
-from scara_tui.engine.trajectory.checks import check_trajectory, describe_pose
+from scara_tui.engine.trajectory.checks import check_trajectory, describe_at, describe_pose
 from scara_tui.engine.trajectory.errors import MotionArgumentError
 from scara_tui.engine.trajectory.joint import check_joints
 from scara_tui.engine.trajectory.piecewise import Piecewise
@@ -204,8 +204,9 @@ def _check_start(robot: "Robot", q0: NDArray[np.float64], pose0: NDArray[np.floa
             f"{where}: q_start is at {describe_pose(actual)}, not at the first pose "
             f"{describe_pose(pose0)}")
     if robot.hand_of(q0) != hand:
+        tag = None if isinstance(label, (list, tuple)) else label
         raise PlanningError(
-            f"{where}: at t = 0.000 s, {describe_pose(pose0)}: the arm is {robot.hand_of(q0)}-handed "
+            f"{describe_at('linear move', tag, 0.0, pose0)}: the arm is {robot.hand_of(q0)}-handed "
             f"but the path asks for the {hand} hand; a straight line cannot flip the hand "
             f"(θ2 would change sign through the stretched-out singularity; use a joint move)",
-            time=0.0, joint=1)
+            reason="hand_change", time=0.0, joint=1)

@@ -10,7 +10,8 @@ since the start of the motion), the pose (mm, degrees) and the joint (``.joint``
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
+from collections.abc import Callable
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -33,10 +34,11 @@ CHECK_STEP = 1e-3
 MAX_CHECK_SAMPLES = 40_001
 
 JOINT_NAMES = ("θ1", "θ2", "d3", "θ4")
+#: Inverse-kinematics codes of a pose outside the workspace: (reason, what the message says).
 _WORKSPACE = {
-    1: "it leaves the workspace beyond the outer reach",
-    2: "it enters the inner dead zone of the workspace",
-    3: "the height is outside the quill's stroke",
+    1: ("workspace", "it leaves the workspace beyond the outer reach"),
+    2: ("workspace", "it enters the inner dead zone of the workspace"),
+    3: ("stroke", "the height is outside the quill's stroke"),
 }
 _POSITION_TOL = 1e-9
 _SPEED_TOL = 1e-6
@@ -64,6 +66,27 @@ def _prefix(what: str, label: object) -> str:
     return what if label is None else f"{what} ({label})"
 
 
+def describe_at(what: str, label: object, time: float, pose: NDArray[np.float64]) -> str:
+    """'what (label): at t = … s, pose (…)': where along a motion a problem is."""
+    return f"{_prefix(what, label)}: at t = {time:.3f} s, {describe_pose(pose)}"
+
+
+def _outside_limits(robot: "Robot", j: int, value: float) -> str:
+    lower, upper = robot.q_lower[j], robot.q_upper[j]
+    return (f"{_joint(j)} = {describe_joint_value(j, value)} is outside its limits "
+            f"{describe_joint_value(j, lower)} .. {describe_joint_value(j, upper)}")
+
+
+def _over_accel(qdd: NDArray[np.float64], qdd_max: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """Where |q̈| exceeds its limit; "not (a <= b)" also catches a NaN acceleration."""
+    return ~(np.abs(qdd) <= qdd_max * (1.0 + _ACCEL_TOL) + 1e-12)
+
+
+def _over_accel_text(j: int, value: float, limit: float) -> str:
+    return (f"{_joint(j)} acceleration {describe_joint_value(j, abs(value), accel=True)} "
+            f"exceeds its limit {describe_joint_value(j, limit, accel=True)}")
+
+
 def check_within_limits(robot: "Robot", q: NDArray[np.float64], *, what: str, label: object = None,
                         time: float = 0.0, name: str = "") -> None:
     """Refuse a joint vector outside the position limits (``name`` says which point it is)."""
@@ -71,19 +94,26 @@ def check_within_limits(robot: "Robot", q: NDArray[np.float64], *, what: str, la
     bad = np.flatnonzero((q < lower - _POSITION_TOL) | (q > upper + _POSITION_TOL))
     if bad.size:
         j = int(bad[0])
-        pose = robot.fk(q)
         where = f" {name}" if name else ""
-        raise PlanningError(
-            f"{_prefix(what, label)}: at t = {time:.3f} s, {describe_pose(pose)}{where}: {_joint(j)} "
-            f"= {describe_joint_value(j, q[j])} is outside its limits "
-            f"{describe_joint_value(j, lower[j])} .. {describe_joint_value(j, upper[j])}",
-            time=time, joint=j)
+        raise PlanningError(f"{describe_at(what, label, time, robot.fk(q))}{where}: "
+                            f"{_outside_limits(robot, j, q[j])}",
+                            reason="joint_limit", time=time, joint=j)
 
 
 def check_times(duration: float, breaks: NDArray[np.float64]) -> NDArray[np.float64]:
     """Dense check times over [0, duration], shape (N,), including every piece boundary."""
     n = int(min(max(math.ceil(duration / CHECK_STEP), 100), MAX_CHECK_SAMPLES - 1)) + 1
     return np.union1d(np.linspace(0.0, duration, n), breaks)
+
+
+class _Problem(NamedTuple):
+    """A problem found along a motion: its sample, joint, reason, message and later cause."""
+
+    index: int
+    joint: int | None
+    reason: str
+    detail: str
+    cause: str | None = None
 
 
 def check_trajectory(trajectory: "Trajectory", *, what: str, label: object = None,
@@ -116,7 +146,7 @@ def check_trajectory(trajectory: "Trajectory", *, what: str, label: object = Non
     times = check_times(trajectory.duration, trajectory.path.breaks)
     sample, codes = trajectory._evaluate(times)
     q, qd, qdd = sample.q, sample.qd, sample.qdd
-    found: list[tuple[int, int | None, str]] = []
+    found: list[_Problem] = []
 
     def first(mask: NDArray[np.bool_]) -> int | None:
         hits = np.flatnonzero(mask)
@@ -127,82 +157,88 @@ def check_trajectory(trajectory: "Trajectory", *, what: str, label: object = Non
     i = first((codes != 0) & (codes != 4))
     if i is not None:
         code = int(codes[i])
-        detail = _WORKSPACE[code]
+        reason, detail = _WORKSPACE[code]
         if code == 1:
             detail += f" (radius {math.hypot(*sample.pose[i, :2]) * 1000:.1f} mm > {robot.reach * 1000:.1f} mm)"
         elif code == 2:
             detail += f" (radius {math.hypot(*sample.pose[i, :2]) * 1000:.1f} mm)"
-        found.append((i, 2 if code == 3 else None, detail))
+        found.append(_Problem(i, 2 if code == 3 else None, reason, detail))
         valid = np.arange(times.size) < i
     else:
         valid = np.ones(times.size, bool)
 
-    lower, upper = robot.q_lower, robot.q_upper
-    outside = ((q < lower - _POSITION_TOL) | (q > upper + _POSITION_TOL)) & valid[:, None]
+    outside = ((q < robot.q_lower - _POSITION_TOL) | (q > robot.q_upper + _POSITION_TOL)) & valid[:, None]
     i = first(np.any(outside, axis=1))
     if i is not None:
         j = int(np.flatnonzero(outside[i])[0])
-        found.append((i, j, f"{_joint(j)} = {describe_joint_value(j, q[i, j])} is outside its limits "
-                            f"{describe_joint_value(j, lower[j])} .. {describe_joint_value(j, upper[j])}"))
-
+        found.append(_Problem(i, j, "joint_limit", _outside_limits(robot, j, q[i, j])))
     if cartesian:
-        measure = np.asarray(robot.singularity_measure(q))
-        i = first((measure < SINGULARITY_THRESHOLD) & valid)
-        if i is not None:
-            shape = "stretched out" if abs(q[i, 1]) < math.pi / 2 else "folded"
-            found.append((i, 1, f"the path crosses a singularity: the arm is {shape} "
-                                f"(|sin θ2| = {measure[i]:.3f} < {SINGULARITY_THRESHOLD}, "
-                                f"θ2 = {math.degrees(q[i, 1]):.1f}°)"))
-        flips = np.flatnonzero((np.sign(q[1:, 1]) != np.sign(q[:-1, 1])) & valid[1:])
-        if flips.size:
-            i = int(flips[0]) + 1
-            found.append((i, 1, "θ2 changes sign: a straight line cannot change the hand "
-                                "(use a joint move)"))
-        wraps = np.flatnonzero((np.abs(np.diff(q[:, 0])) > math.pi) & valid[1:])
-        if wraps.size:
-            i = int(wraps[0]) + 1
-            found.append((i, 0, "θ1 would wrap through ±180°"))
+        found.extend(_cartesian_problems(robot, q, valid))
+    structural = min(found, key=lambda f: f.index) if found else None
 
-    structural = min(found, key=lambda f: f[0]) if found else None
-    qd_max = robot.qd_max
-    fast = (np.abs(qd) > qd_max * (1.0 + _SPEED_TOL) + 1e-12) & valid[:, None]
-    i = first(np.any(fast, axis=1))
-    if i is not None:
-        j = int(np.flatnonzero(fast[i])[0])
-        detail = (f"{_joint(j)} speed {describe_joint_value(j, abs(qd[i, j]), rate=True)} "
-                  f"exceeds its limit {describe_joint_value(j, qd_max[j], rate=True)}")
-        if structural is not None and structural[0] > i:
+    def rate_problem(mask: NDArray[np.bool_], describe: Callable[[int, int], tuple[str, str]]) -> None:
+        i = first(np.any(mask & valid[:, None], axis=1))
+        if i is None:
+            return
+        j = int(np.flatnonzero(mask[i])[0])
+        reason, detail = describe(i, j)
+        if structural is not None and structural.index > i:
             # near a singularity the rates blow up before it is reached: name the cause too
-            detail += f"; later, at t = {times[structural[0]]:.3f} s, {structural[2]}"
-        found.append((i, j, detail))
+            detail += f"; later, at t = {times[structural.index]:.3f} s, {structural.detail}"
+            found.append(_Problem(i, j, reason, detail, structural.reason))
+        else:
+            found.append(_Problem(i, j, reason, detail))
 
-    qdd_max = robot.qdd_max
-    # "not (a <= b)" also catches a NaN acceleration
-    hard = ~(np.abs(qdd) <= qdd_max * (1.0 + _ACCEL_TOL) + 1e-12) & valid[:, None]
-    i = first(np.any(hard, axis=1))
-    if i is not None:
-        j = int(np.flatnonzero(hard[i])[0])
-        detail = (f"{_joint(j)} acceleration {describe_joint_value(j, abs(qdd[i, j]), accel=True)} "
-                  f"exceeds its limit {describe_joint_value(j, qdd_max[j], accel=True)}"
-                  f"{_acceleration_cause(robot, sample, i, j)}")
-        if structural is not None and structural[0] > i:
-            detail += f"; later, at t = {times[structural[0]]:.3f} s, {structural[2]}"
-        found.append((i, j, detail))
+    qd_max, qdd_max = robot.qd_max, robot.qdd_max
+
+    def speed_problem(i: int, j: int) -> tuple[str, str]:
+        return "joint_speed", (f"{_joint(j)} speed {describe_joint_value(j, abs(qd[i, j]), rate=True)} "
+                               f"exceeds its limit {describe_joint_value(j, qd_max[j], rate=True)}")
+
+    def accel_problem(i: int, j: int) -> tuple[str, str]:
+        reason, why = _acceleration_cause(robot, sample, i, j)
+        return reason, _over_accel_text(j, qdd[i, j], qdd_max[j]) + why
+
+    rate_problem(np.abs(qd) > qd_max * (1.0 + _SPEED_TOL) + 1e-12, speed_problem)
+    rate_problem(_over_accel(qdd, qdd_max), accel_problem)
 
     if found:
-        i, j, detail = min(found, key=lambda f: f[0])
-        t = float(times[i])
+        problem = min(found, key=lambda f: f.index)
+        t = float(times[problem.index])
         if label is None:   # name the segment (e.g. the program line) where it happens
-            label = trajectory.segments[int(sample.segment[i])].label
-        raise PlanningError(f"{_prefix(what, label)}: at t = {t:.3f} s, "
-                            f"{describe_pose(sample.pose[i])}: {detail}", time=t, joint=j)
+            label = trajectory.segments[int(sample.segment[problem.index])].label
+        raise PlanningError(f"{describe_at(what, label, t, sample.pose[problem.index])}: {problem.detail}",
+                            reason=problem.reason, time=t, joint=problem.joint, cause=problem.cause)
 
 
-def _acceleration_cause(robot: "Robot", sample: "Sample", i: int, j: int) -> str:
+def _cartesian_problems(robot: "Robot", q: NDArray[np.float64], valid: NDArray[np.bool_]) -> list[_Problem]:
+    """The first singularity, hand change and θ1 wrap among the ``valid`` samples of a
+    world-space path's joints ``q`` (N, 4)."""
+    found: list[_Problem] = []
+    measure = np.asarray(robot.singularity_measure(q))
+    hits = np.flatnonzero((measure < SINGULARITY_THRESHOLD) & valid)
+    if hits.size:
+        i = int(hits[0])
+        shape = "stretched out" if abs(q[i, 1]) < math.pi / 2 else "folded"
+        found.append(_Problem(i, 1, "singularity",
+                              f"the path crosses a singularity: the arm is {shape} (|sin θ2| = "
+                              f"{measure[i]:.3f} < {SINGULARITY_THRESHOLD}, θ2 = {math.degrees(q[i, 1]):.1f}°)"))
+    flips = np.flatnonzero((np.sign(q[1:, 1]) != np.sign(q[:-1, 1])) & valid[1:])
+    if flips.size:
+        found.append(_Problem(int(flips[0]) + 1, 1, "hand_change",
+                              "θ2 changes sign: a straight line cannot change the hand (use a joint move)"))
+    wraps = np.flatnonzero((np.abs(np.diff(q[:, 0])) > math.pi) & valid[1:])
+    if wraps.size:
+        found.append(_Problem(int(wraps[0]) + 1, 0, "theta1_wrap", "θ1 would wrap through ±180°"))
+    return found
+
+
+def _acceleration_cause(robot: "Robot", sample: "Sample", i: int, j: int) -> tuple[str, str]:
     """Which of the tool's acceleration and its speed makes joint j's q̈ too large at sample i.
 
     On a world-space path q̈ = J⁻¹ẍ − J⁻¹J̇q̇: the first part scales with the tool's
-    acceleration, the second with the square of its speed.
+    acceleration, the second with the square of its speed. Returns the reason
+    (``"arm_turning_accel"`` or ``"joint_accel"``) and the end of the message.
     """
     from scara_tui.engine.trajectory.base import _solve
     q, qd = sample.q[i:i + 1], sample.qd[i:i + 1]
@@ -210,12 +246,12 @@ def _acceleration_cause(robot: "Robot", sample: "Sample", i: int, j: int) -> str
     from_accel = float(_solve(jac, sample.pose_dd[i:i + 1])[0, j])
     from_speed = float(-_solve(jac, np.einsum("nij,nj->ni", robot.jacobian_dot(q, qd), qd))[0, j])
     if not (math.isfinite(from_accel) and math.isfinite(from_speed)):
-        return ": lower the tool's acceleration (ACCELS) or speed (SPEEDS) on this path"
+        return "joint_accel", ": lower the tool's acceleration (ACCELS) or speed (SPEEDS) on this path"
     if abs(from_speed) > abs(from_accel):
-        return (": most of it comes from the tool's speed (the arm turning): lower the path's speed "
-                "(SPEEDS), or its acceleration (ACCELS)")
-    return (": most of it comes from the tool's acceleration: lower the path's acceleration (ACCELS), "
-            "or its speed (SPEEDS)")
+        return "arm_turning_accel", (": most of it comes from the tool's speed (the arm turning): lower the "
+                                     "path's speed (SPEEDS), or its acceleration (ACCELS)")
+    return "joint_accel", (": most of it comes from the tool's acceleration: lower the path's acceleration "
+                           "(ACCELS), or its speed (SPEEDS)")
 
 
 def check_joint_accelerations(trajectory: "Trajectory", *, what: str, label: object = None) -> None:
@@ -233,7 +269,7 @@ def check_joint_accelerations(trajectory: "Trajectory", *, what: str, label: obj
     path = trajectory.path
     qdd = 2.0 * path.coef[:, 2]
     qdd_max = robot.qdd_max
-    hard = ~(np.abs(qdd) <= qdd_max * (1.0 + _ACCEL_TOL) + 1e-12) & ~trajectory._world[:, None]
+    hard = _over_accel(qdd, qdd_max) & ~trajectory._world[:, None]
     pieces = np.flatnonzero(np.any(hard, axis=1))
     if pieces.size == 0:
         return
@@ -243,8 +279,6 @@ def check_joint_accelerations(trajectory: "Trajectory", *, what: str, label: obj
     sample = trajectory.sample([t])
     if label is None:
         label = trajectory.segments[int(sample.segment[0])].label
-    raise PlanningError(
-        f"{_prefix(what, label)}: at t = {t:.3f} s, {describe_pose(sample.pose[0])}: {_joint(j)} acceleration "
-        f"{describe_joint_value(j, abs(qdd[k, j]), accel=True)} exceeds its limit "
-        f"{describe_joint_value(j, qdd_max[j], accel=True)}: lower the acceleration (ACCEL)",
-        time=t, joint=j)
+    raise PlanningError(f"{describe_at(what, label, t, sample.pose[0])}: "
+                        f"{_over_accel_text(j, qdd[k, j], qdd_max[j])}: lower the acceleration (ACCEL)",
+                        reason="joint_accel", time=t, joint=j)

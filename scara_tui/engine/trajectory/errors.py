@@ -9,5 +9,9 @@ class MotionArgumentError(PlanningError, ValueError):
     """A motion was asked for with invalid arguments (non-positive speed, NaN, too few poses...).
 
     A :class:`~scara_tui.engine.errors.PlanningError` (so front ends show its message) and a
-    :class:`ValueError` (it is a bad argument). ``time`` and ``joint`` are usually ``None``.
+    :class:`ValueError` (it is a bad argument). Its ``reason`` is ``"argument"``; ``time``
+    and ``joint`` are usually ``None``.
     """
+
+    def __init__(self, message: str, *, time: float | None = None, joint: int | None = None) -> None:
+        super().__init__(message, reason="argument", time=time, joint=joint)

@@ -24,7 +24,7 @@ from numpy.typing import ArrayLike
 
 from scara_tui.engine.errors import PlanningError, UnreachableError
 from scara_tui.engine.trajectory.base import Segment, Trajectory
-from scara_tui.engine.trajectory.checks import check_joint_accelerations, check_within_limits, describe_pose
+from scara_tui.engine.trajectory.checks import check_joint_accelerations, check_within_limits, describe_at
 from scara_tui.engine.trajectory.errors import MotionArgumentError
 from scara_tui.engine.trajectory.joint import check_fraction, check_joints, synchronised_profile
 from scara_tui.engine.trajectory.piecewise import Piecewise, join, merge
@@ -36,6 +36,9 @@ if TYPE_CHECKING:
 #: Default vertical distance (m) below the clearance height within which the tool moves across.
 DEFAULT_ARCH = 0.030
 _HORIZONTAL = [0, 1, 3]
+#: PlanningError reason of each UnreachableError reason (an unreachable goal).
+_UNREACHABLE_REASON = {"outer_reach": "workspace", "inner_dead_zone": "workspace", "stroke": "stroke",
+                       "joint_limit": "joint_limit"}
 
 
 def jump_move(robot: "Robot", q_start: ArrayLike, pose_goal: ArrayLike, *, hand: str = "right",
@@ -91,7 +94,8 @@ def jump_move(robot: "Robot", q_start: ArrayLike, pose_goal: ArrayLike, *, hand:
     try:
         q1 = robot.ik(goal, hand, q_ref=q0)
     except UnreachableError as exc:
-        raise PlanningError(f"{where}: the goal cannot be reached: {exc}", time=None, joint=exc.joint) from None
+        raise PlanningError(f"{where}: the goal cannot be reached: {exc}", reason=_UNREACHABLE_REASON[exc.reason],
+                            joint=exc.joint) from None
     z0, z1 = robot.fk(q0)[2], goal[2]
     if clearance < max(z0, z1) - 1e-9:
         raise MotionArgumentError(
@@ -101,10 +105,10 @@ def jump_move(robot: "Robot", q_start: ArrayLike, pose_goal: ArrayLike, *, hand:
     d3_clear = top - clearance
     if d3_clear < robot.joints[2].lower - 1e-9:
         raise PlanningError(
-            f"{where}: at t = 0.000 s, {describe_pose(robot.fk(q0))}: clearance height "
+            f"{describe_at(what, label, 0.0, robot.fk(q0))}: clearance height "
             f"{clearance * 1000:.1f} mm is above the quill's reach "
             f"({(top - robot.joints[2].lower) * 1000:.1f} mm): joint 3 (d3) would pass its limit",
-            time=0.0, joint=2)
+            reason="stroke", time=0.0, joint=2)
     d3_clear = min(d3_clear, q0[2], q1[2])
 
     v_max, a_max = robot.qd_max * sf, robot.qdd_max * af
