@@ -15,10 +15,10 @@ from typing import Any, Callable, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from scara_tui.core.units import DEG_PER_RAD, MM_PER_M
+from scara_tui.core.units import EFFORT_UNITS, JOINT_NAMES, JOINT_SCALE, JOINT_SUFFIXES
 from scara_tui.engine.control import ControllerConfig, control_row, divergence_bounds, plant_row
 from scara_tui.engine.errors import SimulationError
-from scara_tui.engine.result import JOINT_NAMES, Event, SimulationResult, limit_events, saturation_events
+from scara_tui.engine.result import Event, SimulationResult, limit_events, saturation_events
 from scara_tui.engine.robot import Robot
 
 #: Largest number of recorded values (samples x robots x 4) one run may allocate per series.
@@ -241,7 +241,7 @@ def divergence_message(raw: RawRun, i: int, robot: Robot) -> tuple[float, str]:
     pos_err = np.abs(raw.ref.q[k] - q) / pos_bound
     vel_err = np.abs(raw.ref.qd[k] - qd) / vel_bound
     j = int(np.argmax(np.maximum(pos_err, vel_err)))
-    scale, unit = (MM_PER_M, "mm") if j == 2 else (DEG_PER_RAD, "°")
+    scale, unit = JOINT_SCALE[j], JOINT_SUFFIXES[j].strip()
     if pos_err[j] >= vel_err[j]:
         what = (f"position error {abs(raw.ref.q[k, j] - q[j]) * scale:.1f} {unit} exceeds the joint's whole "
                 f"travel {pos_bound[j] * scale:.1f} {unit}")
@@ -268,7 +268,6 @@ def _actuator_cause(raw: RawRun, i: int, plant: Robot, k: int) -> str | None:
     is the sampled loop going unstable (gains, step), not a weak actuator.
     """
     from scara_tui.engine.dynamics import lumped_parameters
-    from scara_tui.engine.result import EFFORT_UNITS
 
     dt = float(raw.ref.t[1] - raw.ref.t[0]) if raw.ref.t.size > 1 else 1e-3
     start = max(0, k - max(10, int(round(SATURATION_WINDOW / dt))))

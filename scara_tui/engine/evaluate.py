@@ -16,17 +16,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from scara_tui.core.fileio import atomic_write_text
-from scara_tui.core.units import DEG_PER_RAD, MM_PER_M
+from scara_tui.core.units import DEG_PER_RAD, EFFORT_IDS, EFFORT_NAMES, JOINT_IDS, JOINT_SCALE, JOINT_UNITS, MM_PER_M
 from scara_tui.engine.kinematics import wrap_angle
 from scara_tui.engine.result import Event, SimulationResult
 
 SCHEMA = "scara-tui/evaluation/1"
 #: Which event kinds count as violations.
 VIOLATION_KINDS = ("saturation", "limit", "divergence")
-_ASCII_NAMES = ("theta1", "theta2", "d3", "theta4")
-_POS_UNITS = ("deg", "deg", "mm", "deg")
-_SCALE = np.array([DEG_PER_RAD, DEG_PER_RAD, MM_PER_M, DEG_PER_RAD])
-_EFFORT = (("torque", "nm"), ("torque", "nm"), ("force", "n"), ("torque", "nm"))
 
 
 def _rms(values: NDArray[np.float64], axis: int = 0) -> NDArray[np.float64]:
@@ -85,13 +81,13 @@ class Evaluation:
         """JSON-ready summary in mm, degrees, N·m, N and % (units in the key names)."""
         joints = {}
         for j in range(4):
-            unit, (effort, eunit) = _POS_UNITS[j], _EFFORT[j]
+            unit, scale, effort, eunit = JOINT_UNITS[j], JOINT_SCALE[j], EFFORT_NAMES[j], EFFORT_IDS[j]
             joints[f"j{j + 1}"] = {
-                "name": _ASCII_NAMES[j],
-                f"max_position_error_{unit}": float(self.position_error_max[j] * _SCALE[j]),
-                f"rms_position_error_{unit}": float(self.position_error_rms[j] * _SCALE[j]),
-                f"max_velocity_error_{unit}_s": float(self.velocity_error_max[j] * _SCALE[j]),
-                f"rms_velocity_error_{unit}_s": float(self.velocity_error_rms[j] * _SCALE[j]),
+                "name": JOINT_IDS[j],
+                f"max_position_error_{unit}": float(self.position_error_max[j] * scale),
+                f"rms_position_error_{unit}": float(self.position_error_rms[j] * scale),
+                f"max_velocity_error_{unit}_s": float(self.velocity_error_max[j] * scale),
+                f"rms_velocity_error_{unit}_s": float(self.velocity_error_rms[j] * scale),
                 f"peak_{effort}_{eunit}": float(self.peak_effort[j]),
                 f"peak_applied_{effort}_{eunit}": float(self.peak_applied_effort[j]),
                 f"{effort}_limit_{eunit}": float(self.effort_limit[j]),
@@ -130,8 +126,8 @@ class Evaluation:
         res = self.result
         columns: list[tuple[str, NDArray[np.float64]]] = [("t_s", res.t), ("segment", res.segment.astype(float))]
         for j in range(4):
-            name, unit, scale = _ASCII_NAMES[j], _POS_UNITS[j], _SCALE[j]
-            effort, eunit = _EFFORT[j]
+            name, unit, scale = JOINT_IDS[j], JOINT_UNITS[j], JOINT_SCALE[j]
+            effort, eunit = EFFORT_NAMES[j], EFFORT_IDS[j]
             columns += [
                 (f"{name}_desired_{unit}", res.q_d[:, j] * scale), (f"{name}_{unit}", res.q[:, j] * scale),
                 (f"{name}_error_{unit}", res.error[:, j] * scale),

@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from scara_tui.core.units import JOINT_NAMES, JOINT_SCALE, JOINT_SUFFIXES
 from scara_tui.engine.errors import UnreachableError
 
 if TYPE_CHECKING:
@@ -26,7 +27,6 @@ REASONS = {
     3: "stroke",
     4: "joint_limit",
 }
-_JOINT_NAMES = ("θ1", "θ2", "d3", "θ4")
 
 
 def wrap_angle(angle: ArrayLike) -> NDArray[np.float64]:
@@ -211,19 +211,14 @@ def _unreachable(robot: "Robot", pose: NDArray[np.float64], q: NDArray[np.float6
     lower, upper = robot.q_lower, robot.q_upper
     for j in range(4):
         if q[j] < lower[j] - 1e-9 or q[j] > upper[j] + 1e-9:
-            value, lo, hi, unit = _human_joint(j, q[j], lower[j], upper[j])
-            msg = (f"{where} needs joint {j + 1} ({_JOINT_NAMES[j]}) = {value:.1f}{unit}, outside "
+            value, lo, hi = (v * JOINT_SCALE[j] for v in (q[j], lower[j], upper[j]))
+            unit = JOINT_SUFFIXES[j]
+            msg = (f"{where} needs joint {j + 1} ({JOINT_NAMES[j]}) = {value:.1f}{unit}, outside "
                    f"its limits {lo:.1f} .. {hi:.1f}{unit} with the {hand} hand")
             if j == 1:
                 msg += " (inside the dead zone that joint 2's limits leave)"
             return UnreachableError(msg, "joint_limit", j, index)
     return UnreachableError(f"{where} is unreachable", "joint_limit", None, index)  # pragma: no cover
-
-
-def _human_joint(j: int, value: float, lo: float, hi: float) -> tuple[float, float, float, str]:
-    if j == 2:
-        return value * 1000, lo * 1000, hi * 1000, " mm"
-    return math.degrees(value), math.degrees(lo), math.degrees(hi), "°"
 
 
 def jacobian(robot: "Robot", q: ArrayLike) -> NDArray[np.float64]:

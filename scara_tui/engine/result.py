@@ -8,14 +8,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from scara_tui.core.units import DEG_PER_RAD, MM_PER_M
+from scara_tui.core.units import EFFORT_UNITS, JOINT_NAMES, JOINT_SCALE, JOINT_SUFFIXES
 
 if TYPE_CHECKING:
     from scara_tui.engine.control import ControllerConfig
     from scara_tui.engine.robot import Robot
-
-JOINT_NAMES = ("θ1", "θ2", "d3", "θ4")
-EFFORT_UNITS = ("N·m", "N·m", "N", "N·m")
 
 
 @dataclass(frozen=True)
@@ -140,9 +137,7 @@ def _fixed(value: float, spec: str) -> str:
 
 
 def _joint_value(joint: int, value: float, spec: str = ".1f") -> str:
-    if joint == 2:
-        return f"{_fixed(value * MM_PER_M, spec)} mm"
-    return f"{_fixed(value * DEG_PER_RAD, spec)}°"
+    return f"{_fixed(value * JOINT_SCALE[joint], spec)}{JOINT_SUFFIXES[joint]}"
 
 
 def episodes(active: NDArray[np.bool_]) -> list[tuple[int, int, int]]:

@@ -15,12 +15,13 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from scara_tui.core.units import JOINT_NAMES, JOINT_SCALE, JOINT_SUFFIXES
 from scara_tui.engine import Robot, UnreachableError
 
 JogMode = Literal["joint", "world"]
 Hand = Literal["right", "left"]
 
-JOINT_AXES = ("θ1", "θ2", "d3", "θ4")
+JOINT_AXES = JOINT_NAMES
 WORLD_AXES = ("X", "Y", "Z", "R")
 #: Step sizes offered by the pendant, fine to coarse: mm for lengths, degrees for angles.
 STEP_LEVELS = (0.1, 1.0, 5.0, 10.0, 50.0)
@@ -78,9 +79,7 @@ def step_text(mode: JogMode, axis: int, step: StepSize) -> str:
 # ----------------------------------------------------------------------------- formatting
 def joint_text(axis: int, value: float) -> str:
     """A joint value as people read it: ``12.3°`` or ``100.0 mm``."""
-    if axis == _PRISMATIC_JOINT:
-        return f"{value * 1000.0:.1f} mm"
-    return f"{math.degrees(value):.1f}°"
+    return f"{value * JOINT_SCALE[axis]:.1f}{JOINT_SUFFIXES[axis]}"
 
 
 def world_text(axis: int, value: float) -> str:

@@ -65,7 +65,8 @@ def test_plant_row_read_by_name_is_the_robot():
     assert row[L.P_WEIGHT] == pytest.approx(ROBOT.gravity * mass)
     assert 1.0 / row[L.P_INV_TOOL_IZZ] == pytest.approx(tool)
     assert row[L.P_BETA] == pytest.approx(l1 * (b2.mass * b2.com + mass * l2))
-    assert row[L.P_ARM_DELTA] == pytest.approx(b2.izz + b2.mass * b2.com ** 2 + ROBOT.quill_inertia.izz + mass * l2 ** 2)
+    delta = b2.izz + b2.mass * b2.com ** 2 + ROBOT.quill_inertia.izz + mass * l2 ** 2
+    assert row[L.P_ARM_DELTA] == pytest.approx(delta)
     np.testing.assert_allclose(row[L.P_ARM_ALPHA] + tool + 2.0 * row[L.P_BETA], ROBOT.mass_matrix(np.zeros(4))[0, 0])
     np.testing.assert_array_equal(joints(row, L.P_VISCOUS), [j.viscous for j in ROBOT.joints])
     np.testing.assert_array_equal(joints(row, L.P_COULOMB), [j.coulomb for j in ROBOT.joints])
