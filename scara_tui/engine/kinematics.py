@@ -91,7 +91,29 @@ def link_frames(robot: "Robot", q: ArrayLike) -> NDArray[np.float64]:
 
 
 def fk(robot: "Robot", q: ArrayLike) -> NDArray[np.float64]:
-    """Closed-form forward kinematics: pose(s) (x, y, z, roll), shape (..., 4)."""
+    """Closed-form forward kinematics: pose(s) (x, y, z, roll), shape (..., 4), roll in (-π, π]."""
+    out = fk_path(robot, q)
+    out[..., 3] = wrap_angle(out[..., 3])
+    return out
+
+
+def fk_path(robot: "Robot", q: ArrayLike) -> NDArray[np.float64]:
+    """Forward kinematics with the roll left unwrapped: ``roll = θ1 + θ2 − θ4`` exactly.
+
+    Along a path whose joints move continuously the roll is continuous too (no ±π jumps),
+    which is what straight-line motion and jogging in world coordinates need.
+
+    Parameters
+    ----------
+    q : array_like, shape (N, 4) (or (4,), or any leading axes)
+        Joint vectors along the path (rad, rad, m, rad).
+
+    Returns
+    -------
+    ndarray, shape of ``q``
+        Poses (x, y, z, roll) in (m, m, m, rad); the roll differs from :func:`fk`'s by a
+        multiple of 2π.
+    """
     q = np.asarray(q, dtype=float)
     t1, t2, d3, t4 = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
     t12 = t1 + t2
@@ -99,7 +121,7 @@ def fk(robot: "Robot", q: ArrayLike) -> NDArray[np.float64]:
     out[..., 0] = robot.link1 * np.cos(t1) + robot.link2 * np.cos(t12)
     out[..., 1] = robot.link1 * np.sin(t1) + robot.link2 * np.sin(t12)
     out[..., 2] = robot.base_height - d3 - robot.tool_length
-    out[..., 3] = wrap_angle(t12 - t4)
+    out[..., 3] = t12 - t4
     return out
 
 

@@ -155,6 +155,21 @@ class Robot:
         """
         return _kin.fk(self, q)
 
+    def fk_path(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Forward kinematics along a path with the roll continuous (θ1 + θ2 − θ4, not wrapped).
+
+        Parameters
+        ----------
+        q : array_like, shape (N, 4) (or (4,))
+            Joint vectors (rad, rad, m, rad).
+
+        Returns
+        -------
+        ndarray, shape of ``q``
+            Poses (x, y, z, roll) in (m, m, m, rad); roll equals :meth:`fk`'s up to 2πk.
+        """
+        return _kin.fk_path(self, q)
+
     def fk_matrix(self, q: ArrayLike) -> NDArray[np.float64]:
         """Tool frame A_4^0 as the product of the D-H link matrices (seed eq. 3), shape (..., 4, 4)."""
         return _kin.link_frames(self, q)[..., -1, :, :]

@@ -198,7 +198,7 @@ def jog_world(robot: Robot, q: ArrayLike, axis: int, direction: int, step: StepS
     start = np.asarray(q, dtype=float).copy()
     hand = hand or robot.hand_of(start)
     increment = step_increment("world", axis, step)
-    pose0 = _unwrapped_pose(robot, start)
+    pose0 = robot.fk_path(start)
     delta = np.zeros(4)
     delta[axis] = sign * increment
     resolution = _PATH_RESOLUTION_M if _LINEAR_WORLD[axis] else _PATH_RESOLUTION_RAD
@@ -226,13 +226,6 @@ def jog_world(robot: Robot, q: ArrayLike, axis: int, direction: int, step: StepS
     q_reached, _ = _path_ik(robot, (pose0 + good_fraction * delta)[None, :], hand, start)
     moved = world_text(axis, good_fraction * increment)
     return JogResult(q_reached[0], float(good_fraction), f"{name} stopped after {moved}: {reason}")
-
-
-def _unwrapped_pose(robot: Robot, q: NDArray[np.float64]) -> NDArray[np.float64]:
-    """The pose of ``q`` with the roll not wrapped (θ1 + θ2 − θ4), so roll jogs are continuous."""
-    pose = robot.fk(q)
-    pose[3] = q[0] + q[1] - q[3]
-    return pose
 
 
 def _path_ik(robot: Robot, poses: NDArray[np.float64], hand: Hand,
@@ -275,7 +268,7 @@ def switch_hand(robot: Robot, q: ArrayLike) -> JogResult:
     target_hand = other_hand(current)
     if abs(math.sin(start[1])) < 1e-9 and abs(start[1]) < 1.0:
         return JogResult(start, 0.0, "the arm is stretched out (θ2 = 0): both hands are the same pose")
-    pose = _unwrapped_pose(robot, start)
+    pose = robot.fk_path(start)
     try:
         result = robot.ik(pose, target_hand, start)
     except UnreachableError as exc:

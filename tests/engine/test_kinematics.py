@@ -164,3 +164,18 @@ def test_workspace_radii():
     lim = ROBOT.joints[1].upper
     expected = math.sqrt(ROBOT.link1**2 + ROBOT.link2**2 + 2 * ROBOT.link1 * ROBOT.link2 * math.cos(lim))
     assert ROBOT.inner_reach == pytest.approx(expected)
+
+
+def test_fk_path_keeps_the_roll_continuous():
+    """Along a path turning the tool 1.5 times the roll is θ1 + θ2 − θ4, not wrapped to (−π, π]."""
+    s = np.linspace(0.0, 1.0, 301)[:, None]
+    q = ROBOT.home() + s * np.array([0.4, -0.3, 0.1, -3.0 * math.pi])
+    path = ROBOT.fk_path(q)
+    assert path.shape == (301, 4)
+    np.testing.assert_array_equal(path[:, 3], q[:, 0] + q[:, 1] - q[:, 3])
+    assert np.max(np.abs(np.diff(path[:, 3]))) < 0.05
+    wrapped = ROBOT.fk(q)
+    np.testing.assert_array_equal(path[:, :3], wrapped[:, :3])
+    np.testing.assert_array_equal(wrap_angle(path[:, 3]), wrapped[:, 3])
+    assert ROBOT.fk_path(q[-1]).shape == (4,)
+    np.testing.assert_array_equal(ROBOT.fk_path(q[-1]), path[-1])
