@@ -9,7 +9,6 @@ import numpy as np
 from scara_tui.engine import ControllerConfig
 from scara_tui.language.points import load_points
 from scara_tui.runs.evaluation_view import run_view
-from scara_tui.runs.record import RunRecord
 from scara_tui.runs.runner import Runner
 from scara_tui.workspace.folder import Workspace, demo_folder
 
@@ -22,8 +21,8 @@ def test_a_run_carries_its_via_points_and_evaluation_marks_them(tmp_path):
     outcome = Runner(workspace).run_program(folder / "vias.prg", workspace.robot.home(), ControllerConfig())
     points = load_points(folder / "points.yaml")
     expected = [[points[n].x, points[n].y, points[n].z] for n in ("P1", "P2", "P3", "P4")]
-    extra = outcome.extra()
-    assert extra["via_point_names"] == ["P1", "P2", "P3", "P4"]
-    np.testing.assert_allclose(extra["via_points_mm"], expected)
-    view = run_view(RunRecord("vias", folder / "vias.prg", outcome.result, outcome.evaluation, extra))
+    record = outcome.record("vias")
+    assert record.via_point_names == ("P1", "P2", "P3", "P4")
+    np.testing.assert_allclose(record.via_points_mm, expected)
+    view = run_view(record)
     np.testing.assert_allclose(view.via_points_mm, expected)

@@ -13,19 +13,13 @@ import json
 import sys
 
 from scara_tui.cli import exitcodes
-from scara_tui.cli.headless import (
-    ArgumentProblem,
-    Output,
-    add_input_options,
-    limits_from,
-    load_program,
-    report_error,
-    report_internal,
-)
+from scara_tui.cli.options import ArgumentProblem, add_input_options, limits_from
+from scara_tui.cli.output import Output, report_error, report_internal
 from scara_tui.core.errors import ScaraError
 from scara_tui.language.diagnostics import Diagnostic, ProgramError
-from scara_tui.language.interpreter import Plan
 from scara_tui.language.limits import Limits
+from scara_tui.language.plan import Plan
+from scara_tui.runs.inputs import load_program
 
 HELP = "parse and plan robot programs without simulating (for editors and pre-commit hooks)"
 SCHEMA = "scara-tui/check/1"

@@ -15,7 +15,8 @@ import os
 import sys
 
 from scara_tui.cli import exitcodes
-from scara_tui.cli.headless import ArgumentProblem, Output, report_error, report_internal
+from scara_tui.cli.options import ArgumentProblem
+from scara_tui.cli.output import Output, report_error, report_internal
 from scara_tui.core.errors import ScaraError
 from scara_tui.core.units import joints_from_human, pose_from_human
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import time as clock
 from dataclasses import dataclass
@@ -24,25 +25,19 @@ import numpy as np
 
 from scara_tui import __version__
 from scara_tui.cli import exitcodes
-from scara_tui.cli.headless import (
-    ArgumentProblem,
-    LoadedProgram,
-    Output,
-    Progress,
-    add_input_options,
-    limits_from,
-    load_program,
-    report_error,
-    report_internal,
-)
+from scara_tui.cli.options import ArgumentProblem, add_input_options, limits_from
+from scara_tui.cli.output import Output, Progress, report_error, report_internal
 from scara_tui.core.errors import ScaraError
 from scara_tui.core.fileio import atomic_write_text
-from scara_tui.engine import ControllerConfig, evaluate
+from scara_tui.engine import ControllerConfig
 from scara_tui.engine.evaluate import Evaluation
 from scara_tui.engine.result import JOINT_NAMES, SimulationResult
-from scara_tui.language.interpreter import Plan
+from scara_tui.language.plan import Plan
 from scara_tui.language.points import Point
-from scara_tui.runs.simulation import simulate_plan
+from scara_tui.runs.describe import describe_controller
+from scara_tui.runs.inputs import LoadedProgram, load_program
+from scara_tui.runs.runner import run_plan
+from scara_tui.runs.saved import record_document
 
 HELP = "plan, simulate and evaluate a robot program headless (for CI)"
 SCHEMA = "scara-tui/run-report/1"
@@ -155,11 +150,12 @@ def _run(args: argparse.Namespace, out: Output, err: Output) -> int:
     progress = Progress("simulating", sys.stderr, enabled=steps > PROGRESS_STEPS)
     started = clock.perf_counter()
     try:
-        result = simulate_plan(plan, controller, dt=args.dt, limits=limits, progress=progress)
+        outcome = run_plan(plan, loaded.name, loaded.path.resolve(), controller, dt=args.dt, limits=limits,
+                           progress=progress)
     finally:
         progress.close()
     elapsed = clock.perf_counter() - started
-    evaluation = evaluate(result)
+    result, evaluation = outcome.result, outcome.evaluation
     warnings = _warnings(plan, evaluation)
     gates = _gates(args, evaluation)
     failed = [g for g in gates if not g.passed]
@@ -168,13 +164,16 @@ def _run(args: argparse.Namespace, out: Output, err: Output) -> int:
     if not args.quiet:
         _print_events(out, plan, result, loaded, args.frames)
         out.line(f"simulated {result.t.size} samples at dt = {args.dt * 1000:g} ms in {elapsed:.2f} s "
-                 f"({_describe_controller(controller)})", "dim")
+                 f"({describe_controller(controller, complete=True)})", "dim")
         _print_summary(out, evaluation)
     _print_warnings(out, warnings, args.quiet)
     _print_gates(out, gates, args.quiet)
     if args.report:
-        _write(args.report, json.dumps(run_report(loaded, plan, evaluation, warnings, gates, code),
-                                       indent=2, ensure_ascii=False) + "\n")
+        report = run_report(loaded, plan, evaluation, warnings, gates, code)
+        csv_name = os.path.relpath(Path(args.csv).resolve(), Path(args.report).resolve().parent) if args.csv else None
+        name = f"{loaded.path.name} ({describe_controller(controller)})"
+        report["run"] = record_document(outcome.record(name), csv_name)
+        _write(args.report, json.dumps(report, indent=2, ensure_ascii=False) + "\n")
     if args.csv:
         _write(args.csv, evaluation.csv_text())
     verdict = out.style("PASS", "green", "bold") if code == exitcodes.OK else out.style("FAIL", "red", "bold")
@@ -203,22 +202,6 @@ def _print_header(out: Output, loaded: LoadedProgram, plan: Plan) -> None:
     out.line(f"points   {loaded.points_source}")
     out.line(f"plan     {plan.statements} statements, {plan.motions} motions, "
              f"planned cycle time {plan.duration:.3f} s")
-
-
-def _describe_controller(c: ControllerConfig) -> str:
-    parts = [f"bandwidth {c.bandwidth:g} rad/s"]
-    off = [name for name, on in (("inertia", c.compensate_inertia), ("Coriolis", c.compensate_bias),
-                                 ("gravity", c.compensate_gravity)) if not on]
-    if off:
-        parts.append("no " + "/".join(off) + " compensation")
-    if c.mass_error_pct:
-        parts.append(f"mass error {c.mass_error_pct:+g}%")
-    if c.inertia_error_pct:
-        parts.append(f"inertia error {c.inertia_error_pct:+g}%")
-    parts.append("payload known" if c.payload_known else "payload unknown")
-    if not c.saturate:
-        parts.append("no saturation")
-    return ", ".join(parts)
 
 
 def _print_events(out: Output, plan: Plan, result: SimulationResult, loaded: LoadedProgram, frames: str) -> None:

@@ -18,6 +18,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from scara_tui.core.units import joints_to_human, pose_to_human
+from scara_tui.language.diagnostics import Diagnostic
+from scara_tui.runs.record import RunRecord
 
 QUANTITIES = ("position", "velocity", "error", "effort")
 JOINT_NAMES = ("θ1", "θ2", "d3", "θ4")
@@ -51,8 +53,8 @@ class RunView:
         Program line of each trajectory segment (``result.segment`` indexes it).
     via_points_mm : ndarray (K, 3) or None
         Taught points the path goes through (mm), when the producer recorded them.
-    warnings : tuple of dict
-        Planning warnings (``{"line", "message", "time_s"?}``), when recorded.
+    warnings : tuple of Diagnostic
+        The plan's warnings, when recorded.
     start : str
         Where the run started (``HOME`` or ``X 300.0 Y 200.0 Z 150.0 U 45.0 (right)``, mm/deg);
         "" when not recorded.
@@ -63,7 +65,7 @@ class RunView:
     evaluation: Any
     segment_lines: tuple[int | None, ...] = ()
     via_points_mm: NDArray[np.float64] | None = None
-    warnings: tuple[dict[str, Any], ...] = ()
+    warnings: tuple[Diagnostic, ...] = ()
     start: str = ""
 
     @property
@@ -77,33 +79,12 @@ class RunView:
         return None
 
 
-def run_view(record: Any) -> RunView:
-    """A :class:`RunView` of a ``session.RunRecord``."""
-    extra = getattr(record, "extra", {}) or {}
-    via = extra.get("via_points_mm")
-    warnings = tuple(w for w in extra.get("warnings", ()) if isinstance(w, dict))
-    evaluation = record.evaluation
-    if evaluation is None:
-        from scara_tui.engine.evaluate import evaluate
-
-        evaluation = evaluate(record.result)
-    return RunView(record.name, record.result, evaluation,
-                   tuple(extra.get("segment_lines", ())),
-                   None if via is None else np.asarray(via, dtype=float).reshape(-1, 3),
-                   warnings, describe_start(extra))
-
-
-def describe_start(extra: dict[str, Any]) -> str:
-    """Where a run started, from its RunRecord extra (``start_pose_mm_deg``, ``start_hand``,
-    ``start_is_home``): ``HOME``, ``X 300.0 Y 200.0 Z 150.0 U 45.0 (right)`` or ""."""
-    if extra.get("start_is_home"):
-        return "HOME"
-    pose = extra.get("start_pose_mm_deg")
-    if pose is None or len(pose) != 4:
-        return ""
-    hand = extra.get("start_hand")
-    x, y, z, u = (float(v) for v in pose)
-    return f"X {x:.1f} Y {y:.1f} Z {z:.1f} U {u:.1f}" + (f" ({hand})" if hand else "")
+def run_view(record: RunRecord) -> RunView:
+    """A :class:`RunView` of a run record."""
+    via = np.asarray(record.via_points_mm, dtype=float).reshape(-1, 3) if record.via_points_mm else None
+    return RunView(record.name, record.result, record.evaluation, tuple(record.segment_lines), via,
+                   tuple(record.warnings),
+                   record.start.describe() if record.start is not None else "")
 
 
 # ------------------------------------------------------------------- window
@@ -471,11 +452,7 @@ def event_rows(view: RunView) -> list[EventRow]:
                              None if event.joint is None else int(event.joint) + 1,
                              view.line_of_segment(int(event.segment)), event.message))
     for warning in view.warnings:
-        line = warning.get("line")
-        when = warning.get("time_s")
-        rows.append(EventRow(float(when) if isinstance(when, (int, float)) else None, "warning", None,
-                             int(line) if isinstance(line, int) and line > 0 else None,
-                             str(warning.get("message", ""))))
+        rows.append(EventRow(None, "warning", None, warning.line if warning.line > 0 else None, warning.message))
     return sorted(rows, key=lambda r: (-1.0 if r.time is None else r.time, r.kind))
 
 

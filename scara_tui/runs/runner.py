@@ -24,10 +24,16 @@ from scara_tui.core.units import pose_to_human
 from scara_tui.engine.batch import SimulationCancelled
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.engine.evaluate import Evaluation, evaluate
-from scara_tui.language.interpreter import Interpreter, Plan
+from scara_tui.engine.result import SimulationResult
+from scara_tui.engine.robot import Robot
+from scara_tui.language.interpreter import Interpreter
+from scara_tui.language.limits import Limits
+from scara_tui.language.plan import Plan
 from scara_tui.language.points import DEFAULT_POINTS_FILE
 from scara_tui.language.tokens import FUNCTIONS, RESERVED, STATEMENTS
+from scara_tui.runs.inputs import read_program
 from scara_tui.runs.playback import Marker
+from scara_tui.runs.record import RunRecord, RunStart, TimedNote
 from scara_tui.runs.simulation import simulate_plan
 
 #: A run or command stopped on request (the engine's exception: a ScaraError).
@@ -78,33 +84,26 @@ class RunOutcome:
     name: str
     program: Path | None
     plan: Plan
-    result: Any
-    evaluation: Any
+    result: SimulationResult
+    evaluation: Evaluation
     labels: tuple[object, ...]
     markers: tuple[Marker, ...]
     messages: tuple[Message, ...]
     final_q: NDArray[np.float64]
     controller: ControllerConfig
 
-    def extra(self) -> dict[str, Any]:
-        """What RunRecord.extra keeps: source, markers, PRINT log, planning warnings (as
-        ``Diagnostic.to_dict``), controller settings."""
-        return {
-            "source": self.plan.source,
-            "file": self.plan.file,
-            "displays": [{"time_s": m.time, "line": m.line, "text": m.text} for m in self.markers],
-            "log": [{"time_s": e.time, "line": e.line, "text": e.text} for e in self.plan.log],
-            "segment_lines": list(self.labels),
-            "warnings": [d.to_dict() for d in self.plan.warnings],
-            "via_points_mm": [[t.position.x, t.position.y, t.position.z] for t in self.plan.targets],
-            "via_point_names": [t.name for t in self.plan.targets],
-            "controller": self.controller.to_dict(),
-            "planned_duration_s": self.plan.duration,
-            "start_q": [float(v) for v in self.plan.q_start],
-            "start_pose_mm_deg": [float(v) for v in pose_to_human(self.plan.robot.fk(self.plan.q_start))],
-            "start_hand": self.plan.robot.hand_of(self.plan.q_start),
-            "start_is_home": is_home(self.plan.robot, self.plan.q_start),
-        }
+    def record(self, name: str | None = None) -> RunRecord:
+        """This run as the evaluation screens and saved runs keep it (named ``name``, default
+        the outcome's name)."""
+        plan = self.plan
+        return RunRecord(
+            name=name or self.name, program=self.program, result=self.result, evaluation=self.evaluation,
+            segment_lines=tuple(self.labels), warnings=tuple(plan.warnings),
+            via_points_mm=tuple((t.position.x, t.position.y, t.position.z) for t in plan.targets),
+            via_point_names=tuple(t.name for t in plan.targets), source=plan.source,
+            displays=tuple(TimedNote(m.time, m.line, m.text) for m in self.markers),
+            log=tuple(TimedNote(e.time, e.line, e.text) for e in plan.log),
+            planned_duration_s=plan.duration, start=start_of(plan.robot, plan.q_start))
 
     def summary(self) -> str:
         """One line: duration and, when evaluated, the path deviation."""
@@ -135,24 +134,26 @@ class CommandOutcome:
     final_q: NDArray[np.float64]
 
 
-def is_home(robot: Any, q: ArrayLike, tol: float = 1e-9) -> bool:
+def is_home(robot: Robot, q: ArrayLike, tol: float = 1e-9) -> bool:
     """Whether joints ``q`` (SI, shape (4,)) are the robot's HOME joints."""
     return bool(np.allclose(np.asarray(q, dtype=float), robot.home(), atol=tol, rtol=0.0))
 
 
-def describe_start(robot: Any, q: ArrayLike) -> str:
+def start_of(robot: Robot, q: ArrayLike) -> RunStart:
+    """Where a run from joints ``q`` (SI, shape (4,)) starts."""
+    q = np.asarray(q, dtype=float)
+    return RunStart(q=tuple(float(v) for v in q), pose_mm_deg=tuple(float(v) for v in pose_to_human(robot.fk(q))),
+                    hand=robot.hand_of(q), is_home=is_home(robot, q))
+
+
+def describe_start(robot: Robot, q: ArrayLike) -> str:
     """Where a run starts, for the log: ``from HOME`` or
     ``from the current pose X 350.0 Y 0.0 Z 150.0 U 0.0 (right hand)`` (mm, degrees)."""
-    if is_home(robot, q):
+    start = start_of(robot, q)
+    if start.is_home:
         return "from HOME"
-    x, y, z, u = pose_to_human(robot.fk(np.asarray(q, dtype=float)))
-    return (f"from the current pose X {x:.1f} Y {y:.1f} Z {z:.1f} U {u:.1f} "
-            f"({robot.hand_of(q)} hand)")
-
-
-def evaluate_result(result: Any) -> Evaluation:
-    """The engine's evaluation of ``result`` (what the EVALUATE screen shows)."""
-    return evaluate(result)
+    x, y, z, u = start.pose_mm_deg
+    return f"from the current pose X {x:.1f} Y {y:.1f} Z {z:.1f} U {u:.1f} ({start.hand} hand)"
 
 
 def display_text(marker: Any) -> str:
@@ -250,21 +251,16 @@ class Runner:
         Raises
         ------
         ProgramError
-            Syntax, planning or run-time errors (located).
-        SimulationError
-            A diverging simulation; RunCancelled when ``cancel`` returned True.
-        ScaraError
-            The file cannot be read.
+            The file cannot be read, or syntax, planning, run-time or simulation errors (located).
+        RunCancelled
+            When ``cancel`` returned True.
         """
-        try:
-            text = Path(path).read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            reason = getattr(exc, "strerror", None) or str(exc)
-            raise ScaraError(f"{Path(path).name}: cannot read the program: {reason}") from None
+        text = read_program(Path(path), Path(path).name)
         self.interpreter.q = np.asarray(q0, dtype=float)
         self._points_stamp = self._points_file_stamp()
         plan = self.interpreter.execute_program(text, file=Path(path).name)
-        return self._simulate(plan, Path(path).name, Path(path), controller, progress, cancel)
+        return run_plan(plan, Path(path).name, Path(path), controller, dt=self.dt, limits=self.interpreter.limits,
+                        progress=progress, cancel=cancel)
 
     def execute(self, line: str, q0: ArrayLike, controller: ControllerConfig, *,
                 progress: ProgressFn | None = None, cancel: CancelFn | None = None) -> CommandOutcome:
@@ -281,26 +277,53 @@ class Runner:
         if plan.trajectory is None or plan.duration <= 0.0:
             messages = plan_messages(plan, None)
             return CommandOutcome(tuple(messages), None, bool(plan.displays), plan.q_end.copy())
-        run = self._simulate(plan, f"command: {line.strip()}", None, controller, progress, cancel)
+        run = run_plan(plan, f"command: {line.strip()}", None, controller, dt=self.dt,
+                       limits=self.interpreter.limits, progress=progress, cancel=cancel)
         return CommandOutcome(run.messages, run, False, run.final_q)
 
-    def _simulate(self, plan: Plan, name: str, program: Path | None, controller: ControllerConfig,
-                  progress: ProgressFn | None, cancel: CancelFn | None) -> RunOutcome:
-        if progress is not None:
-            progress(PLANNING_SHARE)
-        if cancel is not None and cancel():
-            raise RunCancelled("cancelled after planning")
-        result = simulate_plan(plan, controller, dt=self.dt, limits=self.interpreter.limits,
-                               progress=_scaled(progress, PLANNING_SHARE, 1.0 - PLANNING_SHARE),
-                               cancel=cancel)
-        evaluation = evaluate_result(result)
-        if progress is not None:
-            progress(1.0)
-        markers = tuple(Marker(d.time, "display", display_text(d), d.line) for d in plan.displays)
-        return RunOutcome(name=name, program=program, plan=plan, result=result, evaluation=evaluation,
-                          labels=plan.segment_lines(), markers=markers,
-                          messages=tuple(plan_messages(plan, result)), final_q=plan.q_end.copy(),
-                          controller=controller)
+
+def run_plan(plan: Plan, name: str, program: Path | None, controller: ControllerConfig, *, dt: float = 1e-3,
+             limits: Limits = Limits(), progress: ProgressFn | None = None,
+             cancel: CancelFn | None = None) -> RunOutcome:
+    """Simulate and evaluate a plan: the step PROGRAM, EVALUATE's rerun and ``scara-tui run``
+    share.
+
+    Parameters
+    ----------
+    plan : Plan
+    name : str
+        The outcome's name (the program's file name, or ``"command: ..."``).
+    program : Path or None
+        The program file.
+    controller : ControllerConfig
+    dt : float
+        Control and integration step (s).
+    limits : Limits
+        Runaway bounds (``max_steps``).
+    progress, cancel : callable, optional
+        Progress in [0, 1] (planning counts as :data:`PLANNING_SHARE`); asked whether to stop.
+
+    Raises
+    ------
+    ProgramError
+        Nothing to simulate, too many steps, or a diverging simulation (at its line).
+    RunCancelled
+        When ``cancel`` returned True.
+    """
+    if progress is not None:
+        progress(PLANNING_SHARE)
+    if cancel is not None and cancel():
+        raise RunCancelled("cancelled after planning")
+    result = simulate_plan(plan, controller, dt=dt, limits=limits,
+                           progress=_scaled(progress, PLANNING_SHARE, 1.0 - PLANNING_SHARE), cancel=cancel)
+    evaluation = evaluate(result)
+    if progress is not None:
+        progress(1.0)
+    markers = tuple(Marker(d.time, "display", display_text(d), d.line) for d in plan.displays)
+    return RunOutcome(name=name, program=program, plan=plan, result=result, evaluation=evaluation,
+                      labels=plan.segment_lines(), markers=markers,
+                      messages=tuple(plan_messages(plan, result)), final_q=plan.q_end.copy(),
+                      controller=controller)
 
 
-__all__ = ["CommandOutcome", "describe_start", "is_home", "Message", "RunCancelled", "RunOutcome", "Runner", "evaluate_result"]
+__all__ = ["CommandOutcome", "describe_start", "is_home", "Message", "RunCancelled", "RunOutcome", "Runner", "run_plan", "start_of"]

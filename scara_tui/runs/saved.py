@@ -4,11 +4,14 @@
 A saved run is two files in the workspace's ``results/`` folder::
 
     results/demo_1_ideal.csv    the time series (Evaluation.csv_text: mm, degrees, N·m, N)
-    results/demo_1_ideal.json   the evaluation (schema scara-tui/evaluation/1) plus
-                                "run": {"name", "program", "segment_lines", "warnings", "csv"}
+    results/demo_1_ideal.json   the evaluation (schema scara-tui/evaluation/1) plus the
+                                record: "run": {"name", "program", "csv", "segment_lines",
+                                "warnings", "via_points_mm", "via_point_names",
+                                "planned_duration_s", "start"} (:func:`record_document`)
 
-``scara-tui run --report R.json --csv R.csv`` writes the same pair (the report nests the
-evaluation), so FILES can show headless results in EVALUATE too.
+``scara-tui run --report R.json --csv R.csv`` writes the same pair with the same "run" block
+(the report nests the evaluation), so EVALUATE loads headless results as its own and can rerun
+them with another controller.
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -28,8 +32,9 @@ from scara_tui.engine.control import ControllerConfig
 from scara_tui.engine.evaluate import SCHEMA as EVALUATION_SCHEMA
 from scara_tui.engine.evaluate import evaluate
 from scara_tui.engine.result import Event, SimulationResult
+from scara_tui.language.diagnostics import Diagnostic
 from scara_tui.runs.evaluation_view import export_stem
-from scara_tui.runs.record import RunRecord
+from scara_tui.runs.record import RunRecord, RunStart
 
 _NAMES = ("theta1", "theta2", "d3", "theta4")
 _UNITS = ("deg", "deg", "mm", "deg")
@@ -46,6 +51,25 @@ def free_stem(folder: Path, stem: str, suffixes: tuple[str, ...]) -> str:
     return candidate
 
 
+def record_document(record: RunRecord, csv_name: str | None) -> dict[str, Any]:
+    """The "run" block of a saved run or a headless report: everything of ``record`` that is
+    not in its evaluation or its CSV time series (``csv_name``, beside the JSON)."""
+    document: dict[str, Any] = {
+        "name": record.name,
+        "program": record.program.name if record.program is not None else None,
+        "csv": csv_name,
+        "segment_lines": list(record.segment_lines),
+        "warnings": [w.to_dict() for w in record.warnings],
+        "via_points_mm": [list(p) for p in record.via_points_mm],
+        "via_point_names": list(record.via_point_names),
+        "planned_duration_s": record.planned_duration_s,
+    }
+    if record.start is not None:
+        document["start"] = {"q": list(record.start.q), "pose_mm_deg": list(record.start.pose_mm_deg),
+                             "hand": record.start.hand, "is_home": record.start.is_home}
+    return document
+
+
 def export_run(record: RunRecord, folder: Path, stem: str | None = None) -> tuple[Path, Path]:
     """Write a run's CSV and JSON into ``folder`` (created if needed), never overwriting.
 
@@ -58,28 +82,14 @@ def export_run(record: RunRecord, folder: Path, stem: str | None = None) -> tupl
     OSError
         When the folder or the files cannot be written.
     """
-    evaluation = record.evaluation if record.evaluation is not None else evaluate(record.result)
     folder.mkdir(parents=True, exist_ok=True)
     stem = free_stem(folder, stem or export_stem(record.name), (".csv", ".json"))
     csv_path, json_path = folder / f"{stem}.csv", folder / f"{stem}.json"
-    atomic_write_text(csv_path, evaluation.csv_text())
-    document = evaluation.to_dict()
-    document["run"] = {
-        "name": record.name,
-        "program": record.program.name if record.program is not None else None,
-        "segment_lines": list(record.extra.get("segment_lines", ())),
-        "warnings": [w for w in record.extra.get("warnings", ()) if isinstance(w, dict)],
-        "csv": csv_path.name,
-    }
-    for key in START_KEYS:
-        if key in record.extra:
-            document["run"][key] = record.extra[key]
+    atomic_write_text(csv_path, record.evaluation.csv_text())
+    document = record.evaluation.to_dict()
+    document["run"] = record_document(record, csv_path.name)
     atomic_write_text(json_path, json.dumps(document, indent=2, ensure_ascii=False) + "\n")
     return csv_path, json_path
-
-
-#: RunRecord extra keys telling where a run started (PROGRAM writes them), kept in saved runs.
-START_KEYS = ("start_q", "start_pose_mm_deg", "start_hand", "start_is_home")
 
 
 def _evaluation_document(data: Any) -> dict[str, Any] | None:
@@ -93,19 +103,69 @@ def _evaluation_document(data: Any) -> dict[str, Any] | None:
     return None
 
 
-def _controller(data: Any) -> ControllerConfig:
+def controller_from_document(data: Any) -> ControllerConfig:
+    """The ControllerConfig a saved ``ControllerConfig.to_dict`` describes (the default one
+    when ``data`` is not such a mapping).
+
+    ``to_dict`` writes the effective gains beside the bandwidth; gains equal to the bandwidth's
+    own (Kp = ω², Kv = 2ω) are read as "from the bandwidth", not as overrides, so changing the
+    bandwidth of a reloaded run changes its gains as it does for a new one.
+    """
     if not isinstance(data, dict):
         return ControllerConfig()
     mapping = {"bandwidth_rad_s": "bandwidth", "kp_1_s2": "kp", "kv_1_s": "kv"}
-    fields = {}
+    fields: dict[str, Any] = {}
     for key, value in data.items():
         name = mapping.get(key, key)
         if name in ControllerConfig.__dataclass_fields__:
             fields[name] = value
     try:
-        return ControllerConfig(**fields)
+        config = ControllerConfig(**fields)
     except (TypeError, ValueError, ScaraError):
         return ControllerConfig()
+    from_bandwidth = ControllerConfig(bandwidth=config.bandwidth).gains()
+    overrides = {}
+    for name, gain, default in (("kp", config.kp, from_bandwidth[0]), ("kv", config.kv, from_bandwidth[1])):
+        if gain is not None and np.allclose(gain, default, rtol=1e-12, atol=0.0):
+            overrides[name] = None
+    return replace(config, **overrides) if overrides else config
+
+
+def _diagnostics(items: Any) -> tuple[Diagnostic, ...]:
+    found = []
+    for item in items if isinstance(items, list) else []:
+        if not isinstance(item, dict) or not isinstance(item.get("message"), str):
+            continue
+        line, column = item.get("line"), item.get("column")
+        found.append(Diagnostic(str(item.get("file") or ""), line if isinstance(line, int) else 0,
+                                column if isinstance(column, int) else 0, item["message"],
+                                item.get("hint") if isinstance(item.get("hint"), str) else None,
+                                "warning" if item.get("severity") != "error" else "error"))
+    return tuple(found)
+
+
+def _start(meta: dict[str, Any]) -> RunStart | None:
+    start = meta.get("start")
+    if not isinstance(start, dict):  # saved before the record was typed
+        start = {"q": meta.get("start_q"), "pose_mm_deg": meta.get("start_pose_mm_deg"),
+                 "hand": meta.get("start_hand"), "is_home": meta.get("start_is_home")}
+    q, pose = start.get("q"), start.get("pose_mm_deg")
+    try:
+        q_t = tuple(float(v) for v in q)  # type: ignore[union-attr]
+        pose_t = tuple(float(v) for v in pose)  # type: ignore[union-attr]
+    except (TypeError, ValueError):
+        return None
+    if len(q_t) != 4 or len(pose_t) != 4:
+        return None
+    return RunStart(q_t, pose_t, str(start.get("hand") or ""), bool(start.get("is_home")))
+
+
+def _float_list(items: Any, width: int) -> tuple[tuple[float, ...], ...]:
+    try:
+        rows = tuple(tuple(float(v) for v in row) for row in (items if isinstance(items, list) else []))
+    except (TypeError, ValueError):
+        return ()
+    return rows if all(len(r) == width for r in rows) else ()
 
 
 def _events(items: Any) -> tuple[Event, ...]:
@@ -175,6 +235,9 @@ def load_run(json_path: Path, workspace: Any) -> RunRecord | None:
     if document is None:
         return None
     meta = data.get("run") if isinstance(data.get("run"), dict) else {}
+    if "csv" in meta and meta["csv"] is None:
+        raise ScaraError(f"{Path(json_path).name}: the run was saved without its time series "
+                         "(write one with scara-tui run --report FILE.json --csv FILE.csv)")
     csv_name = meta.get("csv") or Path(json_path).with_suffix(".csv").name
     csv_path = workspace.resolve((Path(json_path).parent / csv_name).relative_to(workspace.folder))
     try:
@@ -198,7 +261,7 @@ def load_run(json_path: Path, workspace: Any) -> RunRecord | None:
     result = SimulationResult(t=t, q_d=q_d, qd_d=qd_d, qdd_d=np.zeros_like(q_d), q=q, qd=qd, tau=tau,
                               x_d=x_d, x=x, segment=segment, events=_events(document.get("events")),
                               robot=_robot(workspace.robot, document.get("payload_kg")),
-                              controller=_controller(document.get("controller")), dt=dt, tau_cmd=_commanded_effort(columns),
+                              controller=controller_from_document(document.get("controller")), dt=dt, tau_cmd=_commanded_effort(columns),
                               planned_duration=_positive_float(document.get("cycle_time_s")))
     lines = meta.get("segment_lines")
     if not isinstance(lines, list):
@@ -206,8 +269,14 @@ def load_run(json_path: Path, workspace: Any) -> RunRecord | None:
         lines = [s.get("line") for s in segments] if isinstance(segments, list) else []
     name = meta.get("name") or f"saved {Path(json_path).stem}"
     program = meta.get("program")
+    names = meta.get("via_point_names")
+    via = _float_list(meta.get("via_points_mm"), 3)
+    planned = meta.get("planned_duration_s")
     return RunRecord(name=f"{name} [saved]", program=workspace.folder / program if isinstance(program, str) else None,
                      result=result, evaluation=evaluate(result),
-                     extra={"segment_lines": lines, "saved_from": str(json_path),
-                            "warnings": [w for w in meta.get("warnings") or () if isinstance(w, dict)],
-                            **{key: meta[key] for key in START_KEYS if key in meta}})
+                     segment_lines=tuple(v if isinstance(v, int) else None for v in lines),
+                     warnings=_diagnostics(meta.get("warnings")), via_points_mm=via,  # type: ignore[arg-type]
+                     via_point_names=tuple(n if isinstance(n, str) else None for n in names)
+                     if isinstance(names, list) and len(names) == len(via) else (None,) * len(via),
+                     planned_duration_s=_positive_float(planned), start=_start(meta),
+                     saved_from=Path(json_path))

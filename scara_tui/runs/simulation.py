@@ -16,8 +16,8 @@ from scara_tui.engine.errors import SimulationError
 from scara_tui.engine.result import SimulationResult
 from scara_tui.engine.simulate import simulate
 from scara_tui.language.diagnostics import Diagnostic, ProgramError
-from scara_tui.language.interpreter import Plan
 from scara_tui.language.limits import OPTION_OF, Limits
+from scara_tui.language.plan import Plan
 
 ProgressFn = Callable[[float], None]
 CancelFn = Callable[[], bool]

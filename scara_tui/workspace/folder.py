@@ -53,8 +53,7 @@ class Workspace:
                 raise WorkspaceError(f"cannot create workspace folder {self.folder}: {exc.strerror}") from None
         if not self.folder.is_dir():
             raise WorkspaceError(f"{self.folder} is not a folder")
-        if self.robot_path is None and (self.folder / ROBOT_FILE).is_file():
-            self.robot_path = self.folder / ROBOT_FILE
+        self.robot_path = robot_file_in(self.folder, self.robot_path)
         self.robot = load_robot(self.robot_path)
 
     # ------------------------------------------------------------------ files
@@ -148,6 +147,15 @@ class Workspace:
                 raise WorkspaceError(f"cannot copy the demo into {self.folder}: {exc.strerror}") from None
             copied.append(target)
         return copied
+
+
+def robot_file_in(folder: Path, explicit: Path | None = None) -> Path | None:
+    """The robot file a folder's programs use: ``explicit`` when given, else the folder's
+    ``robot.yaml`` when it exists, else None (the bundled robot)."""
+    if explicit is not None:
+        return explicit
+    candidate = Path(folder) / ROBOT_FILE
+    return candidate if candidate.exists() else None
 
 
 def demo_folder() -> Path:

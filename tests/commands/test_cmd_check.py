@@ -7,8 +7,8 @@ import json
 from pathlib import Path
 
 from scara_tui.cli import exitcodes
-from scara_tui.cli.headless import Output
 from scara_tui.cli.main import main
+from scara_tui.cli.output import Output
 
 ROOT = Path(__file__).resolve().parents[2]
 PROGRAMS = ROOT / "programs"
@@ -92,7 +92,7 @@ def test_colour_only_on_a_terminal_and_never_with_no_color(monkeypatch):
 
 
 def test_progress_bar_only_on_a_terminal():
-    from scara_tui.cli.headless import Progress
+    from scara_tui.cli.output import Progress
 
     tty, pipe = _Tty(), io.StringIO()
     for stream in (tty, pipe):

@@ -12,8 +12,8 @@ from pathlib import Path
 import pytest
 
 from scara_tui.cli import exitcodes
-from scara_tui.cli.headless import MAX_PROGRAM_BYTES, read_program
 from scara_tui.language.diagnostics import ProgramError
+from scara_tui.runs.inputs import MAX_PROGRAM_BYTES, read_program
 
 ROOT = Path(__file__).resolve().parents[2]
 needs_fifo = pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="no FIFOs on this system")

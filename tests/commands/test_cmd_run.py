@@ -210,7 +210,7 @@ def test_internal_errors_exit_three_without_a_traceback(capsys, monkeypatch):
     def broken(*args, **kwargs):
         raise RuntimeError("boom")
 
-    monkeypatch.setattr(run_module, "evaluate", broken)
+    monkeypatch.setattr(run_module, "run_plan", broken)
     monkeypatch.delenv("SCARA_TUI_DEBUG", raising=False)
     code, _, err = run(capsys, PROGRAMS / "demo.prg", "--quiet")
     assert code == exitcodes.INTERNAL_ERROR and "internal error: RuntimeError: boom" in err

@@ -14,6 +14,7 @@ from scara_tui.engine import load_robot
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.engine.evaluate import evaluate
 from scara_tui.engine.result import Event, SimulationResult
+from scara_tui.language.diagnostics import Diagnostic
 from scara_tui.runs.evaluation_view import (
     ACTUAL,
     COMMANDED,
@@ -33,6 +34,7 @@ from scara_tui.runs.evaluation_view import (
     joint_plot,
     parse_time_range,
     path_plot,
+    run_view,
     summary_rows,
     via_points,
     window_indices,
@@ -268,8 +270,10 @@ def test_events_carry_their_program_line():
     [row] = event_rows(view)
     assert (row.kind, row.joint, row.line) == ("saturation", 1, 9)   # segment 1 -> line 9
     with_warning = RunView(view.name, view.result, view.evaluation, (7, 9),
-                           warnings=({"line": 3, "message": "slow", "time_s": 0.1},))
-    assert [r.kind for r in event_rows(with_warning)] == ["warning", "saturation"]
+                           warnings=(Diagnostic("demo.prg", 3, 0, "slow", severity="warning"),))
+    rows = event_rows(with_warning)
+    assert [r.kind for r in rows] == ["warning", "saturation"]
+    assert (rows[0].line, rows[0].message) == (3, "slow")
 
 
 def test_export_stem():
@@ -282,12 +286,12 @@ def test_exported_runs_load_back_with_the_same_series_and_figures(tmp_path):
     workspace = Workspace(tmp_path / "ws")
     result = synthetic_result()
     record = RunRecord("demo.prg #1 (ideal)", workspace.folder / "demo.prg", result, evaluate(result),
-                       {"segment_lines": [7, 9]})
+                       segment_lines=(7, 9))
     csv_path, json_path = export_run(record, workspace.results_folder)
     again_csv, again_json = export_run(record, workspace.results_folder)
     assert again_csv != csv_path and again_json.name == "demo_1_ideal-2.json"   # never overwrites
     loaded = load_run(json_path, workspace)
-    assert loaded is not None and loaded.extra["segment_lines"] == [7, 9]
+    assert loaded is not None and loaded.segment_lines == (7, 9)
     for name in ("t", "q_d", "q", "qd_d", "qd", "tau", "x_d", "x"):
         np.testing.assert_allclose(getattr(loaded.result, name), getattr(result, name), rtol=1e-7, atol=1e-9)
     np.testing.assert_array_equal(loaded.result.segment, result.segment)
@@ -307,9 +311,9 @@ def test_run_labels_say_a_shared_program_once():
 
 
 def test_start_of_a_run_is_described_from_its_record():
-    from scara_tui.runs.evaluation_view import describe_start
+    from scara_tui.runs.record import RunStart
 
-    assert describe_start({"start_is_home": True, "start_pose_mm_deg": [1, 2, 3, 4]}) == "HOME"
-    assert describe_start({"start_is_home": False, "start_pose_mm_deg": [300, 200, 150, 45],
-                           "start_hand": "right"}) == "X 300.0 Y 200.0 Z 150.0 U 45.0 (right)"
-    assert describe_start({}) == ""
+    assert RunStart((0, 0, 0, 0), (1, 2, 3, 4), "right", True).describe() == "HOME"
+    assert RunStart((0, 0, 0, 0), (300, 200, 150, 45), "right", False).describe() == "X 300.0 Y 200.0 Z 150.0 U 45.0 (right)"
+    record = RunRecord("r", None, synthetic_result(), evaluate(synthetic_result()))
+    assert run_view(record).start == ""

@@ -30,7 +30,7 @@ def workspace(tmp_path):
 def record_run(workspace: Workspace, controller: ControllerConfig = ControllerConfig(),
                program: str = "demo.prg") -> RunRecord:
     outcome = Runner(workspace).run_program(workspace.folder / program, workspace.robot.home(), controller)
-    return RunRecord(f"{program} #1", outcome.program, outcome.result, outcome.evaluation, outcome.extra())
+    return outcome.record(f"{program} #1")
 
 
 def make_app(workspace: Workspace, runs=()) -> ScaraApp:
@@ -181,8 +181,7 @@ async def test_comparison_with_a_changed_controller_overlays_both_runs(workspace
 
 
 async def test_at_80x24_the_header_and_footer_fit_and_export_writes_both_compared_runs(workspace):
-    first = record_run(workspace)
-    first.name = "demo.prg #1 (ideal)"
+    first = record_run(workspace).renamed("demo.prg #1 (ideal)")
     app = make_app(workspace, [first])
     async with app.run_test(size=(80, 24)) as pilot:
         screen = await open_evaluate(pilot)
@@ -215,7 +214,7 @@ async def test_at_80x24_the_header_and_footer_fit_and_export_writes_both_compare
         folder = workspace.results_folder
         runs = [json.loads((folder / n).read_text())["run"] for n in names if n.endswith(".json")]
         assert sorted(r["name"] for r in runs) == sorted(r.name for r in app.session.runs)
-        assert all(r["start_is_home"] for r in runs)
+        assert all(r["start"]["is_home"] for r in runs)
 
 
 async def test_controller_key_opens_the_settings_and_cancel_runs_nothing(workspace):
@@ -356,12 +355,11 @@ async def test_planning_warnings_of_a_program_run_reach_evaluate_and_its_saved_c
     outcome = Runner(workspace).run_program(workspace.folder / "warned.prg", workspace.robot.home(),
                                             ControllerConfig())
     assert outcome.plan.warnings
-    run = RunRecord("warned.prg #1", outcome.program, outcome.result, outcome.evaluation, outcome.extra())
-    assert run.extra["warnings"] == [d.to_dict() for d in outcome.plan.warnings]
-    json.dumps(run.extra["warnings"])                                  # fit for the saved run
+    run = outcome.record("warned.prg #1")
+    assert run.warnings == tuple(outcome.plan.warnings)
     _csv, json_path = export_run(run, workspace.results_folder)
     saved = load_run(json_path, workspace)
-    assert saved is not None and saved.extra["warnings"] == run.extra["warnings"]
+    assert saved is not None and [w.to_dict() for w in saved.warnings] == [w.to_dict() for w in run.warnings]
     app = make_app(workspace, [run])
     async with app.run_test(size=(80, 24)) as pilot:
         await open_evaluate(pilot)

@@ -16,8 +16,7 @@ def make_app(tmp_path) -> ScaraApp:
     session = Session(Workspace(tmp_path / "ws"))
     (tmp_path / "ws" / "demo.prg").write_text("HOME\n")
     result = synthetic_result()
-    session.add_run(RunRecord("demo.prg #1 (ideal)", None, result, evaluate(result),
-                              {"segment_lines": [7, 9]}))
+    session.add_run(RunRecord("demo.prg #1 (ideal)", None, result, evaluate(result), segment_lines=(7, 9)))
     return ScaraApp(session)
 
 

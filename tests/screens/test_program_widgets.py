@@ -8,7 +8,8 @@ from hypothesis import strategies as st
 
 from scara_tui.core.errors import ScaraError
 from scara_tui.engine.control import ControllerConfig
-from scara_tui.tui.screens.controller_settings import describe_controller, parse_settings
+from scara_tui.runs.describe import describe_controller
+from scara_tui.tui.screens.controller_settings import parse_settings
 from scara_tui.tui.widgets.command_line import History, complete
 from scara_tui.tui.widgets.timeline import bar_cells, cell_of, fraction_of
 

@@ -15,7 +15,7 @@ from textual.screen import ModalScreen
 from textual.widgets import Button, Checkbox, Input, Label
 
 from scara_tui.core.errors import ScaraError
-from scara_tui.engine.control import DEFAULT_BANDWIDTH, ControllerConfig
+from scara_tui.engine.control import ControllerConfig
 
 #: (field, label) of the switches.
 SWITCHES = (
@@ -148,23 +148,3 @@ class ControllerSettingsScreen(ModalScreen[ControllerConfig | None]):
     def on_button_pressed(self, event: Button.Pressed) -> None:
         {"apply": self.action_apply, "cancel": self.action_cancel,
          "ideal": self.action_ideal}[event.button.id or "cancel"]()
-
-
-def describe_controller(config: ControllerConfig) -> str:
-    """Short text of what differs from the ideal controller, e.g. ``payload unknown, mass +10 %``."""
-    parts = []
-    if not config.payload_known:
-        parts.append("payload unknown")
-    if config.mass_error_pct:
-        parts.append(f"mass {config.mass_error_pct:+g} %")
-    if config.inertia_error_pct:
-        parts.append(f"inertia {config.inertia_error_pct:+g} %")
-    for field, name in (("compensate_inertia", "no H"), ("compensate_bias", "no h"),
-                        ("compensate_gravity", "no G")):
-        if not getattr(config, field):
-            parts.append(name)
-    if config.bandwidth != DEFAULT_BANDWIDTH:
-        parts.append(f"ω {config.bandwidth:g} rad/s")
-    if not config.saturate:
-        parts.append("no saturation")
-    return ", ".join(parts) if parts else "ideal"

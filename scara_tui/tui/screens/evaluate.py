@@ -430,7 +430,8 @@ class EvaluateScreen(Screen):
         self.add_class("-running")
         self.query_one(ProgressBar).update(total=1.0, progress=0.0)
         self._update_status()
-        self._comparison_worker(Path(record.program), np.array(record.result.q[0]), config)
+        q0 = np.array(record.start.q) if record.start is not None else np.array(record.result.q[0])
+        self._comparison_worker(Path(record.program), q0, config)
 
     @work(thread=True, exclusive=True, group="evaluate-compare")
     def _comparison_worker(self, program: Path, q0: np.ndarray, config) -> None:
@@ -456,16 +457,13 @@ class EvaluateScreen(Screen):
         self._update_status()
 
     def _comparison_done(self, outcome) -> None:
-        from scara_tui.tui.screens.controller_settings import describe_controller
+        from scara_tui.runs.describe import describe_controller
 
         self.running = False
         self.remove_class("-running")
         base = self.run_index
         name = f"{outcome.name} #{len(self.session.runs) + 1} ({describe_controller(outcome.controller)})"
-        extra = outcome.extra()
-        extra.setdefault("warnings", [d.to_dict() for d in outcome.plan.warnings])
-        self.session.add_run(RunRecord(name=name, program=outcome.program, result=outcome.result,
-                                       evaluation=outcome.evaluation, extra=extra))
+        self.session.add_run(outcome.record(name))
         self._seen_runs = len(self.session.runs)
         self.run_index = base
         self.compare_index = len(self.session.runs) - 1

@@ -41,9 +41,9 @@ from scara_tui.core.errors import ScaraError
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.language.diagnostics import ProgramError, format_diagnostic
 from scara_tui.runs import runner as program_run
+from scara_tui.runs.describe import describe_controller
 from scara_tui.runs.playback import FRAME_RATE, Marker, Playback, format_speed
-from scara_tui.runs.record import RunRecord
-from scara_tui.tui.screens.controller_settings import ControllerSettingsScreen, describe_controller
+from scara_tui.tui.screens.controller_settings import ControllerSettingsScreen
 from scara_tui.tui.screens.picker import ProgramPickerScreen
 from scara_tui.tui.widgets.command_line import CommandLine, History
 from scara_tui.tui.widgets.listing import ProgramListing
@@ -308,9 +308,7 @@ class ProgramScreen(Screen):
     def _run_finished(self, outcome: program_run.RunOutcome) -> None:
         self._finish()
         self._log_messages(outcome.messages)
-        self.session.add_run(RunRecord(
-            name=self._record_name(outcome), program=outcome.program, result=outcome.result,
-            evaluation=outcome.evaluation, extra=outcome.extra()))
+        self.session.add_run(outcome.record(self._record_name(outcome)))
         self._log("info", f"stored as run #{len(self.session.runs)}: {outcome.summary()}")
         if outcome.final_q is not None:
             self.session.set_q(outcome.final_q)
@@ -426,8 +424,7 @@ class ProgramScreen(Screen):
         self._log_messages(outcome.messages)
         if outcome.run is not None:
             run = outcome.run
-            self.session.add_run(RunRecord(name=self._record_name(run), program=None, result=run.result,
-                                           evaluation=run.evaluation, extra=run.extra()))
+            self.session.add_run(run.record(self._record_name(run)))
             if run.final_q is not None:
                 self.session.set_q(run.final_q)
             self.show_outcome(run, play=True)
