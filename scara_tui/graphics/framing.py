@@ -17,6 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 from scara_tui.engine.robot import Robot
 from scara_tui.graphics.camera import D_RANGE, RHO_RANGE, Camera
 from scara_tui.graphics.projection import Viewport
+from scara_tui.graphics.proportions import RobotProportions
 from scara_tui.graphics.workcell import Workcell
 
 #: Fraction of the viewport's limiting side the workspace fills.
@@ -27,8 +28,6 @@ RHO_PER_RADIUS = 3.5
 
 def robot_height(robot: Robot, quill_length: float | None = None) -> float:
     """The top of the drawn robot (m): the quill's top with the quill fully up."""
-    from scara_tui.graphics.scene import RobotProportions
-
     length = RobotProportions.of(robot).quill_length if quill_length is None else quill_length
     return robot.base_height + length
 
