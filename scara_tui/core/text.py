@@ -12,7 +12,10 @@ from __future__ import annotations
 
 import re
 
-__all__ = ["position_after", "split_lines"]
+__all__ = ["BYTE_ORDER_MARK", "position_after", "split_lines", "without_byte_order_mark"]
+
+#: What some editors write at the start of a UTF-8 file; it is not part of the text.
+BYTE_ORDER_MARK = "\ufeff"
 
 _LINE_BREAK = re.compile(r"\r\n|\r|\n")
 
@@ -35,3 +38,8 @@ def position_after(text: str) -> tuple[int, int]:
     breaks = list(_LINE_BREAK.finditer(text))
     start = breaks[-1].end() if breaks else 0
     return len(breaks) + 1, len(text) - start + 1
+
+
+def without_byte_order_mark(text: str) -> str:
+    """``text`` without a leading UTF-8 byte-order mark (U+FEFF), which editors do not show."""
+    return text[1:] if text.startswith(BYTE_ORDER_MARK) else text

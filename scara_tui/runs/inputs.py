@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from scara_tui.core.fileio import UnreadableFile, read_bounded
-from scara_tui.core.text import position_after
+from scara_tui.core.text import position_after, without_byte_order_mark
 from scara_tui.engine import Robot, load_robot
 from scara_tui.language.diagnostics import Diagnostic, ProgramError
 from scara_tui.language.interpreter import Interpreter
@@ -46,7 +46,7 @@ def read_program(path: Path, name: str) -> str:
         line, column = position_after(data[:exc.start].decode("utf-8"))
         raise fail("not a UTF-8 text file (byte 0x%02X)" % data[exc.start], line, column,
                    "save the program as UTF-8 text") from None
-    return text[1:] if text.startswith("\ufeff") else text
+    return without_byte_order_mark(text)
 
 
 @dataclass

@@ -14,6 +14,7 @@ import shutil
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 
+from scara_tui.core.text import without_byte_order_mark
 from scara_tui.workspace.folder import (
     POINTS_FILE,
     PROGRAM_SUFFIX,
@@ -317,7 +318,8 @@ def format_size(size: int | None) -> str:
 
 
 def read_text(workspace: Workspace, relative: str) -> str:
-    """The whole text of a workspace file (for the editor).
+    """The whole text of a workspace file (for the editor), without a UTF-8 byte-order mark
+    (the editor saves UTF-8 without one).
 
     Raises
     ------
@@ -334,7 +336,7 @@ def read_text(workspace: Workspace, relative: str) -> str:
     if b"\x00" in data[:8192]:
         raise WorkspaceError(f"{relative}: is a binary file, not text")
     try:
-        return data.decode("utf-8")
+        return without_byte_order_mark(data.decode("utf-8"))
     except UnicodeDecodeError:
         raise WorkspaceError(f"{relative}: is not a UTF-8 text file") from None
 

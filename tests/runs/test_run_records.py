@@ -106,3 +106,31 @@ def test_a_report_without_its_series_says_how_to_get_one(workspace, capsys):
     assert main(["run", str(workspace.folder / "demo.prg"), "-q", "--report", str(report)]) == 0
     with pytest.raises(ScaraError, match="--csv"):
         load_run(report, workspace)
+
+
+@pytest.mark.parametrize("name", ["points.yaml", "robot.yaml", "workcell.yaml", "keymap.yaml"])
+def test_every_file_a_workspace_reads_may_start_with_a_byte_order_mark(workspace, name):
+    from scara_tui.graphics import load_workcell
+    from scara_tui.language.points import load_points
+
+    bundled = {"robot.yaml": Path(demo_folder()).parent / "fara.robot.yaml",
+               "workcell.yaml": Path(demo_folder()).parent / "default.workcell.yaml"}
+    path = workspace.folder / name
+    text = bundled[name].read_text(encoding="utf-8") if name in bundled else (
+        '{app.view: "f12"}\n' if name == "keymap.yaml" else path.read_text(encoding="utf-8"))
+    path.write_text("\ufeff" + text, encoding="utf-8")
+    reopened = Workspace(workspace.folder)
+    loaded = {"points.yaml": lambda: load_points(path), "robot.yaml": lambda: reopened.robot.name,
+              "workcell.yaml": lambda: load_workcell(path).objects, "keymap.yaml": reopened.keymap}[name]()
+    assert loaded
+
+
+def test_the_editor_reads_a_program_with_a_byte_order_mark_as_the_runner_does(workspace):
+    from scara_tui.runs.check import check_text
+    from scara_tui.workspace.files import read_text
+
+    text = (workspace.folder / "demo.prg").read_text(encoding="utf-8")
+    (workspace.folder / "bom.prg").write_text("\ufeff" + text, encoding="utf-8")
+    shown = read_text(workspace, "bom.prg")
+    assert shown == text
+    assert [d for d in check_text(shown, "bom.prg") if d.severity == "error"] == []
