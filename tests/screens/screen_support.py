@@ -42,13 +42,63 @@ def screen_text(app) -> str:
     return "\n".join(strip.text for strip in strips)
 
 
-async def wait_until(pilot, predicate, timeout: float = 10.0) -> bool:
-    """Pause until ``predicate()`` is true (or ``timeout`` seconds passed); returns its value."""
-    import time
+#: How many times :func:`wait_for` pumps the app before giving up. Each pump is one
+#: ``pilot.pause()`` (all pending messages handled, then at least one 20 ms idle slice), so
+#: the bound is generous (>= 30 s when idle, longer on a busy machine) and counts work done,
+#: not seconds on the clock: a loaded machine makes each pump slower, never the test fail.
+MAX_PUMPS = 1500
 
-    deadline = time.monotonic() + timeout
-    while not predicate():
-        if time.monotonic() > deadline:
-            return bool(predicate())
-        await pilot.pause(0.05)
-    return True
+
+async def wait_for(pilot, predicate, what: str = "the condition", max_pumps: int = MAX_PUMPS) -> None:
+    """Pump the app (``pilot.pause()``) until ``predicate()`` holds; fail saying ``what`` if it
+    still does not after ``max_pumps`` pumps."""
+    for _ in range(max_pumps):
+        if predicate():
+            return
+        await pilot.pause()
+    if not predicate():
+        raise AssertionError(f"waited {max_pumps} pumps of the app for {what}")
+
+
+async def wait_until(pilot, predicate, max_pumps: int = MAX_PUMPS) -> bool:
+    """Like :func:`wait_for`, but returns whether ``predicate()`` came true (for ``assert``)."""
+    for _ in range(max_pumps):
+        if predicate():
+            return True
+        await pilot.pause()
+    return bool(predicate())
+
+
+class ManualClock:
+    """A wall clock that moves only when told: pass it where code takes a ``clock``.
+
+    ``clock()`` is the time now (s); ``clock.advance(seconds)`` moves it on.
+    """
+
+    def __init__(self, start: float = 1000.0) -> None:
+        self.now = float(start)
+
+    def __call__(self) -> float:
+        return self.now
+
+    def advance(self, seconds: float) -> float:
+        self.now += float(seconds)
+        return self.now
+
+
+def drive_playback_clock(screen, clock, monkeypatch) -> None:
+    """Make the PROGRAM screen's animation run on ``clock`` (a :class:`ManualClock`): the
+    playback moves only when the test advances it, however busy the machine is.
+
+    The screen hands its ``clock`` attribute to every Playback it makes; a screen without
+    one still reads ``time.monotonic()`` in its own module, which is then replaced there
+    (only there: Textual's timers keep the real clock).
+    """
+    if hasattr(screen, "clock"):
+        screen.clock = clock
+        return
+    import types
+
+    from scara_tui.tui.screens import program
+
+    monkeypatch.setattr(program, "time", types.SimpleNamespace(monotonic=clock))

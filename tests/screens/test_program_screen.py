@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from screen_support import ManualClock, drive_playback_clock, wait_for
 
 from scara_tui.engine.trajectory import joint_move
 from scara_tui.language.points import Point, save_points
@@ -451,19 +452,25 @@ async def test_a_program_error_is_logged_with_its_line_and_nothing_is_stored(tmp
         np.testing.assert_allclose(app.session.q, q_before)
 
 
-async def test_display_at_the_command_line_replays_the_motion_so_far(tmp_path):
+async def test_display_at_the_command_line_replays_the_motion_so_far(tmp_path, monkeypatch):
     app = make_app(tmp_path)
-    async with app.run_test(size=(80, 24)) as pilot:
+    clock = ManualClock()                           # the animation moves only when told:
+    async with app.run_test(size=(80, 24)) as pilot:  # typing and waiting take no run time
         screen = await open_program(pilot)
+        drive_playback_clock(screen, clock, monkeypatch)
         await type_command(pilot, "GO P1")
+        assert screen.playback.playing and screen.playback.time == screen.playback.start
         await pilot.press("escape")                 # leave the command line: space would be typed
         assert screen.query_one(ProgramListing).has_focus
         assert not screen.playback.playing          # ... and pause the animation
         await pilot.press("end")
         assert screen.playback.at_end
         await type_command(pilot, "DISPLAY")
+        assert screen.playback.playing and screen.playback.time == screen.playback.start
+        assert len(app.session.runs) == 1           # a replay of the last run, not a new one
+        clock.advance(0.1)                          # a tenth of a second later it has moved on
+        await wait_for(pilot, lambda: screen.playback.time > screen.playback.start, "the replay to move")
         assert screen.playback.playing and screen.playback.time < screen.playback.end
-        assert len(app.session.runs) == 1
 
 
 async def test_ascii_mode_reaches_the_listing_timeline_and_view(tmp_path):

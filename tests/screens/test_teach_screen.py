@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from screen_support import make_app
+from screen_support import make_app, wait_for
 from textual import events
 
 from scara_tui.language.points import Point, load_points, save_points
@@ -37,11 +37,7 @@ def message(screen: TeachScreen) -> str:
 
 
 async def wait_still(pilot, screen: TeachScreen) -> None:
-    for _ in range(400):
-        if not screen.moving:
-            return
-        await pilot.pause(0.05)
-    raise AssertionError("the move did not finish")
+    await wait_for(pilot, lambda: not screen.moving, "the move to finish")
 
 
 async def type_name(pilot, name: str) -> None:
@@ -123,10 +119,17 @@ async def test_hand_switch_keeps_the_pose(workspace):
     async with app.run_test(size=(80, 24)) as pilot:
         screen = await open_teach(app, pilot)
         session = app.session
-        pose = session.robot.fk(session.q)
-        screen.move_duration = 2.0                   # long enough to watch it move
+        q0 = session.q.copy()
+        pose = session.robot.fk(q0)
+        # Progress counts frames of a wall-clock timer, and pilot.press waits for the app to
+        # be idle (up to 2 s while the animation renders): with a short move the press could
+        # outlast it. An hour-long move is still at its start whatever the machine's load.
+        screen.move_duration = 3600.0
         await pilot.press("h")
         assert screen.moving and session.hand == "right"   # animated, not a jump
+        await wait_for(pilot, lambda: not np.array_equal(session.q, q0), "the first frame of the move")
+        assert screen.moving and session.hand == "right"   # on the way, frame by frame
+        screen.move_duration = 0.2                          # now let it arrive
         await wait_still(pilot, screen)
         assert session.hand == "left"
         np.testing.assert_allclose(session.robot.fk(session.q), pose, atol=1e-9)
