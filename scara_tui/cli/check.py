@@ -10,11 +10,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 
 from scara_tui.cli import exitcodes
-from scara_tui.cli.options import ArgumentProblem, add_input_options, limits_from
-from scara_tui.cli.output import Output, report_error, report_internal
+from scara_tui.cli.options import add_input_options, limits_from
+from scara_tui.cli.output import Output, guarded, report_error
 from scara_tui.core.errors import ScaraError
 from scara_tui.language.diagnostics import Diagnostic, ProgramError
 from scara_tui.language.limits import Limits
@@ -33,21 +32,15 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 
 def execute(args: argparse.Namespace) -> int:
-    out = Output(sys.stdout)
-    err = Output(sys.stderr)
-    try:
-        limits = limits_from(args)
-    except ArgumentProblem as exc:
-        report_error(err, exc)
-        return exitcodes.PROGRAM_ERROR
+    return guarded(lambda out, err: _check(args, out, err))
+
+
+def _check(args: argparse.Namespace, out: Output, err: Output) -> int:
+    limits = limits_from(args)
     results = []
     code = exitcodes.OK
     for program in args.programs:
-        try:
-            result, error, plan = _check_one(program, args, limits)
-        except Exception as exc:  # a bug: report it plainly
-            report_internal(err, exc)
-            return exitcodes.INTERNAL_ERROR
+        result, error, plan = _check_one(program, args, limits)
         results.append(result)
         if not result["ok"]:
             code = exitcodes.PROGRAM_ERROR

@@ -6,8 +6,10 @@ from __future__ import annotations
 
 import os
 import sys
+from collections.abc import Callable
 from typing import TextIO
 
+from scara_tui.cli import exitcodes
 from scara_tui.core.errors import ScaraError
 from scara_tui.language.diagnostics import Diagnostic, ProgramError, format_diagnostic
 
@@ -105,3 +107,18 @@ def report_internal(out: Output, exc: BaseException) -> None:
         traceback.print_exception(exc, file=out.stream)
     out.line(f"internal error: {type(exc).__name__}: {exc}", "bold", "red")
     out.line("this is a bug in scara-tui; please report it (set SCARA_TUI_DEBUG=1 for details)")
+
+
+def guarded(body: Callable[[Output, Output], int]) -> int:
+    """Run a command's ``body(out, err)`` and return its exit code: a user's error
+    (:class:`ScaraError`) is shown located and gives 2, anything else is a bug: one plain
+    message and 3."""
+    out, err = Output(sys.stdout), Output(sys.stderr)
+    try:
+        return body(out, err)
+    except ScaraError as exc:
+        report_error(err, exc)
+        return exitcodes.PROGRAM_ERROR
+    except Exception as exc:  # noqa: BLE001 - a bug: one plain message, never a traceback
+        report_internal(err, exc)
+        return exitcodes.INTERNAL_ERROR

@@ -16,8 +16,7 @@ import sys
 
 from scara_tui.cli import exitcodes
 from scara_tui.cli.options import ArgumentProblem
-from scara_tui.cli.output import Output, report_error, report_internal
-from scara_tui.core.errors import ScaraError
+from scara_tui.cli.output import Output, guarded
 from scara_tui.core.units import joints_from_human, pose_from_human
 
 HELP = "print one frame of the 3-D view (robot, workcell) to stdout"
@@ -54,16 +53,11 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 
 def execute(args: argparse.Namespace) -> int:
-    err = Output(sys.stderr)
-    try:
-        text = render_text(args)
-    except ScaraError as exc:
-        report_error(err, exc)
-        return exitcodes.PROGRAM_ERROR
-    except Exception as exc:  # a bug: one plain message
-        report_internal(err, exc)
-        return exitcodes.INTERNAL_ERROR
-    sys.stdout.write(text + "\n")
+    return guarded(lambda out, err: _render(args, out))
+
+
+def _render(args: argparse.Namespace, out: Output) -> int:
+    out.stream.write(render_text(args) + "\n")
     return exitcodes.OK
 
 

@@ -26,8 +26,7 @@ import numpy as np
 from scara_tui import __version__
 from scara_tui.cli import exitcodes
 from scara_tui.cli.options import ArgumentProblem, add_input_options, limits_from
-from scara_tui.cli.output import Output, Progress, report_error, report_internal
-from scara_tui.core.errors import ScaraError
+from scara_tui.cli.output import Output, Progress, guarded
 from scara_tui.core.fileio import atomic_write_text
 from scara_tui.engine import ControllerConfig
 from scara_tui.engine.evaluate import Evaluation
@@ -102,16 +101,7 @@ class Gate:
 
 
 def execute(args: argparse.Namespace) -> int:
-    out = Output(sys.stdout)
-    err = Output(sys.stderr)
-    try:
-        return _run(args, out, err)
-    except ScaraError as exc:
-        report_error(err, exc)
-        return exitcodes.PROGRAM_ERROR
-    except Exception as exc:
-        report_internal(err, exc)
-        return exitcodes.INTERNAL_ERROR
+    return guarded(lambda out, err: _run(args, out, err))
 
 
 def controller_from(args: argparse.Namespace) -> ControllerConfig:
