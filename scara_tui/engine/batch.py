@@ -162,6 +162,12 @@ class RawRun:
     payload_steps: tuple[tuple[int, float, float], ...] = ()   # (sample, mass kg, izz kg·m²) applied
 
 
+def _rows(plants: Sequence[Robot], configs: Sequence[ControllerConfig]
+          ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The kernel's plant and control rows of N robots, shapes (N, PLANT_WIDTH), (N, CONTROL_WIDTH)."""
+    return np.stack([plant_row(r) for r in plants]), np.stack([control_row(r, c) for r, c in zip(plants, configs)])
+
+
 def run(plants: Sequence[Robot], configs: Sequence[ControllerConfig], ref: Reference, dt: float,
         q0: NDArray[np.float64], qd0: NDArray[np.float64],
         payload_schedule: Sequence[tuple[float, float, float]] = (),
@@ -175,8 +181,7 @@ def run(plants: Sequence[Robot], configs: Sequence[ControllerConfig], ref: Refer
     if ref.t.size * n * 4 > MAX_RECORDED_VALUES:
         raise SimulationError(f"{n} robot(s) x {ref.t.size} samples is too much to record; "
                               "use a larger dt, a shorter motion or fewer robots")
-    plant = np.stack([plant_row(r) for r in plants])
-    ctrl = np.stack([control_row(r, c) for r, c in zip(plants, configs)])
+    plant, ctrl = _rows(plants, configs)
     state = np.ascontiguousarray(np.concatenate([q0, qd0], axis=1))
     out_q = np.empty((n, steps + 1, 4))
     out_v = np.empty((n, steps + 1, 4))
@@ -196,8 +201,7 @@ def run(plants: Sequence[Robot], configs: Sequence[ControllerConfig], ref: Refer
             _, when, mass, izz = pending.pop(0)
             payload_steps.append((k0, mass, izz))
             plants = [r.with_payload(mass, izz) for r in plants]
-            plant = np.stack([plant_row(r) for r in plants])
-            ctrl = np.stack([control_row(r, c) for r, c in zip(plants, configs)])
+            plant, ctrl = _rows(plants, configs)
             seg = int(ref.segment[k0])
             payload_events.append(Event(float(ref.t[k0]), "payload", None,
                                         f"payload set to {mass:g} kg, {izz:g} kg·m² at t = {ref.t[k0]:.3f} s "
@@ -216,6 +220,24 @@ def run(plants: Sequence[Robot], configs: Sequence[ControllerConfig], ref: Refer
         out_v[i, diverged[i] + 1:] = np.nan
     return RawRun(ref, out_q, out_v, out_tau, out_cmd, flags.astype(bool), diverged, tuple(payload_events),
                   tuple(payload_steps))
+
+
+def sample_and_run(plants: Sequence[Robot], configs: Sequence[ControllerConfig], trajectory: Any, dt: float,
+                   q0: ArrayLike | None, qd0: ArrayLike | None,
+                   payload_schedule: Sequence[tuple[float, float, float]] = (),
+                   progress: Callable[[float], None] | None = None,
+                   cancel: Callable[[], bool] | None = None) -> RawRun:
+    """Sample ``trajectory`` every ``dt`` and :func:`run` the N robots on it.
+
+    q0, qd0 are (4,) or (N, 4) (default: the reference's at t = 0); ``progress`` covers the
+    sampling and the stepping, see :func:`progress_split`.
+    """
+    n = len(plants)
+    sampling, stepping = progress_split(progress, n)
+    ref = sample_reference(trajectory, dt, progress=sampling, cancel=cancel)
+    start = _as_rows(q0, ref.q[0], n, "q0")
+    rate = _as_rows(qd0, ref.qd[0], n, "qd0")
+    return run(plants, configs, ref, dt, start, rate, payload_schedule, stepping, cancel)
 
 
 #: How long (s) before a divergence a saturated actuator counts as its cause.
@@ -396,11 +418,8 @@ def simulate_batch(robots: Robot | Sequence[Robot], trajectory: Any,
                               f"and controllers ({len(config_list)}), or one of either")
     robot_list = robot_list * (n // len(robot_list))
     config_list = config_list * (n // len(config_list))
-    sampling, stepping = progress_split(progress, n)
-    ref = sample_reference(trajectory, dt, progress=sampling, cancel=cancel)
-    start = _as_rows(q0, ref.q[0], n, "q0")
-    rate = _as_rows(qd0, ref.qd[0], n, "qd0")
-    raw = run(robot_list, config_list, ref, dt, start, rate, payload_schedule, stepping, cancel)
+    raw = sample_and_run(robot_list, config_list, trajectory, dt, q0, qd0, payload_schedule, progress, cancel)
+    ref = raw.ref
     diverged_at = np.where(raw.diverged >= 0, ref.t[np.maximum(raw.diverged, 0)], np.nan)
     return BatchResult(
         t=ref.t, q_d=ref.q, qd_d=ref.qd, qdd_d=ref.qdd, q=raw.q, qd=raw.qd, tau=raw.tau, tau_cmd=raw.tau_cmd,

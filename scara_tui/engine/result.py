@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 from numpy.typing import NDArray
@@ -155,34 +155,39 @@ def episodes(active: NDArray[np.bool_]) -> list[tuple[int, int, int]]:
     return sorted(out)
 
 
+def _episode_events(kind: str, active: NDArray[np.bool_], t: NDArray[np.float64], segment: NDArray[np.int64],
+                    message: Callable[[int, int, int], str]) -> list[Event]:
+    """One ``kind`` event per episode of ``active`` (:func:`episodes`), worded by ``message(start, stop, j)``."""
+    return [Event(float(t[start]), kind, j, message(start, stop, j), int(segment[start]), float(t[stop - 1]))
+            for start, stop, j in episodes(active)]
+
+
 def saturation_events(t: NDArray[np.float64], over: NDArray[np.bool_], tau_cmd: NDArray[np.float64],
                       limits: NDArray[np.float64], segment: NDArray[np.int64], clipped: bool) -> list[Event]:
     """One event per episode of commanded effort (``tau_cmd``, before clipping) beyond the limit,
     per joint; the message gives the episode's peak commanded effort."""
-    events = []
-    for start, stop, j in episodes(over):
-        what = "clipped at" if clipped else "over (not clipped)"
+    what = "clipped at" if clipped else "over (not clipped)"
+
+    def message(start: int, stop: int, j: int) -> str:
         peak = float(np.max(np.abs(tau_cmd[start:stop, j])))
         share = f", {100.0 * peak / limits[j]:.0f}% of the limit" if limits[j] > 0 else ""
-        msg = (f"joint {j + 1} ({JOINT_NAMES[j]}) effort {what} its limit "
-               f"{limits[j]:g} {EFFORT_UNITS[j]} from t = {t[start]:.3f} s to {t[stop - 1]:.3f} s"
-               f" (segment {int(segment[start])}, peak commanded {peak:.3g} {EFFORT_UNITS[j]}{share})")
-        events.append(Event(float(t[start]), "saturation", j, msg, int(segment[start]), float(t[stop - 1])))
-    return events
+        return (f"joint {j + 1} ({JOINT_NAMES[j]}) effort {what} its limit "
+                f"{limits[j]:g} {EFFORT_UNITS[j]} from t = {t[start]:.3f} s to {t[stop - 1]:.3f} s"
+                f" (segment {int(segment[start])}, peak commanded {peak:.3g} {EFFORT_UNITS[j]}{share})")
+
+    return _episode_events("saturation", over, t, segment, message)
 
 
 def limit_events(t: NDArray[np.float64], q: NDArray[np.float64], lower: NDArray[np.float64],
                  upper: NDArray[np.float64], segment: NDArray[np.int64]) -> list[Event]:
     """One event per episode of a joint more than :data:`LIMIT_TOL` outside its position limits."""
-    outside = (q < lower - LIMIT_TOL) | (q > upper + LIMIT_TOL)
-    events = []
-    for start, stop, j in episodes(outside):
+    def message(start: int, stop: int, j: int) -> str:
         values = q[start:stop, j]
         above, below = float(values.max()) - upper[j], lower[j] - float(values.min())
         worst, beyond = (float(values.max()), above) if above >= below else (float(values.min()), below)
-        msg = (f"joint {j + 1} ({JOINT_NAMES[j]}) outside its limits "
-               f"[{_joint_value(j, lower[j])}, {_joint_value(j, upper[j])}] from t = {t[start]:.3f} s"
-               f" to {t[stop - 1]:.3f} s (segment {int(segment[start])}, worst {_joint_value(j, worst)}, "
-               f"{_joint_value(j, beyond, '.3g')} beyond the limit)")
-        events.append(Event(float(t[start]), "limit", j, msg, int(segment[start]), float(t[stop - 1])))
-    return events
+        return (f"joint {j + 1} ({JOINT_NAMES[j]}) outside its limits "
+                f"[{_joint_value(j, lower[j])}, {_joint_value(j, upper[j])}] from t = {t[start]:.3f} s"
+                f" to {t[stop - 1]:.3f} s (segment {int(segment[start])}, worst {_joint_value(j, worst)}, "
+                f"{_joint_value(j, beyond, '.3g')} beyond the limit)")
+
+    return _episode_events("limit", (q < lower - LIMIT_TOL) | (q > upper + LIMIT_TOL), t, segment, message)

@@ -85,30 +85,33 @@ class Robot:
     source: Path | None = field(default=None, compare=False)
 
     # ----------------------------------------------------------------- limits
+    def _per_joint(self, field: str) -> NDArray[np.float64]:
+        return np.array([getattr(j, field) for j in self.joints])
+
     @property
     def q_lower(self) -> NDArray[np.float64]:
         """Lower joint limits, shape (4,)."""
-        return np.array([j.lower for j in self.joints])
+        return self._per_joint("lower")
 
     @property
     def q_upper(self) -> NDArray[np.float64]:
         """Upper joint limits, shape (4,)."""
-        return np.array([j.upper for j in self.joints])
+        return self._per_joint("upper")
 
     @property
     def qd_max(self) -> NDArray[np.float64]:
         """Joint speed limits, shape (4,) (rad/s, m/s)."""
-        return np.array([j.max_velocity for j in self.joints])
+        return self._per_joint("max_velocity")
 
     @property
     def qdd_max(self) -> NDArray[np.float64]:
         """Joint acceleration limits, shape (4,)."""
-        return np.array([j.max_acceleration for j in self.joints])
+        return self._per_joint("max_acceleration")
 
     @property
     def effort_max(self) -> NDArray[np.float64]:
         """Torque/force limits, shape (4,) (N·m, N·m, N, N·m)."""
-        return np.array([j.max_effort for j in self.joints])
+        return self._per_joint("max_effort")
 
     @property
     def reach(self) -> float:

@@ -12,15 +12,7 @@ from typing import Any, Callable, Sequence
 
 from numpy.typing import ArrayLike
 
-from scara_tui.engine.batch import (
-    SimulationCancelled,
-    _as_rows,
-    divergence_message,
-    progress_split,
-    row_result,
-    run,
-    sample_reference,
-)
+from scara_tui.engine.batch import SimulationCancelled, divergence_message, row_result, sample_and_run
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.engine.errors import SimulationError
 from scara_tui.engine.result import SimulationResult
@@ -71,11 +63,7 @@ def simulate(robot: Robot, trajectory: Any, controller: ControllerConfig = Contr
     SimulationCancelled
         When ``cancel`` returned True.
     """
-    sampling, stepping = progress_split(progress, 1)
-    ref = sample_reference(trajectory, dt, progress=sampling, cancel=cancel)
-    start = _as_rows(q0, ref.q[0], 1, "q0")
-    rate = _as_rows(qd0, ref.qd[0], 1, "qd0")
-    raw = run([robot], [controller], ref, dt, start, rate, payload_schedule, stepping, cancel)
+    raw = sample_and_run([robot], [controller], trajectory, dt, q0, qd0, payload_schedule, progress, cancel)
     if raw.diverged[0] >= 0:
         time, message = divergence_message(raw, 0, robot)
         raise SimulationError(message, time=time)
