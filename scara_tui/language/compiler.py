@@ -22,7 +22,7 @@ from scara_tui.engine.errors import PlanningError, UnreachableError
 from scara_tui.engine.robot import Robot
 from scara_tui.engine.trajectory import Trajectory, concatenate, dwell, joint_move, jump_move, linear_path
 from scara_tui.language import ast
-from scara_tui.language.diagnostics import Diagnostic, ProgramError
+from scara_tui.language.diagnostics import Diagnostic, Failure, ProgramError
 from scara_tui.language.expressions import (
     EvaluationError,
     Value,
@@ -45,6 +45,9 @@ MAX_PAYLOAD_KG = 1000.0
 #: Coordinates beyond these are refused before any kinematics (mm, degrees).
 MAX_COORDINATE_MM = 100_000.0
 MAX_ROLL_DEG = 100_000.0
+#: The ProgramState field each setting statement sets.
+_SETTING_FIELDS = {"SPEED": "speed_pct", "ACCEL": "accel_pct", "SPEEDS": "speeds_mm_s",
+                   "ACCELS": "accels_mm_s2", "LIMZ": "limz_mm"}
 
 
 def compile_program(program: ast.Program, state: ProgramState, *, robot: Robot, limits: Limits,
@@ -73,14 +76,9 @@ def compile_program(program: ast.Program, state: ProgramState, *, robot: Robot, 
         with np.errstate(all="ignore"):
             run.block(program.statements)
             run.flush(None)
-    except _Fail as failure:
+    except Failure as failure:
         raise ProgramError([failure.diag], program.source) from None
     return run.plan()
-
-
-class _Fail(Exception):
-    def __init__(self, diag: Diagnostic) -> None:
-        self.diag = diag
 
 
 @dataclass
@@ -136,8 +134,8 @@ class Compilation:
                     tuple(self.warnings), self.statements, self.motions, tuple(self.targets))
 
     # ---------------------------------------------------------- utilities
-    def fail(self, node: ast.Node, message: str, hint: str | None = None, length: int = 1) -> _Fail:
-        return _Fail(Diagnostic(self.file, node.line, node.column, message, hint, length=length))
+    def fail(self, node: ast.Node, message: str, hint: str | None = None, length: int = 1) -> Failure:
+        return Failure(Diagnostic(self.file, node.line, node.column, message, hint, length=length))
 
     def hand(self) -> str:
         return self.robot.hand_of(self.state.q)
@@ -145,10 +143,13 @@ class Compilation:
     def here(self, node: ast.Here | None = None) -> Point:
         if self.pending is not None:
             return self.pending.last_point
-        pose = self.robot.fk(self.state.q)
-        q = self.state.q
+        return self.point_at(self.state.q)
+
+    def point_at(self, q: NDArray[np.float64]) -> Point:
+        """Where joints ``q`` put the tool, with their hand (the roll unwrapped: θ1 + θ2 − θ4)."""
+        pose = self.robot.fk(q)
         pose[3] = q[0] + q[1] - q[3]
-        return Point.from_pose_si(pose, self.hand())  # type: ignore[arg-type]
+        return Point.from_pose_si(pose, self.robot.hand_of(q))  # type: ignore[arg-type]
 
     # Environment protocol of expressions.evaluate
     def lookup(self, node: ast.Name) -> Value:
@@ -161,7 +162,7 @@ class Compilation:
         try:
             return fn()
         except EvaluationError as exc:
-            raise _Fail(Diagnostic(self.file, exc.node.line, exc.node.column, exc.message, exc.hint)) from None
+            raise Failure(Diagnostic(self.file, exc.node.line, exc.node.column, exc.message, exc.hint)) from None
 
     def num(self, expr: ast.Expr, what: str) -> float:
         return self.evaluating(lambda: number(expr, self, what))  # type: ignore[return-value]
@@ -178,13 +179,13 @@ class Compilation:
         if self.statements > self.limits.max_statements:
             raise self.fail(node, f"the program executes more than {self.limits.max_statements} statements "
                                   f"(a runaway loop?)",
-                            f"raise the bound with {OPTION_OF['max_statements']} if this is intended")
+                            _raise_bound("max_statements"))
 
     def count_motion(self, node: ast.Node, count: int = 1) -> None:
         self.motions += count
         if self.motions > self.limits.max_moves:
             raise self.fail(node, f"the program plans more than {self.limits.max_moves} motions",
-                            f"raise the bound with {OPTION_OF['max_moves']} if this is intended")
+                            _raise_bound("max_moves"))
 
     def add_target(self, st: ast.Statement, node: ast.Expr | None, target: Point) -> None:
         name = node.name if isinstance(node, ast.Name) else None
@@ -197,7 +198,7 @@ class Compilation:
         if self.time > self.limits.max_motion_time:
             raise self.fail(node, f"the program plans more than {format_number(self.limits.max_motion_time)} s "
                                   f"of motion ({self.time:.1f} s by this statement)",
-                            f"raise the bound with {OPTION_OF['max_motion_time']} if this is intended")
+                            _raise_bound("max_motion_time"))
 
     def planning(self, node: ast.Statement, what: str, fn: Callable[[], Trajectory]) -> Trajectory:
         """``fn()``, the planner call of a ``what`` statement (a planning error fails at ``node``)."""
@@ -217,7 +218,7 @@ class Compilation:
             raise self.motion_fail(node, what, f"{what}: {target.describe()} cannot be reached: {exc}",
                                    unreachable_hint(exc)) from None
 
-    def motion_fail(self, node: ast.Statement, what: str, message: str, hint: str | None) -> _Fail:
+    def motion_fail(self, node: ast.Statement, what: str, message: str, hint: str | None) -> Failure:
         """A failure marked under the statement's keyword (the first word of ``what``)."""
         return self.fail(node, message, hint, length=len(what.split()[0]))
 
@@ -292,16 +293,12 @@ class Compilation:
         self.count_motion(st)
         hand = target.hand or self.hand()
         q_goal = self.ik(st, "GO", target, hand)
-        s = self.state
         self.add_target(st, st.target, target.with_hand(hand))  # type: ignore[arg-type]
-        self.add_piece(st, self.planning(st, "GO", lambda: joint_move(
-            self.robot, s.q, q_goal, speed_fraction=s.speed_pct / 100.0,
-            accel_fraction=s.accel_pct / 100.0, label=st.line)))
+        self.joint_motion(st, "GO", q_goal)
 
     def do_Jump(self, st: ast.Jump) -> None:
         self.flush(st)
         target = self.pt(st.target, "the JUMP target")
-        s = self.state
         limz = self.num(st.limz, "LIMZ") if st.limz is not None else self.state.limz(self.robot)
         self.count_motion(st)
         hand = target.hand or self.hand()
@@ -320,32 +317,31 @@ class Compilation:
                             f"raise LIMZ to at least {format_number(highest)} or use GO")
         self.add_target(st, st.target, target.with_hand(hand))  # type: ignore[arg-type]
         self.add_piece(st, self.planning(st, "JUMP", lambda: jump_move(
-            self.robot, s.q, target.pose_si(), hand=hand, clearance_z=limz / 1000.0,
-            speed_fraction=s.speed_pct / 100.0, accel_fraction=s.accel_pct / 100.0, label=st.line)))
+            self.robot, self.state.q, target.pose_si(), hand=hand, clearance_z=limz / 1000.0,
+            label=st.line, **self.fractions())))
 
     def do_Home(self, st: ast.Home) -> None:
         self.flush(st)
         self.count_motion(st)
-        s = self.state
         home = self.robot.home()
-        home_pose = self.robot.fk(home)
-        home_pose[3] = home[0] + home[1] - home[3]
-        self.add_target(st, None, Point.from_pose_si(home_pose, self.robot.hand_of(home)))
-        self.add_piece(st, self.planning(st, "HOME", lambda: joint_move(
-            self.robot, s.q, home, speed_fraction=s.speed_pct / 100.0,
-            accel_fraction=s.accel_pct / 100.0, label=st.line)))
+        self.add_target(st, None, self.point_at(home))
+        self.joint_motion(st, "HOME", home)
+
+    def joint_motion(self, st: ast.Statement, what: str, q_goal: NDArray[np.float64]) -> None:
+        """Plan a joint move (GO, HOME) from the current joints to ``q_goal`` at SPEED and ACCEL."""
+        self.add_piece(st, self.planning(st, what, lambda: joint_move(
+            self.robot, self.state.q, q_goal, label=st.line, **self.fractions())))
+
+    def fractions(self) -> dict[str, float]:
+        """SPEED and ACCEL as the joint planners' fractions of the joints' limits."""
+        return {"speed_fraction": self.state.speed_pct / 100.0, "accel_fraction": self.state.accel_pct / 100.0}
 
     def do_Setting(self, st: ast.Setting) -> None:
         value = self.num(st.value, st.setting)
-        s = self.state
         if st.setting in ("SPEED", "ACCEL"):
             if not 0.0 < value <= 100.0:
                 raise self.fail(st.value, f"{st.setting} is a percentage of the robot's limits: more than 0, "
                                           f"at most 100, got {format_number(value)}")
-            if st.setting == "SPEED":
-                s.speed_pct = value
-            else:
-                s.accel_pct = value
         elif st.setting in ("SPEEDS", "ACCELS"):
             bound = MAX_SPEEDS_MM_S if st.setting == "SPEEDS" else MAX_ACCELS_MM_S2
             unit = "mm/s" if st.setting == "SPEEDS" else "mm/s²"
@@ -353,16 +349,12 @@ class Compilation:
                 raise self.fail(st.value, f"{st.setting} must be more than 0 and at most {format_number(bound)} "
                                           f"{unit}, got {format_number(value)}")
             self.flush(st)
-            if st.setting == "SPEEDS":
-                s.speeds_mm_s = value
-            else:
-                s.accels_mm_s2 = value
         else:
             lo, hi = (v * 1000.0 for v in self.robot.z_range)
             if not lo - 1e-6 <= value <= hi + 1e-6:
                 raise self.fail(st.value, f"LIMZ {format_number(value)} mm is outside the quill's stroke "
                                           f"({format_number(lo)} .. {format_number(hi)} mm)")
-            s.limz_mm = value
+        setattr(self.state, _SETTING_FIELDS[st.setting], value)
 
     def do_Delay(self, st: ast.Delay) -> None:
         seconds = self.num(st.seconds, "DELAY")
@@ -371,7 +363,7 @@ class Compilation:
         if seconds > self.limits.max_motion_time:
             raise self.fail(st.seconds, f"DELAY {format_number(seconds)} s is longer than the "
                                         f"{format_number(self.limits.max_motion_time)} s a program may run",
-                            f"raise the bound with {OPTION_OF['max_motion_time']} if this is intended")
+                            _raise_bound("max_motion_time"))
         self.flush(st)
         if seconds > 0:
             self.add_piece(st, self.planning(st, "DELAY", lambda: dwell(
@@ -447,23 +439,22 @@ class Compilation:
             raise self.fail(st.step or st, "STEP 0 would loop forever", "use a positive or negative STEP")
         span = (stop - start) / step   # may overflow to ±inf (never NaN: both are finite)
         remaining = self.limits.max_statements - self.statements
-        if span < -1e-9:
-            iterations = 0
-        elif span >= remaining:   # more than allowed, and maybe too many to count exactly
+        # None: more than allowed, and maybe too many to count exactly
+        iterations = 0 if span < -1e-9 else None if span >= remaining else math.floor(span + 1e-9) + 1
+        if iterations is None or iterations * (len(st.body) + 1) > remaining:
             raise self.fail(st, f"FOR {st.var} runs {_loop_count(span)} times: more than the "
                                 f"{self.limits.max_statements} statements a program may execute",
-                            f"raise the bound with {OPTION_OF['max_statements']} if this is intended", length=3)
-        else:
-            iterations = math.floor(span + 1e-9) + 1
-        if iterations * (len(st.body) + 1) > remaining:
-            raise self.fail(st, f"FOR {st.var} runs {iterations} times: more than the "
-                                f"{self.limits.max_statements} statements a program may execute",
-                            f"raise the bound with {OPTION_OF['max_statements']} if this is intended", length=3)
+                            _raise_bound("max_statements"), length=3)
         for k in range(iterations):
             self.state.values[st.key] = (st.var, start + k * step)
             self.block(st.body)
             self.count_statement(st)
         self.state.values[st.key] = (st.var, start + iterations * step)
+
+
+def _raise_bound(name: str) -> str:
+    """The hint of a runaway bound (a :class:`Limits` field) that was crossed."""
+    return f"raise the bound with {OPTION_OF[name]} if this is intended"
 
 
 def _loop_count(span: float) -> str:

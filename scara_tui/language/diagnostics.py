@@ -137,3 +137,12 @@ class ProgramError(ScaraError):
     def first(self) -> Diagnostic:
         """The first diagnostic (the one a one-line status bar shows)."""
         return self.diagnostics[0]
+
+
+class Failure(Exception):
+    """One diagnostic raised to stop parsing or compiling at it; whoever collects the
+    diagnostics catches it (and raises :class:`ProgramError` with them)."""
+
+    def __init__(self, diag: Diagnostic) -> None:
+        super().__init__(diag.message)
+        self.diag = diag

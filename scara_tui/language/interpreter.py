@@ -126,11 +126,7 @@ class Interpreter:
         ProgramError
             Every syntax error of the file, or the first planning/run-time error.
         """
-        program = parse(text, file)
-        state = self._fresh_state(self._state.q)
-        plan = self._compile(program, state)
-        self._state = state
-        return plan
+        return self._run(parse(text, file), self._fresh_state(self._state.q))
 
     def execute_line(self, text: str, file: str = "<command>") -> Plan:
         """Compile one command line from the current state, keeping points and settings.
@@ -140,16 +136,17 @@ class Interpreter:
         ProgramError
             As :meth:`execute_program`; the state is unchanged on error.
         """
-        program = parse(text, file)
-        state = copy.deepcopy(self._state)
-        plan = self._compile(program, state)
-        self._state = state
-        return plan
+        return self._run(parse(text, file), copy.deepcopy(self._state))
 
     def check_program(self, text: str, file: str = "<program>") -> Plan:
         """Parse and plan a program without changing the interpreter's state."""
-        program = parse(text, file)
-        return self._compile(program, self._fresh_state(self._state.q))
+        return self._compile(parse(text, file), self._fresh_state(self._state.q))
+
+    def _run(self, program: ast.Program, state: ProgramState) -> Plan:
+        """Compile ``program`` from ``state`` and keep the state it ends in (not on error)."""
+        plan = self._compile(program, state)
+        self._state = state
+        return plan
 
     def _compile(self, program: ast.Program, state: ProgramState) -> Plan:
         """Compile ``program`` from ``state``, which ends as the program leaves it."""

@@ -26,7 +26,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from scara_tui.language import ast
-from scara_tui.language.diagnostics import Diagnostic, ProgramError, closest
+from scara_tui.language.diagnostics import Diagnostic, Failure, ProgramError, closest
 from scara_tui.language.lexer import tokenize
 from scara_tui.language.tokens import AXES, FUNCTIONS, RESERVED, STATEMENTS, Kind, Token
 
@@ -45,11 +45,6 @@ _FUNCTION_SIGNATURES = {
     "PALLET": "PALLET(n, index) or PALLET(n, column, row)", "ATAN2": "ATAN2(y, x)",
     "MIN": "MIN(a, b, ...)", "MAX": "MAX(a, b, ...)",
 }
-
-
-class _Fail(Exception):
-    def __init__(self, diag: Diagnostic) -> None:
-        self.diag = diag
 
 
 @dataclass
@@ -115,8 +110,8 @@ class _Parser:
             self.pos += 1
         return tok
 
-    def fail(self, tok: Token, message: str, hint: str | None = None, length: int | None = None) -> _Fail:
-        return _Fail(Diagnostic(self.file, tok.line, tok.column, message, hint,
+    def fail(self, tok: Token, message: str, hint: str | None = None, length: int | None = None) -> Failure:
+        return Failure(Diagnostic(self.file, tok.line, tok.column, message, hint,
                                 length=length if length is not None else max(1, len(tok.text))))
 
     def is_op(self, text: str) -> bool:
@@ -124,6 +119,14 @@ class _Parser:
 
     def is_word(self, word: str) -> bool:
         return self.tok.kind is Kind.NAME and self.tok.upper == word
+
+    def optional_expression(self, introduced: bool) -> ast.Expr | None:
+        """An optional clause: when ``introduced`` (the current token is its keyword or comma),
+        skip that token and parse the expression after it; else None."""
+        if not introduced:
+            return None
+        self.advance()
+        return self.expression()
 
     def expect_op(self, text: str, what: str) -> Token:
         if not self.is_op(text):
@@ -172,7 +175,7 @@ class _Parser:
                 result = self.statement(loops)
                 if self.tok.kind not in (Kind.NEWLINE, Kind.EOF):
                     raise self._trailing()
-            except _Fail as failure:
+            except Failure as failure:
                 self.diags.append(failure.diag)
                 if starts_for:
                     loops.append(_OpenLoop(first, "", None, None, None, broken=True))
@@ -193,7 +196,7 @@ class _Parser:
                     f"FOR {loop.var} has no matching NEXT", f"end the loop with NEXT {loop.var}", length=3))
         return top
 
-    def _trailing(self) -> _Fail:
+    def _trailing(self) -> Failure:
         tok = self.tok
         hint = None
         if tok.kind is Kind.NAME:
@@ -261,11 +264,7 @@ class _Parser:
             return ast.Go(line, col, self.expression())
         if word == "JUMP":
             target = self.expression()
-            limz = None
-            if self.is_word("LIMZ"):
-                self.advance()
-                limz = self.expression()
-            return ast.Jump(line, col, target, limz)
+            return ast.Jump(line, col, target, self.optional_expression(self.is_word("LIMZ")))
         if word in ("HOME", "DISPLAY"):
             return ast.Home(line, col) if word == "HOME" else ast.Display(line, col)
         if word in ("SPEED", "ACCEL", "SPEEDS", "ACCELS", "LIMZ"):
@@ -276,11 +275,7 @@ class _Parser:
             return self._print(line, col)
         if word == "PAYLOAD":
             mass = self.expression()
-            izz = None
-            if self.is_op(","):
-                self.advance()
-                izz = self.expression()
-            return ast.Payload(line, col, mass, izz)
+            return ast.Payload(line, col, mass, self.optional_expression(self.is_op(",")))
         if word == "CP":
             if self.is_word("ON") or self.is_word("OFF"):
                 return ast.ContinuousPath(line, col, self.advance().upper == "ON")
@@ -342,11 +337,7 @@ class _Parser:
         start = self.expression()
         self.expect_word("TO", "after the loop's start value")
         stop = self.expression()
-        step = None
-        if self.is_word("STEP"):
-            self.advance()
-            step = self.expression()
-        return _OpenLoop(tok, var.text, start, stop, step)
+        return _OpenLoop(tok, var.text, start, stop, self.optional_expression(self.is_word("STEP")))
 
     # ----------------------------------------------------------- expressions
     def expression(self) -> ast.Expr:

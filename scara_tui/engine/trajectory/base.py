@@ -19,7 +19,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from scara_tui.engine.errors import PlanningError
+from scara_tui.engine.trajectory.checks import check_within_limits, describe_joint_value, describe_pose
 from scara_tui.engine.trajectory.errors import MotionArgumentError
+from scara_tui.engine.trajectory.jacobian import solve_jacobian
 from scara_tui.engine.trajectory.piecewise import Piecewise
 
 if TYPE_CHECKING:
@@ -317,9 +319,6 @@ class Trajectory:
         return concatenate([self, other])
 
 
-_OFF_BLOCK = np.array([[0, 0, 1, 1], [0, 0, 1, 1], [1, 1, 0, 1], [0, 0, 1, 0]], bool)
-
-
 def _world_joints(robot: "Robot", x: NDArray[np.float64], xd: NDArray[np.float64], xdd: NDArray[np.float64],
                   hand: str, theta1_offset: NDArray[np.float64], accelerations: bool
                   ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.int8]]:
@@ -331,48 +330,13 @@ def _world_joints(robot: "Robot", x: NDArray[np.float64], xd: NDArray[np.float64
     qw[:, 0] += theta1_offset
     qw[:, 3] = qw[:, 0] + qw[:, 1] - x[:, 3]
     jac = robot.jacobian(qw)
-    qdw = _solve(jac, xd)
+    qdw = solve_jacobian(jac, xd)
     if accelerations:
         jdot = robot.jacobian_dot(qw, qdw)
-        qddw = _solve(jac, xdd - np.einsum("nij,nj->ni", jdot, qdw))
+        qddw = solve_jacobian(jac, xdd - np.einsum("nij,nj->ni", jdot, qdw))
     else:
         qddw = np.full_like(qdw, np.nan)
     return qw, qdw, qddw, code
-
-
-def _solve(jac: NDArray[np.float64], rhs: NDArray[np.float64]) -> NDArray[np.float64]:
-    """J⁻¹·rhs per sample, shapes (N, 4, 4) and (N, 4).
-
-    A SCARA's Jacobian is block-triangular — (x, y) from (θ1, θ2), z from d3 alone, roll from
-    θ1, θ2, θ4 — so it is solved in closed form (a 2×2 inverse and two divisions), which is
-    several times faster than a batched general solve. Least squares where J is singular (the
-    checks refuse such paths, but sampling must not fail on them).
-    """
-    if np.any(jac[[0, -1]][:, _OFF_BLOCK]):   # not the SCARA structure: general solve
-        return _general_solve(jac, rhs)
-    a, b, c, d = jac[:, 0, 0], jac[:, 0, 1], jac[:, 1, 0], jac[:, 1, 1]
-    det = a * d - b * c
-    singular = np.abs(det) < 1e-12
-    if np.any(singular):
-        return _general_solve(jac, rhs)
-    out = np.empty_like(rhs)
-    out[:, 0] = (d * rhs[:, 0] - b * rhs[:, 1]) / det
-    out[:, 1] = (a * rhs[:, 1] - c * rhs[:, 0]) / det
-    out[:, 2] = rhs[:, 2] / jac[:, 2, 2]
-    out[:, 3] = (rhs[:, 3] - jac[:, 3, 0] * out[:, 0] - jac[:, 3, 1] * out[:, 1]) / jac[:, 3, 3]
-    return out
-
-
-def _general_solve(jac: NDArray[np.float64], rhs: NDArray[np.float64]) -> NDArray[np.float64]:
-    det = np.linalg.det(jac)
-    singular = np.abs(det) < 1e-12
-    out = np.empty_like(rhs)
-    ok = ~singular
-    if np.any(ok):
-        out[ok] = np.linalg.solve(jac[ok], rhs[ok][:, :, None])[:, :, 0]
-    if np.any(singular):
-        out[singular] = np.einsum("nij,nj->ni", np.linalg.pinv(jac[singular]), rhs[singular])
-    return out
 
 
 def _fk_unwrapped(robot: "Robot", q: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -423,7 +387,6 @@ def concatenate(trajectories: Sequence[Trajectory]) -> Trajectory:
 
 
 def _check_join(first: Trajectory, second: Trajectory, at: float) -> None:
-    from scara_tui.engine.trajectory.checks import describe_joint_value, describe_pose
     jump = second._q_start - first._q_end
     worst = int(np.argmax(np.abs(jump)))
     if abs(jump[worst]) > CONTINUITY_TOL:
@@ -455,7 +418,6 @@ def dwell(q: ArrayLike, duration: float, *, robot: "Robot", label: object = None
     duration = float(duration)
     if not np.isfinite(duration) or duration < 0.0:
         raise MotionArgumentError(f"dwell duration must be a finite time ≥ 0 s, got {duration}")
-    from scara_tui.engine.trajectory.checks import check_within_limits
     check_within_limits(robot, q, what="dwell", label=label)
     return Trajectory(robot, Piecewise.constant(q, duration),
                       [Segment(0.0, duration, "dwell", label)])

@@ -19,7 +19,7 @@ from scara_tui.engine.errors import PlanningError
 from scara_tui.engine.kinematics import wrap_angle
 from scara_tui.engine.trajectory.base import Segment, Trajectory
 from scara_tui.engine.trajectory.checks import check_trajectory, describe_at, describe_pose
-from scara_tui.engine.trajectory.errors import MotionArgumentError
+from scara_tui.engine.trajectory.errors import MotionArgumentError, argument_number
 from scara_tui.engine.trajectory.joint import check_joints
 from scara_tui.engine.trajectory.piecewise import Piecewise
 from scara_tui.engine.trajectory.via_path import plan_via_path
@@ -36,10 +36,7 @@ ROLL_LIMIT_SHARE = 0.5
 
 
 def _positive(name: str, value: object, unit: str) -> float:
-    try:
-        v = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise MotionArgumentError(f"{name} must be a positive number ({unit}), got {value!r}") from None
+    v = argument_number(name, value, f"a positive number ({unit})")
     if not (math.isfinite(v) and v > 0.0):
         raise MotionArgumentError(f"{name} must be a positive finite number ({unit}), got {value!r}")
     return v

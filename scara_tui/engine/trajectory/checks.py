@@ -18,6 +18,7 @@ from numpy.typing import NDArray
 
 from scara_tui.engine.errors import PlanningError
 from scara_tui.engine.kinematics import wrap_angle
+from scara_tui.engine.trajectory.jacobian import solve_jacobian
 
 if TYPE_CHECKING:
     from scara_tui.engine.robot import Robot
@@ -240,11 +241,10 @@ def _acceleration_cause(robot: "Robot", sample: "Sample", i: int, j: int) -> tup
     acceleration, the second with the square of its speed. Returns the reason
     (``"arm_turning_accel"`` or ``"joint_accel"``) and the end of the message.
     """
-    from scara_tui.engine.trajectory.base import _solve
     q, qd = sample.q[i:i + 1], sample.qd[i:i + 1]
     jac = robot.jacobian(q)
-    from_accel = float(_solve(jac, sample.pose_dd[i:i + 1])[0, j])
-    from_speed = float(-_solve(jac, np.einsum("nij,nj->ni", robot.jacobian_dot(q, qd), qd))[0, j])
+    from_accel = float(solve_jacobian(jac, sample.pose_dd[i:i + 1])[0, j])
+    from_speed = float(-solve_jacobian(jac, np.einsum("nij,nj->ni", robot.jacobian_dot(q, qd), qd))[0, j])
     if not (math.isfinite(from_accel) and math.isfinite(from_speed)):
         return "joint_accel", ": lower the tool's acceleration (ACCELS) or speed (SPEEDS) on this path"
     if abs(from_speed) > abs(from_accel):

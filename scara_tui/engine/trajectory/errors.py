@@ -15,3 +15,11 @@ class MotionArgumentError(PlanningError, ValueError):
 
     def __init__(self, message: str, *, time: float | None = None, joint: int | None = None) -> None:
         super().__init__(message, reason="argument", time=time, joint=joint)
+
+
+def argument_number(name: str, value: object, expected: str) -> float:
+    """``value`` as a float, or MotionArgumentError "``name`` must be ``expected``, got …"."""
+    try:
+        return float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise MotionArgumentError(f"{name} must be {expected}, got {value!r}") from None

@@ -9,7 +9,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from scara_tui.engine.trajectory.base import Segment, Trajectory
 from scara_tui.engine.trajectory.checks import check_within_limits
-from scara_tui.engine.trajectory.errors import MotionArgumentError
+from scara_tui.engine.trajectory.errors import MotionArgumentError, argument_number
 from scara_tui.engine.trajectory.piecewise import Piecewise, merge
 from scara_tui.engine.trajectory.trapezoid import fastest_trapezoid, stretched_trapezoid
 
@@ -19,10 +19,7 @@ if TYPE_CHECKING:
 
 def check_fraction(name: str, value: float) -> float:
     """A speed/accel fraction in (0, 1] as float, or MotionArgumentError."""
-    try:
-        f = float(value)
-    except (TypeError, ValueError):
-        raise MotionArgumentError(f"{name} must be a number in (0, 1], got {value!r}") from None
+    f = argument_number(name, value, "a number in (0, 1]")
     if not (0.0 < f <= 1.0):
         raise MotionArgumentError(f"{name} must be in (0, 1] (a fraction of the robot's limit), got {value!r}")
     return f
@@ -111,10 +108,7 @@ def joint_move(robot: "Robot", q_start: ArrayLike, q_goal: ArrayLike, *,
     MotionArgumentError
         For bad arguments.
     """
-    q0 = check_joints("q_start", q_start)
-    q1 = check_joints("q_goal", q_goal)
-    sf = check_fraction("speed_fraction", speed_fraction)
-    af = check_fraction("accel_fraction", accel_fraction)
+    q0, q1, sf, af = _ptp_arguments(q_start, q_goal, speed_fraction, accel_fraction)
     check_within_limits(robot, q0, what="joint move", label=label, name="(start)")
     check_within_limits(robot, q1, what="joint move", label=label, name="(goal)")
     profile = synchronised_profile(q0, q1, robot.qd_max * sf, robot.qdd_max * af)
@@ -124,10 +118,14 @@ def joint_move(robot: "Robot", q_start: ArrayLike, q_goal: ArrayLike, *,
 def joint_move_time(robot: "Robot", q_start: ArrayLike, q_goal: ArrayLike, *,
                     speed_fraction: float = 1.0, accel_fraction: float = 1.0) -> float:
     """Duration (s) :func:`joint_move` would take, without building it."""
-    q0 = check_joints("q_start", q_start)
-    q1 = check_joints("q_goal", q_goal)
-    sf = check_fraction("speed_fraction", speed_fraction)
-    af = check_fraction("accel_fraction", accel_fraction)
+    q0, q1, sf, af = _ptp_arguments(q_start, q_goal, speed_fraction, accel_fraction)
     v, a = robot.qd_max * sf, robot.qdd_max * af
     return max(fastest_trapezoid(float(d), float(vj), float(aj)).duration
                for d, vj, aj in zip(q1 - q0, v, a))
+
+
+def _ptp_arguments(q_start: ArrayLike, q_goal: ArrayLike, speed_fraction: float, accel_fraction: float
+                   ) -> tuple[NDArray[np.float64], NDArray[np.float64], float, float]:
+    """The checked arguments of a point-to-point move: q_start, q_goal (4,), the two fractions."""
+    return (check_joints("q_start", q_start), check_joints("q_goal", q_goal),
+            check_fraction("speed_fraction", speed_fraction), check_fraction("accel_fraction", accel_fraction))

@@ -25,7 +25,7 @@ from numpy.typing import ArrayLike
 from scara_tui.engine.errors import PlanningError, UnreachableError
 from scara_tui.engine.trajectory.base import Segment, Trajectory
 from scara_tui.engine.trajectory.checks import check_joint_accelerations, check_within_limits, describe_at
-from scara_tui.engine.trajectory.errors import MotionArgumentError
+from scara_tui.engine.trajectory.errors import MotionArgumentError, argument_number
 from scara_tui.engine.trajectory.joint import check_fraction, check_joints, synchronised_profile
 from scara_tui.engine.trajectory.piecewise import Piecewise, join, merge
 from scara_tui.engine.trajectory.trapezoid import fastest_trapezoid
@@ -82,10 +82,7 @@ def jump_move(robot: "Robot", q_start: ArrayLike, pose_goal: ArrayLike, *, hand:
         raise MotionArgumentError(f"hand must be 'right' or 'left', not {hand!r}")
     sf = check_fraction("speed_fraction", speed_fraction)
     af = check_fraction("accel_fraction", accel_fraction)
-    try:
-        clearance = float(clearance_z)
-    except (TypeError, ValueError):
-        raise MotionArgumentError(f"clearance_z must be a height in m, got {clearance_z!r}") from None
+    clearance = argument_number("clearance_z", clearance_z, "a height in m")
     arch = DEFAULT_ARCH if arch is None else float(arch)
     if not (math.isfinite(clearance) and math.isfinite(arch) and arch >= 0.0):
         raise MotionArgumentError(f"clearance_z and arch must be finite (arch ≥ 0), got {clearance_z!r}, {arch!r}")
