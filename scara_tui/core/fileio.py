@@ -5,8 +5,10 @@
   file (after following symbolic links) is refused before it is opened; the file is opened
   without blocking, checked again on the open descriptor, and at most ``max_bytes + 1`` bytes
   are read, so a file that grows is still bounded.
-* YAML is always read with the safe loader; syntax errors become a :class:`RobotFileError`
-  naming the file, line and column.
+* YAML is always read with the safe loader (libyaml's when installed: a large file parses
+  in a fraction of the time); syntax errors, a key given twice in one mapping and nesting
+  deeper than :data:`MAX_YAML_DEPTH` become a :class:`RobotFileError` naming the file, line
+  and column.
 * :class:`Fields` walks a mapping and turns a missing key, a wrong type or an out-of-range
   value into one clear error that names the file and the dotted key.
 * :func:`atomic_write_text` writes through a temporary file in the same folder and renames it
@@ -98,20 +100,74 @@ def _too_large(size: str, what: str, max_bytes: int) -> UnreadableFile:
                           "is this the right file?")
 
 
+#: Deepest nesting of lists and mappings read; the project's files nest three or four levels.
+MAX_YAML_DEPTH = 100
+
+
+class _SafeLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # type: ignore[misc]
+    """The safe loader that refuses a key given twice in one mapping (YAML's rule; PyYAML would
+    keep the last one silently) and nesting deeper than :data:`MAX_YAML_DEPTH`."""
+
+    def construct_document(self, node: yaml.Node) -> Any:
+        _check_depth(node)
+        return super().construct_document(node)
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
+        seen: dict[Any, yaml.Node] = {}
+        for key_node, _value in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                continue
+            key = self.construct_object(key_node, deep=True)
+            try:
+                first = seen.setdefault(key, key_node)
+            except TypeError:  # an unhashable key: the base class reports it
+                continue
+            if first is not key_node:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"the key {key!r} is given twice (first at line {first.start_mark.line + 1})",
+                    key_node.start_mark)
+        return super().construct_mapping(node, deep=deep)
+
+
+def _check_depth(root: yaml.Node) -> None:
+    """Refuse nesting deeper than :data:`MAX_YAML_DEPTH` (without recursion)."""
+    pending: list[tuple[yaml.Node, int]] = [(root, 1)]
+    seen: set[int] = set()
+    while pending:
+        node, depth = pending.pop()
+        if id(node) in seen:  # an alias: already walked
+            continue
+        seen.add(id(node))
+        if depth > MAX_YAML_DEPTH:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"the lists and mappings nest deeper than {MAX_YAML_DEPTH} levels", node.start_mark)
+        if isinstance(node, yaml.SequenceNode):
+            pending.extend((child, depth + 1) for child in node.value)
+        elif isinstance(node, yaml.MappingNode):
+            for key, value in node.value:
+                pending.append((key, depth + 1))
+                pending.append((value, depth + 1))
+
+
 def load_yaml_text(text: str, path: str) -> Any:
     """Parse YAML text with the safe loader.
 
     Raises
     ------
     RobotFileError
-        On a YAML syntax error, with ``line L, column C`` (1-based) in the message.
+        On a YAML syntax error, a key given twice in one mapping or too deep a nesting, with
+        ``line L, column C`` (1-based) in the message.
     """
     try:
-        return yaml.safe_load(text)
+        return yaml.load(text, Loader=_SafeLoader)  # noqa: S506 - a subclass of the safe loader
+    except RecursionError:
+        raise RobotFileError(path, "", f"the YAML nests deeper than {MAX_YAML_DEPTH} levels") from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else ""
         problem = exc.problem or str(exc)
+        if isinstance(exc, yaml.constructor.ConstructorError):
+            raise RobotFileError(path, where, problem) from None
         raise RobotFileError(path, where, f"YAML syntax error: {problem}") from None
     except yaml.YAMLError as exc:  # pragma: no cover - other YAML errors carry no mark
         raise RobotFileError(path, "", f"YAML error: {exc}") from None
@@ -244,10 +300,13 @@ class Fields:
         return self.sub(name) if name in self.data else None
 
     def number(self, name: str, default: float | None = None, *, minimum: float | None = None,
+               maximum: float | None = None, smallest: float | None = None,
                positive: bool = False, allow_none: bool = False) -> float:
         """A finite real number at ``name``.
 
-        ``default`` makes the key optional; ``minimum`` is inclusive; ``positive`` means > 0.
+        ``default`` makes the key optional; ``minimum`` and ``maximum`` are inclusive;
+        ``positive`` means > 0; ``smallest`` refuses magnitudes between 0 and it (a mass of
+        1e-320 kg is a typo, not a light part).
         """
         if name not in self.data or (allow_none and self.data[name] is None):
             if default is None:
@@ -257,13 +316,20 @@ class Fields:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             hint = _yaml_number_hint(value)
             raise self.error(name, f"expected a number, got {_kind(value)}{hint}")
-        value = float(value)
+        try:
+            value = float(value)
+        except OverflowError:
+            raise self.error(name, "is too large a number") from None
         if not math.isfinite(value):
             raise self.error(name, "must be a finite number")
         if positive and value <= 0:
             raise self.error(name, f"must be greater than 0, got {value:g}")
         if minimum is not None and value < minimum:
             raise self.error(name, f"must be at least {minimum:g}, got {value:g}")
+        if maximum is not None and value > maximum:
+            raise self.error(name, f"must be at most {maximum:g}, got {value:g}")
+        if smallest is not None and 0 < abs(value) < smallest:
+            raise self.error(name, f"must be 0 or at least {smallest:g} in size, got {value:g}")
         return value
 
     def text(self, name: str, default: str | None = None, choices: tuple[str, ...] | None = None) -> str:

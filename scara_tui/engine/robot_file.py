@@ -53,6 +53,35 @@ def load_robot(path: str | os.PathLike[str] | None = None) -> Robot:
     return robot_from_mapping(data, str(path), source=Path(path))
 
 
+#: Plausible ranges of a robot file's quantities, (smallest magnitude, largest), in the file's
+#: units: a value outside is a typo (a mass of 1e-320 kg, a torque of 1e300 N·m), refused with
+#: the range in the message. Generous on purpose: they bound desk-top to palletising SCARAs.
+PLAUSIBLE: dict[str, tuple[float, float]] = {
+    "length_mm": (0.1, 10_000.0),
+    "mass_kg": (1e-6, 10_000.0),
+    "inertia_kgm2": (1e-12, 10_000.0),
+    "gravity_m_s2": (0.0, 100.0),
+    "joint_position_deg": (0.0, 3600.0),
+    "joint_position_mm": (0.0, 10_000.0),
+    "joint_speed_deg_s": (1e-3, 100_000.0),
+    "joint_speed_mm_s": (1e-3, 100_000.0),
+    "joint_accel_deg_s2": (1e-3, 10_000_000.0),
+    "joint_accel_mm_s2": (1e-3, 10_000_000.0),
+    "effort": (1e-4, 1_000_000.0),
+    "friction": (0.0, 1_000_000.0),
+}
+
+
+def _bounds(quantity: str) -> dict[str, float]:
+    smallest, largest = PLAUSIBLE[quantity]
+    return {"smallest": smallest, "maximum": largest}
+
+
+_LENGTH_MM = _bounds("length_mm")
+_MASS = _bounds("mass_kg")
+_INERTIA = _bounds("inertia_kgm2")
+
+
 def robot_from_mapping(data: object, path: str, source: Path | None = None) -> Robot:
     """Validate a parsed robot mapping and build a :class:`Robot` (SI units)."""
     top = Fields(data, path)
@@ -64,10 +93,10 @@ def robot_from_mapping(data: object, path: str, source: Path | None = None) -> R
 
     geo = top.sub("geometry")
     geo.reject_unknown({"base_height_mm", "link1_mm", "link2_mm", "tool_length_mm"})
-    d1 = geo.number("base_height_mm", positive=True) / 1000.0
-    l1 = geo.number("link1_mm", positive=True) / 1000.0
-    l2 = geo.number("link2_mm", positive=True) / 1000.0
-    d4 = geo.number("tool_length_mm", default=0.0, minimum=0.0) / 1000.0
+    d1 = geo.number("base_height_mm", positive=True, **_LENGTH_MM) / 1000.0
+    l1 = geo.number("link1_mm", positive=True, **_LENGTH_MM) / 1000.0
+    l2 = geo.number("link2_mm", positive=True, **_LENGTH_MM) / 1000.0
+    d4 = geo.number("tool_length_mm", default=0.0, minimum=0.0, maximum=_LENGTH_MM["maximum"]) / 1000.0
 
     links = top.sub("links")
     links.reject_unknown({"link1", "link2", "quill", "tool"})
@@ -82,7 +111,7 @@ def robot_from_mapping(data: object, path: str, source: Path | None = None) -> R
     payload_fields = top.optional_sub("payload")
     payload = _link(payload_fields, has_com=False, allow_zero=True) if payload_fields else LinkInertia(0.0, 0.0, 0.0)
 
-    gravity = top.number("gravity_m_s2", default=9.81, minimum=0.0)
+    gravity = top.number("gravity_m_s2", default=9.81, minimum=0.0, maximum=PLAUSIBLE["gravity_m_s2"][1])
 
     joints_fields = top.sub("joints")
     joints_fields.reject_unknown({"j1", "j2", "j3", "j4"})
@@ -97,16 +126,17 @@ def robot_from_mapping(data: object, path: str, source: Path | None = None) -> R
 def _link(f: Fields, has_com: bool, allow_zero: bool = False) -> LinkInertia:
     allowed = {"mass_kg", "izz_kgm2", "inertia_kgm2"} | ({"com_mm"} if has_com else set())
     f.reject_unknown(allowed)
-    mass = f.number("mass_kg", minimum=0.0) if allow_zero else f.number("mass_kg", positive=True)
-    com = f.number("com_mm", minimum=0.0) / 1000.0 if has_com else 0.0
+    mass = (f.number("mass_kg", minimum=0.0, **_MASS) if allow_zero
+            else f.number("mass_kg", positive=True, **_MASS))
+    com = f.number("com_mm", minimum=0.0, maximum=_LENGTH_MM["maximum"]) / 1000.0 if has_com else 0.0
     if f.has("inertia_kgm2"):
         if f.has("izz_kgm2"):
             raise f.error("izz_kgm2", "give either izz_kgm2 or inertia_kgm2, not both")
         izz = _tensor_izz(f, "inertia_kgm2", allow_zero)
     elif allow_zero:
-        izz = f.number("izz_kgm2", default=0.0, minimum=0.0)
+        izz = f.number("izz_kgm2", default=0.0, minimum=0.0, **_INERTIA)
     else:
-        izz = f.number("izz_kgm2", minimum=0.0)
+        izz = f.number("izz_kgm2", minimum=0.0, **_INERTIA)
     return LinkInertia(mass=mass, com=com, izz=izz)
 
 
@@ -117,10 +147,13 @@ def _tensor_izz(f: Fields, name: str, allow_zero: bool) -> float:
                 and all(isinstance(row, list) and len(row) == 3 for row in raw))
     if not ok_shape:
         raise f.error(name, "expected a 3x3 list of numbers [[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]]")
-    for row in raw:
-        for value in row:
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-                raise f.error(name, "every entry must be a finite number")
+    try:
+        finite = all(not isinstance(v, bool) and isinstance(v, (int, float)) and math.isfinite(v)
+                     and abs(v) <= _INERTIA["maximum"] for row in raw for v in row)
+    except OverflowError:
+        finite = False
+    if not finite:
+        raise f.error(name, f"every entry must be a finite number of at most {_INERTIA['maximum']:g} kg·m²")
     tensor = np.array(raw, dtype=float)
     if not np.allclose(tensor, tensor.T, rtol=1e-9, atol=1e-12):
         raise f.error(name, "inertia tensor must be symmetric")
@@ -141,16 +174,18 @@ def _joint(f: Fields, name: str, expected_type: str) -> Joint:
     keys = _JOINT_KEYS[kind]
     f.reject_unknown({"type", *keys})
     scale = math.pi / 180.0 if kind == "revolute" else 1e-3
-    lower = f.number(keys[0]) * scale
-    upper = f.number(keys[1]) * scale
+    position = _bounds("joint_position_deg" if kind == "revolute" else "joint_position_mm")
+    lower = f.number(keys[0], minimum=-position["maximum"], maximum=position["maximum"]) * scale
+    upper = f.number(keys[1], minimum=-position["maximum"], maximum=position["maximum"]) * scale
     if lower >= upper:
         raise f.error(keys[0], f"minimum ({f.data[keys[0]]}) must be below maximum ({f.data[keys[1]]})")
     if kind == "prismatic" and lower < 0:
         raise f.error(keys[0], "the quill stroke is measured downward from its top position and cannot be negative")
-    velocity = f.number(keys[2], positive=True) * scale
-    acceleration = f.number(keys[3], positive=True) * scale
-    effort = f.number(keys[4], positive=True)
-    viscous = f.number(keys[5], default=0.0, minimum=0.0)
-    coulomb = f.number(keys[6], default=0.0, minimum=0.0)
+    unit = "deg" if kind == "revolute" else "mm"
+    velocity = f.number(keys[2], positive=True, **_bounds(f"joint_speed_{unit}_s")) * scale
+    acceleration = f.number(keys[3], positive=True, **_bounds(f"joint_accel_{unit}_s2")) * scale
+    effort = f.number(keys[4], positive=True, **_bounds("effort"))
+    viscous = f.number(keys[5], default=0.0, minimum=0.0, maximum=PLAUSIBLE["friction"][1])
+    coulomb = f.number(keys[6], default=0.0, minimum=0.0, maximum=PLAUSIBLE["friction"][1])
     return Joint(name=name, kind=kind, lower=lower, upper=upper, max_velocity=velocity,
                  max_acceleration=acceleration, max_effort=effort, viscous=viscous, coulomb=coulomb)

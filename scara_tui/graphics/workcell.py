@@ -169,6 +169,10 @@ def workcell_from_mapping(data: object, path: str, source: Path | None = None) -
     return Workcell(name=name, objects=tuple(objects), source=source)
 
 
+#: Largest coordinate or size in a workcell file (mm): a cell is a few metres across.
+MAX_CELL_MM = 100_000.0
+
+
 def _object(f: Fields) -> WorkcellObject:
     name = f.text("name")
     if not name.strip():
@@ -177,15 +181,15 @@ def _object(f: Fields) -> WorkcellObject:
     f.reject_unknown(_COMMON_KEYS | _SHAPE_KEYS[shape])
     role = f.text("role", default="obstacle", choices=ROLES)
     position = tuple(v / 1000.0 for v in _vector(f, "position_mm", 3))
-    yaw = math.radians(f.number("yaw_deg", default=0.0))
+    yaw = math.radians(f.number("yaw_deg", default=0.0, minimum=-3600.0, maximum=3600.0))
     grid = None
     if shape == "box":
         size = tuple(v / 1000.0 for v in _vector(f, "size_mm", 3, positive=True))
         if f.has("grid"):
             grid = _grid(f)
     else:
-        r = f.number("radius_mm", positive=True) / 1000.0
-        h = f.number("height_mm", positive=True) / 1000.0
+        r = f.number("radius_mm", positive=True, maximum=MAX_CELL_MM) / 1000.0
+        h = f.number("height_mm", positive=True, maximum=MAX_CELL_MM) / 1000.0
         size = (2 * r, 2 * r, h)
     return WorkcellObject(name=name, shape=shape, role=role, position=position,  # type: ignore[arg-type]
                           size=size, yaw=yaw, grid=grid)  # type: ignore[arg-type]
@@ -199,8 +203,14 @@ def _vector(f: Fields, name: str, n: int, positive: bool = False) -> list[float]
         raise f.error(name, f"expected a list of {n} numbers, e.g. [{', '.join(['0'] * n)}]")
     out = []
     for value in raw:
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-            raise f.error(name, f"every entry must be a finite number, got {value!r}")
+        try:
+            plausible = (not isinstance(value, bool) and isinstance(value, (int, float)) and math.isfinite(value)
+                         and abs(value) <= MAX_CELL_MM)
+        except OverflowError:
+            plausible = False
+        if not plausible:
+            shown = value if not isinstance(value, int) or abs(value) < 10 ** 20 else "a number that large"
+            raise f.error(name, f"every entry must be a finite number of at most {MAX_CELL_MM:g} mm, got {shown!r}")
         if positive and value <= 0:
             raise f.error(name, f"every entry must be greater than 0, got {value!r}")
         out.append(float(value))
