@@ -23,6 +23,7 @@ Grammar (one statement per line; keywords case-insensitive)::
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from scara_tui.language import ast
@@ -353,19 +354,18 @@ class _Parser:
             self.depth -= 1
 
     def _additive(self) -> ast.Expr:
-        left = self._term()
-        while self.tok.kind is Kind.OP and self.tok.text in "+-":
-            op = self.advance()
-            right = self._term()
-            left = ast.Binary(op.line, op.column, op.text, left, right)
-        return left
+        return self._left_associative(self._term, lambda: self.tok.kind is Kind.OP and self.tok.text in "+-")
 
     def _term(self) -> ast.Expr:
-        left = self._unary()
-        while (self.tok.kind is Kind.OP and self.tok.text in "*/") or self.is_word("MOD"):
+        return self._left_associative(
+            self._unary, lambda: (self.tok.kind is Kind.OP and self.tok.text in "*/") or self.is_word("MOD"))
+
+    def _left_associative(self, operand: Callable[[], ast.Expr], at_operator: Callable[[], bool]) -> ast.Expr:
+        """``operand (op operand)*`` grouped to the left, while ``at_operator()``."""
+        left = operand()
+        while at_operator():
             op = self.advance()
-            right = self._unary()
-            left = ast.Binary(op.line, op.column, op.upper, left, right)
+            left = ast.Binary(op.line, op.column, op.upper, left, operand())
         return left
 
     def _unary(self) -> ast.Expr:

@@ -19,7 +19,7 @@ from scara_tui.engine.errors import PlanningError
 from scara_tui.engine.kinematics import wrap_angle
 from scara_tui.engine.trajectory.base import Segment, Trajectory
 from scara_tui.engine.trajectory.checks import check_trajectory, describe_at, describe_pose
-from scara_tui.engine.trajectory.errors import MotionArgumentError, argument_number
+from scara_tui.engine.trajectory.errors import MotionArgumentError, argument_array, argument_number
 from scara_tui.engine.trajectory.joint import check_joints
 from scara_tui.engine.trajectory.piecewise import Piecewise
 from scara_tui.engine.trajectory.via_path import plan_via_path
@@ -105,10 +105,7 @@ def linear_path(robot: "Robot", poses: ArrayLike, *, hand: str = "right",
     MotionArgumentError
         For bad arguments (fewer than 2 poses, NaN, non-positive speed, bad durations...).
     """
-    try:
-        pts = np.array(poses, dtype=float)
-    except (TypeError, ValueError):
-        raise MotionArgumentError(f"poses must be a (K, 4) array of numbers, got {poses!r}") from None
+    pts = argument_array("poses", poses, "a (K, 4) array of numbers")
     if pts.ndim != 2 or pts.shape[1] != 4:
         raise MotionArgumentError(f"poses must have shape (K, 4), got {pts.shape}")
     if pts.shape[0] < 2:

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import numpy as np
+from numpy.typing import NDArray
+
 from scara_tui.engine.errors import PlanningError
 
 
@@ -21,5 +24,13 @@ def argument_number(name: str, value: object, expected: str) -> float:
     """``value`` as a float, or MotionArgumentError "``name`` must be ``expected``, got …"."""
     try:
         return float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise MotionArgumentError(f"{name} must be {expected}, got {value!r}") from None
+
+
+def argument_array(name: str, value: object, expected: str) -> NDArray[np.float64]:
+    """``value`` as a new float array, or MotionArgumentError "``name`` must be ``expected``, got …"."""
+    try:
+        return np.array(value, dtype=float)
     except (TypeError, ValueError):
         raise MotionArgumentError(f"{name} must be {expected}, got {value!r}") from None

@@ -9,7 +9,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from scara_tui.engine.trajectory.base import Segment, Trajectory
 from scara_tui.engine.trajectory.checks import check_within_limits
-from scara_tui.engine.trajectory.errors import MotionArgumentError, argument_number
+from scara_tui.engine.trajectory.errors import MotionArgumentError, argument_array, argument_number
 from scara_tui.engine.trajectory.piecewise import Piecewise, merge
 from scara_tui.engine.trajectory.trapezoid import fastest_trapezoid, stretched_trapezoid
 
@@ -27,10 +27,7 @@ def check_fraction(name: str, value: float) -> float:
 
 def check_joints(name: str, q: ArrayLike, size: int = 4) -> NDArray[np.float64]:
     """``q`` as a finite float vector of ``size`` values, or MotionArgumentError."""
-    try:
-        arr = np.array(q, dtype=float)
-    except (TypeError, ValueError):
-        raise MotionArgumentError(f"{name} must be {size} numbers, got {q!r}") from None
+    arr = argument_array(name, q, f"{size} numbers")
     if arr.shape != (size,):
         raise MotionArgumentError(f"{name} must have {size} values, got shape {arr.shape}")
     if not np.all(np.isfinite(arr)):
