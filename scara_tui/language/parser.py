@@ -23,7 +23,8 @@ Grammar (one statement per line; keywords case-insensitive)::
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 from scara_tui.language import ast
@@ -344,54 +345,51 @@ class _Parser:
     def expression(self) -> ast.Expr:
         if self.depth == 0:
             self.operands = 0
-        self.depth += 1
-        try:
-            if self.depth > MAX_EXPRESSION_DEPTH:
-                raise self.fail(self.tok, f"expression nested more than {MAX_EXPRESSION_DEPTH} deep",
-                                "split it with a variable")
+        with self._nested(self.tok, "split it with a variable"):
             return self._additive()
-        finally:
-            self.depth -= 1
 
+    # _additive and _term spell out the same loop: one shared helper would put two more frames
+    # on the stack per nesting level, and nesting is bounded by the stack (MAX_EXPRESSION_DEPTH)
     def _additive(self) -> ast.Expr:
-        return self._left_associative(self._term, lambda: self.tok.kind is Kind.OP and self.tok.text in "+-")
+        left = self._term()
+        while self.tok.kind is Kind.OP and self.tok.text in "+-":
+            op = self.advance()
+            left = ast.Binary(op.line, op.column, op.text, left, self._term())
+        return left
 
     def _term(self) -> ast.Expr:
-        return self._left_associative(
-            self._unary, lambda: (self.tok.kind is Kind.OP and self.tok.text in "*/") or self.is_word("MOD"))
-
-    def _left_associative(self, operand: Callable[[], ast.Expr], at_operator: Callable[[], bool]) -> ast.Expr:
-        """``operand (op operand)*`` grouped to the left, while ``at_operator()``."""
-        left = operand()
-        while at_operator():
+        left = self._unary()
+        while (self.tok.kind is Kind.OP and self.tok.text in "*/") or self.is_word("MOD"):
             op = self.advance()
-            left = ast.Binary(op.line, op.column, op.upper, left, operand())
+            left = ast.Binary(op.line, op.column, op.upper, left, self._unary())
         return left
 
     def _unary(self) -> ast.Expr:
         if self.tok.kind is Kind.OP and self.tok.text in "+-":
             op = self.advance()
-            self.depth += 1
-            try:
-                if self.depth > MAX_EXPRESSION_DEPTH:
-                    raise self.fail(op, f"expression nested more than {MAX_EXPRESSION_DEPTH} deep")
+            with self._nested(op):
                 return ast.Unary(op.line, op.column, op.text, self._unary())
-            finally:
-                self.depth -= 1
         return self._power()
 
     def _power(self) -> ast.Expr:
         base = self._postfix()
         if self.is_op("^"):
             op = self.advance()
-            self.depth += 1
-            try:
-                if self.depth > MAX_EXPRESSION_DEPTH:
-                    raise self.fail(op, f"expression nested more than {MAX_EXPRESSION_DEPTH} deep")
+            with self._nested(op):
                 return ast.Binary(op.line, op.column, "^", base, self._unary())
-            finally:
-                self.depth -= 1
         return base
+
+    @contextmanager
+    def _nested(self, at: Token, hint: str | None = None) -> Iterator[None]:
+        """One nesting level deeper for the ``with`` block, refused at ``at`` past
+        :data:`MAX_EXPRESSION_DEPTH` (a context manager: no stack frame per level)."""
+        self.depth += 1
+        try:
+            if self.depth > MAX_EXPRESSION_DEPTH:
+                raise self.fail(at, f"expression nested more than {MAX_EXPRESSION_DEPTH} deep", hint)
+            yield
+        finally:
+            self.depth -= 1
 
     def _postfix(self) -> ast.Expr:
         node = self._primary()
