@@ -59,7 +59,8 @@ from __future__ import annotations
 
 import zlib
 
-JOINTS = 4
+#: Slots of a per-joint entry: θ1, θ2, d3, θ4.
+JOINT_COUNT = 4
 
 
 class _Row:
@@ -83,10 +84,10 @@ P_ARM_DELTA = _plant.slot("P_ARM_DELTA")
 P_INV_TOOL_IZZ = _plant.slot("P_INV_TOOL_IZZ")
 P_INV_QUILL_MASS = _plant.slot("P_INV_QUILL_MASS")
 P_WEIGHT = _plant.slot("P_WEIGHT")
-P_VISCOUS = _plant.slot("P_VISCOUS", JOINTS)
-P_COULOMB = _plant.slot("P_COULOMB", JOINTS)
-P_INV_SMOOTHING = _plant.slot("P_INV_SMOOTHING", JOINTS)
-P_EFFORT_MAX = _plant.slot("P_EFFORT_MAX", JOINTS)
+P_VISCOUS = _plant.slot("P_VISCOUS", JOINT_COUNT)
+P_COULOMB = _plant.slot("P_COULOMB", JOINT_COUNT)
+P_INV_SMOOTHING = _plant.slot("P_INV_SMOOTHING", JOINT_COUNT)
+P_EFFORT_MAX = _plant.slot("P_EFFORT_MAX", JOINT_COUNT)
 PLANT_WIDTH = _plant.width
 
 _control = _Row()
@@ -96,15 +97,15 @@ C_DELTA = _control.slot("C_DELTA")
 C_TOOL_IZZ = _control.slot("C_TOOL_IZZ")
 C_QUILL_MASS = _control.slot("C_QUILL_MASS")
 C_WEIGHT = _control.slot("C_WEIGHT")
-C_KP = _control.slot("C_KP", JOINTS)
-C_KV = _control.slot("C_KV", JOINTS)
+C_KP = _control.slot("C_KP", JOINT_COUNT)
+C_KV = _control.slot("C_KV", JOINT_COUNT)
 C_COMP_INERTIA = _control.slot("C_COMP_INERTIA")
 C_COMP_BIAS = _control.slot("C_COMP_BIAS")
 C_COMP_GRAVITY = _control.slot("C_COMP_GRAVITY")
-C_INERTIA_DIAG = _control.slot("C_INERTIA_DIAG", JOINTS)
-C_CLIP = _control.slot("C_CLIP", JOINTS)
-C_POS_BOUND = _control.slot("C_POS_BOUND", JOINTS)
-C_VEL_BOUND = _control.slot("C_VEL_BOUND", JOINTS)
+C_INERTIA_DIAG = _control.slot("C_INERTIA_DIAG", JOINT_COUNT)
+C_CLIP = _control.slot("C_CLIP", JOINT_COUNT)
+C_POS_BOUND = _control.slot("C_POS_BOUND", JOINT_COUNT)
+C_VEL_BOUND = _control.slot("C_VEL_BOUND", JOINT_COUNT)
 CONTROL_WIDTH = _control.width
 
 #: name -> (offset, slots) of every entry of each row, in row order.
@@ -117,4 +118,4 @@ FINGERPRINT = zlib.crc32(repr((sorted(PLANT_FIELDS.items()), sorted(CONTROL_FIEL
 
 def per_joint(offset: int) -> slice:
     """The four slots of a per-joint entry starting at ``offset``: ``row[per_joint(C_KP)]``."""
-    return slice(offset, offset + JOINTS)
+    return slice(offset, offset + JOINT_COUNT)

@@ -36,7 +36,7 @@ def test_offsets_are_distinct_contiguous_and_within_the_row(prefix, fields, widt
     for (offset, count), (following, _) in zip(spans, spans[1:]):
         assert following == offset + count
     assert spans[-1][0] + spans[-1][1] == width
-    assert all(count in (1, kernel_layout.JOINTS) for _, count in spans)
+    assert all(count in (1, kernel_layout.JOINT_COUNT) for _, count in spans)
 
 
 @pytest.mark.parametrize("prefix, fields, width", ROWS, ids=["plant", "control"])
