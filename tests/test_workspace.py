@@ -43,3 +43,15 @@ def test_a_file_is_not_a_workspace(tmp_path):
     (tmp_path / "f").write_text("")
     with pytest.raises(WorkspaceError, match="not a folder"):
         Workspace(tmp_path / "f")
+
+
+def test_opening_a_workspace_removes_the_halves_of_killed_saves_only(tmp_path):
+    folder = tmp_path / "ws"
+    (folder / "results").mkdir(parents=True)
+    leftovers = [folder / ".points.yaml.k3j_x9q2.tmp", folder / "results" / ".demo_1.json.a1b2c3d4.tmp"]
+    kept = [folder / ".demo.prg.swp", folder / "notes.tmp", folder / "demo.prg"]
+    for path in leftovers + kept:
+        path.write_text("x")
+    Workspace(folder)
+    assert not any(p.exists() for p in leftovers)
+    assert all(p.exists() for p in kept)

@@ -1,16 +1,10 @@
-"""Reading and writing the project's human-edited files safely.
+"""Reading and writing the project's human-edited files safely (YAML: :mod:`scara_tui.core.yaml_files`).
 
 * :func:`read_bounded` reads regular files only, at most a given size: a device such as
   ``/dev/zero`` never ends and a FIFO waits for a writer, so anything that is not a regular
   file (after following symbolic links) is refused before it is opened; the file is opened
   without blocking, checked again on the open descriptor, and at most ``max_bytes + 1`` bytes
   are read, so a file that grows is still bounded.
-* YAML is always read with the safe loader (libyaml's when installed: a large file parses
-  in a fraction of the time); syntax errors, a key given twice in one mapping and nesting
-  deeper than :data:`MAX_YAML_DEPTH` become a :class:`RobotFileError` naming the file, line
-  and column.
-* :class:`Fields` walks a mapping and turns a missing key, a wrong type or an out-of-range
-  value into one clear error that names the file and the dotted key.
 * :func:`atomic_write_text` writes through a temporary file in the same folder and renames it
   over the target, so a crash leaves the old file or the new one, never a truncated one. It
   writes through symbolic links (keeping them) and writes devices and pipes directly.
@@ -18,20 +12,17 @@
 
 from __future__ import annotations
 
-import math
 import os
 import re
 import stat
 import tempfile
 from pathlib import Path
-from typing import Any
 
-import yaml
+try:
+    import fcntl
+except ImportError:  # pragma: no cover - not on Windows
+    fcntl = None  # type: ignore[assignment]
 
-from scara_tui.core.errors import RobotFileError
-
-#: Largest robot or workcell YAML file read (bytes); such files are a few kilobytes.
-MAX_YAML_BYTES = 1_000_000
 
 _OPEN_FLAGS = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0)
 
@@ -100,96 +91,10 @@ def _too_large(size: str, what: str, max_bytes: int) -> UnreadableFile:
                           "is this the right file?")
 
 
-#: Deepest nesting of lists and mappings read; the project's files nest three or four levels.
-MAX_YAML_DEPTH = 100
-
-
-class _SafeLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # type: ignore[misc]
-    """The safe loader that refuses a key given twice in one mapping (YAML's rule; PyYAML would
-    keep the last one silently) and nesting deeper than :data:`MAX_YAML_DEPTH`."""
-
-    def construct_document(self, node: yaml.Node) -> Any:
-        _check_depth(node)
-        return super().construct_document(node)
-
-    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
-        seen: dict[Any, yaml.Node] = {}
-        for key_node, _value in node.value:
-            if key_node.tag == "tag:yaml.org,2002:merge":
-                continue
-            key = self.construct_object(key_node, deep=True)
-            try:
-                first = seen.setdefault(key, key_node)
-            except TypeError:  # an unhashable key: the base class reports it
-                continue
-            if first is not key_node:
-                raise yaml.constructor.ConstructorError(
-                    None, None, f"the key {key!r} is given twice (first at line {first.start_mark.line + 1})",
-                    key_node.start_mark)
-        return super().construct_mapping(node, deep=deep)
-
-
-def _check_depth(root: yaml.Node) -> None:
-    """Refuse nesting deeper than :data:`MAX_YAML_DEPTH` (without recursion)."""
-    pending: list[tuple[yaml.Node, int]] = [(root, 1)]
-    seen: set[int] = set()
-    while pending:
-        node, depth = pending.pop()
-        if id(node) in seen:  # an alias: already walked
-            continue
-        seen.add(id(node))
-        if depth > MAX_YAML_DEPTH:
-            raise yaml.constructor.ConstructorError(
-                None, None, f"the lists and mappings nest deeper than {MAX_YAML_DEPTH} levels", node.start_mark)
-        if isinstance(node, yaml.SequenceNode):
-            pending.extend((child, depth + 1) for child in node.value)
-        elif isinstance(node, yaml.MappingNode):
-            for key, value in node.value:
-                pending.append((key, depth + 1))
-                pending.append((value, depth + 1))
-
-
-def load_yaml_text(text: str, path: str) -> Any:
-    """Parse YAML text with the safe loader.
-
-    Raises
-    ------
-    RobotFileError
-        On a YAML syntax error, a key given twice in one mapping or too deep a nesting, with
-        ``line L, column C`` (1-based) in the message.
-    """
-    try:
-        return yaml.load(text, Loader=_SafeLoader)  # noqa: S506 - a subclass of the safe loader
-    except RecursionError:
-        raise RobotFileError(path, "", f"the YAML nests deeper than {MAX_YAML_DEPTH} levels") from None
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = exc.problem or str(exc)
-        if isinstance(exc, yaml.constructor.ConstructorError):
-            raise RobotFileError(path, where, problem) from None
-        raise RobotFileError(path, where, f"YAML syntax error: {problem}") from None
-    except yaml.YAMLError as exc:  # pragma: no cover - other YAML errors carry no mark
-        raise RobotFileError(path, "", f"YAML error: {exc}") from None
-
-
-def load_yaml_file(path: str | os.PathLike[str], max_bytes: int = MAX_YAML_BYTES,
-                   what: str = "a YAML file") -> Any:
-    """Read and parse a YAML file (a regular file of at most ``max_bytes``).
-
-    A missing, unreadable, oversized or non-regular file (a device, a FIFO) is a
-    :class:`RobotFileError` naming the file; ``what`` names the kind of file in the size message.
-    """
-    name = str(path)
-    try:
-        data = read_bounded(path, max_bytes, what)
-    except UnreadableFile as exc:
-        raise RobotFileError(name, "", exc.message) from None
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError:
-        raise RobotFileError(name, "", "not a UTF-8 text file") from None
-    return load_yaml_text(text, name)
+#: The temporary files :func:`atomic_write_text` makes: ``.NAME.XXXXXXXX.tmp`` beside the target
+#: (NAME cut to 50 characters so a long name still leaves room).
+_TEMPORARY = re.compile(r"^\.(?P<name>.{1,50})\.[A-Za-z0-9_]{8}\.tmp$", re.S)
+_TEMPORARY_NAME_CHARS = 50
 
 
 def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
@@ -199,13 +104,17 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
       its temporary file beside it) and the link itself is kept, even a dangling one.
     * A target that exists but is not a regular file (a FIFO, a terminal, ``/dev/null``,
       ``/dev/stdout``...) is opened and written directly: no temporary file, no rename, so the
-      device or pipe is never replaced by a regular file.
+      device or pipe is never replaced by a regular file. A FIFO that no process reads is
+      refused (``ENXIO``) instead of waiting for a reader.
     * The file's permission bits are kept when it already exists.
+    * Temporary files of this function that a killed process left beside the target (they are
+      locked while written, so a live writer's are never touched) are removed.
 
     Raises
     ------
     OSError
-        When the target (or its folder) cannot be written; e.g. IsADirectoryError for a folder.
+        When the target (or its folder) cannot be written; e.g. IsADirectoryError for a folder,
+        ENXIO for a FIFO without a reader.
     """
     try:
         # follows every link, also the kernel's own (/dev/stdout -> /proc/self/fd/1 -> pipe:[…])
@@ -213,25 +122,106 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
     except FileNotFoundError:
         status = None
     if status is not None and not stat.S_ISREG(status.st_mode):
-        with open(path, "w", encoding="utf-8", newline="") as handle:
-            handle.write(text)
+        _write_device(path, text)
         return
     target = Path(os.path.realpath(path))
     folder = target.parent
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
+    remove_stale_temporaries(folder, target.name)
+    for attempt in range(2):
+        tmp_name = _write_temporary(folder, target.name, text,
+                                    status.st_mode & 0o7777 if status is not None else _new_file_mode())
+        try:
+            os.replace(tmp_name, target)
+            break
+        except FileNotFoundError:
+            if attempt or not folder.is_dir():  # our temporary vanished: written again once
+                raise
+        except BaseException:
+            _unlink(tmp_name)
+            raise
+    _sync_folder(folder)
+
+
+def _write_device(path: str | os.PathLike[str], text: str) -> None:
+    descriptor = os.open(path, os.O_WRONLY | getattr(os, "O_NONBLOCK", 0))
+    os.set_blocking(descriptor, True)
+    with os.fdopen(descriptor, "w", encoding="utf-8", newline="") as handle:
+        handle.write(text)
+
+
+def _write_temporary(folder: Path, name: str, text: str, mode: int) -> str:
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{name[:_TEMPORARY_NAME_CHARS]}.", suffix=".tmp", dir=folder)
     try:
+        _lock(fd)
         with os.fdopen(fd, "w", encoding="utf-8", newline="") as handle:
             handle.write(text)
             handle.flush()
             os.fsync(handle.fileno())
-        os.chmod(tmp_name, status.st_mode & 0o7777 if status is not None else _new_file_mode())
-        os.replace(tmp_name, target)
+            os.chmod(tmp_name, mode)
     except BaseException:
-        try:
-            os.unlink(tmp_name)
-        except OSError:
-            pass
+        _unlink(tmp_name)
         raise
+    return tmp_name
+
+
+def remove_stale_temporaries(folder: str | os.PathLike[str], name: str | None = None) -> list[Path]:
+    """Remove the temporary files :func:`atomic_write_text` left in ``folder`` when its process
+    was killed (of the file ``name`` only, or of every file); returns what was removed.
+
+    Only files of its own pattern (``.NAME.XXXXXXXX.tmp``) that no live writer holds locked
+    are removed: never another program's files, never a save in progress.
+    """
+    removed: list[Path] = []
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return removed
+    for entry in entries:
+        match = _TEMPORARY.match(entry.name)
+        if match is None or (name is not None and match.group("name") != name[:_TEMPORARY_NAME_CHARS]):
+            continue
+        try:
+            if not entry.is_file(follow_symlinks=False):
+                continue
+            fd = os.open(entry.path, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0))
+        except OSError:
+            continue
+        try:
+            if not _try_lock(fd):
+                continue  # a writer is still at work
+            if os.path.samestat(os.fstat(fd), os.stat(entry.path, follow_symlinks=False)):
+                os.unlink(entry.path)
+                removed.append(Path(entry.path))
+        except OSError:
+            continue
+        finally:
+            os.close(fd)
+    return removed
+
+
+def _lock(fd: int) -> None:
+    if fcntl is not None:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+
+
+def _try_lock(fd: int) -> bool:
+    if fcntl is None:
+        return False  # without locks a writer cannot be told from a leftover: keep them
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        return False
+    return True
+
+
+def _unlink(name: str) -> None:
+    try:
+        os.unlink(name)
+    except OSError:
+        pass
+
+
+def _sync_folder(folder: Path) -> None:
     try:
         dir_fd = os.open(folder, os.O_RDONLY)
     except OSError:
@@ -257,138 +247,3 @@ _UMASK = _read_umask()
 def _new_file_mode() -> int:
     """0o666 less the umask: what ``open()`` would give a new file (mkstemp alone gives 0o600)."""
     return 0o666 & ~_UMASK
-
-
-class Fields:
-    """A validating view of one mapping in a file.
-
-    Parameters
-    ----------
-    data : object
-        The parsed value; it must be a mapping.
-    path : str
-        File name for messages.
-    prefix : str
-        Dotted key of this mapping inside the file ("" for the top level).
-    """
-
-    def __init__(self, data: Any, path: str, prefix: str = "") -> None:
-        self.path = path
-        self.prefix = prefix
-        if not isinstance(data, dict):
-            raise RobotFileError(path, prefix, f"expected a mapping, got {_kind(data)}")
-        self.data = data
-
-    def key(self, name: str) -> str:
-        """The dotted key of ``name`` inside this mapping."""
-        return f"{self.prefix}.{name}" if self.prefix else name
-
-    def error(self, name: str, message: str) -> RobotFileError:
-        """An error located at key ``name``."""
-        return RobotFileError(self.path, self.key(name), message)
-
-    def has(self, name: str) -> bool:
-        return name in self.data
-
-    def sub(self, name: str) -> "Fields":
-        """The nested mapping at ``name`` (required)."""
-        if name not in self.data:
-            raise self.error(name, "missing")
-        return Fields(self.data[name], self.path, self.key(name))
-
-    def optional_sub(self, name: str) -> "Fields | None":
-        return self.sub(name) if name in self.data else None
-
-    def number(self, name: str, default: float | None = None, *, minimum: float | None = None,
-               maximum: float | None = None, smallest: float | None = None,
-               positive: bool = False, allow_none: bool = False) -> float:
-        """A finite real number at ``name``.
-
-        ``default`` makes the key optional; ``minimum`` and ``maximum`` are inclusive;
-        ``positive`` means > 0; ``smallest`` refuses magnitudes between 0 and it (a mass of
-        1e-320 kg is a typo, not a light part).
-        """
-        if name not in self.data or (allow_none and self.data[name] is None):
-            if default is None:
-                raise self.error(name, "missing")
-            return float(default)
-        value = self.data[name]
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            hint = _yaml_number_hint(value)
-            raise self.error(name, f"expected a number, got {_kind(value)}{hint}")
-        try:
-            value = float(value)
-        except OverflowError:
-            raise self.error(name, "is too large a number") from None
-        if not math.isfinite(value):
-            raise self.error(name, "must be a finite number")
-        if positive and value <= 0:
-            raise self.error(name, f"must be greater than 0, got {value:g}")
-        if minimum is not None and value < minimum:
-            raise self.error(name, f"must be at least {minimum:g}, got {value:g}")
-        if maximum is not None and value > maximum:
-            raise self.error(name, f"must be at most {maximum:g}, got {value:g}")
-        if smallest is not None and 0 < abs(value) < smallest:
-            raise self.error(name, f"must be 0 or at least {smallest:g} in size, got {value:g}")
-        return value
-
-    def text(self, name: str, default: str | None = None, choices: tuple[str, ...] | None = None) -> str:
-        """A string at ``name``, optionally one of ``choices``."""
-        if name not in self.data:
-            if default is None:
-                raise self.error(name, "missing")
-            return default
-        value = self.data[name]
-        if not isinstance(value, str):
-            raise self.error(name, f"expected text, got {_kind(value)}")
-        if choices is not None and value not in choices:
-            raise self.error(name, f"must be one of {', '.join(choices)}, got {value!r}")
-        return value
-
-    def reject_unknown(self, allowed: set[str] | tuple[str, ...]) -> None:
-        """Fail on a key that is not ``allowed`` (catches typos like ``mas_kg``)."""
-        for name in self.data:
-            if name not in allowed:
-                hint = _closest(str(name), allowed)
-                extra = f" (did you mean {hint}?)" if hint else ""
-                raise self.error(str(name), f"unknown key{extra}")
-
-
-_EXPONENT_NUMBER = re.compile(r"([+-]?)([0-9][0-9_]*)(?:\.([0-9_]*))?[eE]([+-]?)([0-9]+)")
-
-
-def _yaml_number_hint(value: Any) -> str:
-    """A hint for numbers YAML 1.1 reads as text: an exponent needs a point and a sign.
-
-    ``1e300``, ``1.5e3`` and ``2E5`` are strings to YAML 1.1 (PyYAML); ``1.0e+300`` is a number.
-    Returns "" when ``value`` is not such a number.
-    """
-    if not isinstance(value, str):
-        return ""
-    match = _EXPONENT_NUMBER.fullmatch(value.strip())
-    if match is None:
-        return ""
-    sign, whole, fraction, exp_sign, exponent = match.groups()
-    fixed = f"{sign}{whole}.{fraction or '0'}e{exp_sign or '+'}{exponent}"
-    return f" (YAML reads {value.strip()} as text: write it as {fixed})"
-
-
-def _kind(value: Any) -> str:
-    if value is None:
-        return "nothing"
-    if isinstance(value, bool):
-        return "true/false"
-    if isinstance(value, dict):
-        return "a mapping"
-    if isinstance(value, list):
-        return "a list"
-    if isinstance(value, str):
-        return f"text {value!r}"
-    return type(value).__name__
-
-
-def _closest(word: str, candidates: set[str] | tuple[str, ...]) -> str | None:
-    import difflib
-
-    match = difflib.get_close_matches(word, list(candidates), n=1, cutoff=0.6)
-    return match[0] if match else None

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from scara_tui.core.fileio import Fields, load_yaml_file, load_yaml_text
+from scara_tui.core.yaml_files import Fields, load_yaml_file, load_yaml_text
 from scara_tui.engine.robot import Joint, LinkInertia, Robot
 
 FORMAT = "scara-robot/1"

@@ -35,7 +35,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from scara_tui.core.errors import RobotFileError
-from scara_tui.core.fileio import Fields, load_yaml_file, load_yaml_text
+from scara_tui.core.yaml_files import Fields, load_yaml_file, load_yaml_text
 from scara_tui.graphics import shapes
 from scara_tui.graphics.layers import Layer
 from scara_tui.graphics.shapes import Geometry

@@ -31,7 +31,8 @@ import yaml
 from numpy.typing import ArrayLike, NDArray
 
 from scara_tui.core.errors import RobotFileError
-from scara_tui.core.fileio import Fields, atomic_write_text, load_yaml_file, load_yaml_text
+from scara_tui.core.fileio import atomic_write_text
+from scara_tui.core.yaml_files import Fields, load_yaml_file, load_yaml_text
 from scara_tui.language.tokens import RESERVED
 
 Hand = Literal["right", "left"]

@@ -12,8 +12,8 @@ import re
 from collections.abc import Callable
 
 from scara_tui.core.errors import RobotFileError, ScaraError
-from scara_tui.core.fileio import load_yaml_text
 from scara_tui.core.text import split_lines
+from scara_tui.core.yaml_files import load_yaml_text
 from scara_tui.language.diagnostics import Diagnostic, ProgramError
 from scara_tui.language.parser import parse_collecting
 from scara_tui.workspace.files import classify

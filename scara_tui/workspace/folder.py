@@ -12,7 +12,8 @@ from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
-from scara_tui.core.fileio import load_yaml_file
+from scara_tui.core.fileio import remove_stale_temporaries
+from scara_tui.core.yaml_files import load_yaml_file
 from scara_tui.engine import Robot, RobotFileError, ScaraError, load_robot
 
 ROBOT_FILE = "robot.yaml"
@@ -53,6 +54,8 @@ class Workspace:
                 raise WorkspaceError(f"cannot create workspace folder {self.folder}: {exc.strerror}") from None
         if not self.folder.is_dir():
             raise WorkspaceError(f"{self.folder} is not a folder")
+        for folder in (self.folder, self.folder / RESULTS_FOLDER):
+            remove_stale_temporaries(folder)  # saves a killed process left half-done
         self.robot_path = robot_file_in(self.folder, self.robot_path)
         self.robot = load_robot(self.robot_path)
 

@@ -10,7 +10,8 @@ import pytest
 import yaml
 
 from scara_tui.core.errors import RobotFileError
-from scara_tui.core.fileio import Fields, atomic_write_text
+from scara_tui.core.fileio import atomic_write_text
+from scara_tui.core.yaml_files import Fields
 
 
 def leftovers(folder):
