@@ -19,6 +19,7 @@ from scara_tui.engine import ScaraError
 from scara_tui.tui.screens.dialogs import ConfirmScreen
 from scara_tui.tui.screens.menu import MENU_ENTRIES, MenuScreen
 from scara_tui.tui.session import Session
+from scara_tui.tui.textual_private import mode_screens
 from scara_tui.workspace.folder import Workspace
 
 #: mode -> (module, class) of its base screen.
@@ -138,8 +139,7 @@ class ScaraApp(App):
 
     # ------------------------------------------------------------------- quit
     def _mode_stack_screens(self) -> Iterable[Screen]:
-        for stack in self._screen_stacks.values():
-            yield from stack
+        yield from mode_screens(self)
 
     def unsaved_changes(self) -> list[str]:
         """Descriptions of unsaved work on any screen (screens expose ``unsaved_changes()``)."""

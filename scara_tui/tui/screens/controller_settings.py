@@ -16,6 +16,7 @@ from textual.widgets import Button, Checkbox, Input, Label
 
 from scara_tui.core.errors import ScaraError
 from scara_tui.engine.control import ControllerConfig
+from scara_tui.tui.textual_private import FaceCheckbox
 
 #: (field, label) of the switches.
 SWITCHES = (
@@ -59,7 +60,7 @@ def parse_settings(values: dict[str, str], switches: dict[str, bool],
     )
 
 
-class TextCheckbox(Checkbox):
+class TextCheckbox(FaceCheckbox):
     """A checkbox whose state reads as text, ``[x]`` or ``[ ]`` (readable without colour)."""
 
     DEFAULT_CSS = """
@@ -67,8 +68,7 @@ class TextCheckbox(Checkbox):
     TextCheckbox.-on > .toggle--button { color: $text-success; background: $surface; text-style: bold; }
     """
 
-    @property
-    def _button(self) -> Content:
+    def button_face(self) -> Content:
         return Content.styled("[x]" if self.value else "[ ]", self.get_visual_style("toggle--button"))
 
 

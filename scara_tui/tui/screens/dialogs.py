@@ -16,14 +16,24 @@ from textual.containers import Horizontal, Vertical
 from textual.screen import ModalScreen, Screen
 from textual.widgets import Button, Input, Label
 
+from scara_tui.tui.textual_private import (
+    ForwardHookModalScreen,
+    KeyHookInput,
+    forward_event,
+    run_key_bindings,
+)
+
+#: Set on the copy of a key handed on by :func:`keep_key_order` (so it is not handed on twice).
+REROUTED = "scara_rerouted"
+
 
 def _copy_key(event: events.Key) -> events.Key:
     copy = events.Key(event.key, event.character)
-    copy._rerouted = True  # type: ignore[attr-defined]
+    setattr(copy, REROUTED, True)
     return copy
 
 
-class OrderedInput(Input):
+class OrderedInput(KeyHookInput):
     """An Input that runs its key bindings (Backspace, Enter, ...) when it takes the key.
 
     Textual runs bindings only once a key has bubbled up to the app, so in a burst
@@ -31,13 +41,13 @@ class OrderedInput(Input):
     the Backspaces run. Here every key is applied in the order it was typed.
     """
 
-    async def _on_key(self, event: events.Key) -> None:
+    async def key_hook(self, event: events.Key) -> bool:
         if not event.is_printable and self.screen.focused is self:
-            if await self.app._check_bindings(event.key):
+            if await run_key_bindings(self.app, event.key):
                 event.stop()
                 event.prevent_default()
-                return
-        await super()._on_key(event)
+                return True
+        return False
 
 
 async def keep_key_order(screen: Screen, event: events.Key) -> None:
@@ -49,13 +59,13 @@ async def keep_key_order(screen: Screen, event: events.Key) -> None:
     screen's bindings run as the key passes (not later in the app), in order.
     Call it from the screen's ``on_key``.
     """
-    if getattr(event, "_rerouted", False):
+    if getattr(event, REROUTED, False):
         return
     top = screen.app.screen
     if top is not screen:                    # a dialog opened after this key was routed here
         event.stop()
         event.prevent_default()
-        (top.focused or top)._forward_event(_copy_key(event))
+        forward_event(top.focused or top, _copy_key(event))
         return
     focused = screen.focused
     if isinstance(focused, OrderedInput):    # the focus moved into a field after routing
@@ -63,7 +73,7 @@ async def keep_key_order(screen: Screen, event: events.Key) -> None:
         event.prevent_default()
         focused.post_message(_copy_key(event))
         return
-    if await screen.app._check_bindings(event.key):
+    if await run_key_bindings(screen.app, event.key):
         event.stop()
         event.prevent_default()
 
@@ -104,7 +114,7 @@ class ConfirmScreen(ModalScreen[bool]):
         self.dismiss(value)
 
 
-class PromptScreen(ModalScreen[str | None]):
+class PromptScreen(ForwardHookModalScreen[str | None]):
     """Ask for one line of text; dismisses with the text, or None when cancelled."""
 
     DEFAULT_CSS = """
@@ -143,13 +153,13 @@ class PromptScreen(ModalScreen[str | None]):
         for key in early or ():
             self.answer_input.post_message(key)
 
-    def _forward_event(self, event: events.Event) -> None:
+    def keep_forwarded(self, event: events.Event) -> bool:
         # Keys reach the screen itself while the dialog is being built (no widget focused
         # yet): keep them, in order, for the Input once it is mounted and focused.
         if isinstance(event, events.Key) and self._early_keys is not None:
             self._early_keys.append(_copy_key(event))
-            return
-        super()._forward_event(event)
+            return True
+        return False
 
     def on_input_submitted(self, event: Input.Submitted) -> None:
         text = event.value.strip()

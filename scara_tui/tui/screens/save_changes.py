@@ -10,6 +10,8 @@ from textual.containers import Horizontal, Vertical
 from textual.screen import ModalScreen
 from textual.widgets import Button, Label
 
+from scara_tui.tui.textual_private import bind_on_instance
+
 Answer = Literal["save", "discard", "cancel"]
 
 
@@ -44,7 +46,7 @@ class SaveChangesScreen(ModalScreen[str]):
         self.question = question
         self.other = other
         self.other_key = other_key
-        self._bindings.bind(other_key, "answer('discard')", other, show=False)
+        bind_on_instance(self, other_key, "answer('discard')", other, show=False)
 
     def compose(self) -> ComposeResult:
         with Vertical():

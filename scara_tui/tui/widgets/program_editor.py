@@ -1,9 +1,10 @@
 """A TextArea for robot programs: the language's highlighting and marks at diagnostics.
 
 Textual highlights through tree-sitter, which has no grammar for the robot language; this
-subclass overrides the step that builds the per-line highlight map and fills it from the
-language's own lexer (:mod:`scara_tui.tui.widgets.highlight`), and adds the check's diagnostics as
-underlined ranges.
+subclass fills the per-line highlight map (through the hook of
+:class:`~scara_tui.tui.textual_private.DocumentHookTextArea`) from the language's own lexer
+(:mod:`scara_tui.tui.widgets.highlight`), and adds the check's diagnostics as underlined
+ranges.
 """
 
 from __future__ import annotations
@@ -11,14 +12,18 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from rich.style import Style
-from textual._text_area_theme import TextAreaTheme
 from textual.binding import Binding
-from textual.document._document import Document, EditResult, Location
-from textual.document._document_navigator import DocumentNavigator
-from textual.document._wrapped_document import WrappedDocument
 from textual.widgets import TextArea
+from textual.widgets.text_area import (
+    Document,
+    EditResult,
+    Highlight,
+    Location,
+    TextAreaTheme,
+)
 
 from scara_tui.core.text import split_lines
+from scara_tui.tui.textual_private import DocumentHookTextArea
 from scara_tui.tui.widgets.highlight import ERROR_TOKEN, highlights_for
 
 ERROR_MARK = "scara.diagnostic.error"
@@ -74,7 +79,7 @@ def _scara_theme() -> TextAreaTheme:
     return TextAreaTheme(name=THEME_NAME, syntax_styles=styles)
 
 
-class ProgramTextArea(TextArea, inherit_bindings=False):
+class ProgramTextArea(DocumentHookTextArea, inherit_bindings=False):
     """The editor's text area.
 
     Parameters
@@ -107,15 +112,8 @@ class ProgramTextArea(TextArea, inherit_bindings=False):
         self.theme = THEME_NAME
         self.indent_width = 2
 
-    def _set_document(self, text: str, language: str | None) -> None:
-        super()._set_document(text, language)
-        if type(self.document) is Document:   # plain text (no tree-sitter grammar in use)
-            self.document = LanguageLinesDocument(text)
-            self.wrapped_document = WrappedDocument(self.document, tab_width=self.indent_width)
-            self.navigator = DocumentNavigator(self.wrapped_document)
-            self._build_highlight_map()
-            self.move_cursor((0, 0))
-            self._rewrap_and_refresh_virtual_size()
+    def plain_document(self, text: str) -> Document:
+        return LanguageLinesDocument(text)
 
     # ------------------------------------------------------------ public API
     @property
@@ -131,7 +129,7 @@ class ProgramTextArea(TextArea, inherit_bindings=False):
     def rename(self, file_name: str) -> None:
         """The buffer now belongs to ``file_name`` (keeps text, cursor and undo history)."""
         self._file_name = file_name
-        self._build_highlight_map()
+        self.rebuild_highlights()
         self.refresh()
 
     @property
@@ -141,7 +139,7 @@ class ProgramTextArea(TextArea, inherit_bindings=False):
     def set_marks(self, marks: tuple[Mark, ...] | list[Mark]) -> None:
         """Underline these ranges (from the last check) until the next call."""
         self._marks = tuple(marks)
-        self._build_highlight_map()
+        self.rebuild_highlights()
         self.refresh()
 
     def action_document_start(self) -> None:
@@ -151,10 +149,7 @@ class ProgramTextArea(TextArea, inherit_bindings=False):
         self.move_cursor(self.document.end)
 
     # -------------------------------------------------------- highlighting
-    def _build_highlight_map(self) -> None:
-        self._line_cache.clear()
-        highlights = self._highlights
-        highlights.clear()
+    def fill_highlights(self, highlights: dict[int, list[Highlight]]) -> None:
         text = self.document.text
         for row, spans in highlights_for(self._file_name, text).items():
             highlights[row].extend(spans)

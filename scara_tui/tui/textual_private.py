@@ -1,0 +1,176 @@
+"""Every use of Textual's private API in scara-tui, in one place.
+
+Textual (pinned ``>=8.2,<9`` in pyproject.toml, tested with 8.2) has no public way to do a
+few things the application needs: run the key bindings as a key passes (keys typed in a burst
+over SSH keep their order), hand an event on to a widget, list the screens of every mode,
+add a binding to one instance, draw a checkbox's face as text, and give a TextArea a
+document and a highlighter of its own. Each is wrapped here in a thin, named function or base
+class whose docstring says which private name it relies on; nothing else in the package
+touches a Textual name that starts with an underscore (``tests/tui/test_textual_private.py``
+fails, naming the private API, when an upgrade removes or changes one of them).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import TYPE_CHECKING, Any
+
+from textual import events
+from textual.content import Content
+from textual.screen import ModalScreen, Screen, ScreenResultType
+from textual.widgets import Checkbox, Input, TextArea
+from textual.widgets.text_area import Document, DocumentNavigator, WrappedDocument
+
+if TYPE_CHECKING:
+    from textual.app import App
+    from textual.dom import DOMNode
+    from textual.message_pump import MessagePump
+    from textual.widgets.text_area import Highlight
+
+#: The Textual release line the wrappers below are tested against.
+TESTED_TEXTUAL = "8.2"
+
+
+# ----------------------------------------------------------------------- keys and events
+async def run_key_bindings(app: App[Any], key: str) -> bool:
+    """Run the binding of ``key`` now, as the app would once the key bubbled up to it.
+
+    Relies on ``App._check_bindings(key, priority=False) -> bool`` (a coroutine): it looks
+    the key up along the focused widget's chain, the screen and the app, runs the first
+    binding that applies and returns True, or returns False.
+    """
+    return await app._check_bindings(key)
+
+
+def forward_event(target: MessagePump, event: events.Event) -> None:
+    """Hand ``event`` to ``target`` (a widget or a screen) as the app routes input to it.
+
+    Relies on ``Widget._forward_event(event)`` / ``Screen._forward_event(event)``: mark the
+    event forwarded and post it to the target (a screen routes it on to its widgets).
+    """
+    target._forward_event(event)  # type: ignore[attr-defined]
+
+
+class KeyHookInput(Input):
+    """An Input with a hook that sees each key before the Input's own key handling.
+
+    Relies on ``Input._on_key(event)`` (a coroutine): the Input's handler that inserts
+    printable characters. :meth:`key_hook` returning True skips it.
+    """
+
+    async def key_hook(self, event: events.Key) -> bool:
+        """Handle ``event`` before the Input does; True when it was handled here."""
+        return False
+
+    async def _on_key(self, event: events.Key) -> None:
+        if await self.key_hook(event):
+            return
+        await super()._on_key(event)
+
+
+class ForwardHookModalScreen(ModalScreen[ScreenResultType]):
+    """A modal screen that can take events the app forwards to the screen itself.
+
+    Relies on ``Screen._forward_event(event)``: the app calls it for keys when no widget of
+    the screen has the focus (while the screen is being built). :meth:`keep_forwarded`
+    returning True keeps the event from the screen's normal routing.
+    """
+
+    def keep_forwarded(self, event: events.Event) -> bool:
+        """Take ``event`` here instead of routing it; True when it was taken."""
+        return False
+
+    def _forward_event(self, event: events.Event) -> None:
+        if self.keep_forwarded(event):
+            return
+        super()._forward_event(event)
+
+
+# --------------------------------------------------------------------- screens, bindings
+def mode_screens(app: App[Any]) -> Iterator[Screen[Any]]:
+    """Every screen on the screen stack of every mode (not only the current mode's).
+
+    Relies on ``App._screen_stacks: dict[str, list[Screen]]`` (mode name -> its stack).
+    """
+    for stack in list(app._screen_stacks.values()):
+        yield from list(stack)
+
+
+def bind_on_instance(node: DOMNode, keys: str, action: str, description: str = "",
+                     show: bool = True) -> None:
+    """Bind ``keys`` to ``action`` on this one node (a class's BINDINGS are for all of them).
+
+    Relies on ``DOMNode._bindings`` (a ``BindingsMap``, built from BINDINGS in ``__init__``)
+    and its ``bind(keys, action, description, show, key_display, priority)``.
+    """
+    node._bindings.bind(keys, action, description, show=show)
+
+
+class FaceCheckbox(Checkbox):
+    """A Checkbox whose button face (the ``▐X▌`` part) is drawn by :meth:`button_face`.
+
+    Relies on the property ``ToggleButton._button -> Content`` that ``render`` draws.
+    """
+
+    def button_face(self) -> Content:
+        """The face for the current value (default: Textual's)."""
+        return Checkbox._button.fget(self)  # type: ignore[attr-defined]
+
+    @property
+    def _button(self) -> Content:
+        return self.button_face()
+
+
+# ------------------------------------------------------------------------------ TextArea
+class DocumentHookTextArea(TextArea):
+    """A TextArea whose plain-text document and highlight map the subclass provides.
+
+    Relies on, in ``TextArea``: ``_set_document(text, language)`` (builds ``document``,
+    ``wrapped_document`` and ``navigator`` for new text), ``_build_highlight_map()`` (fills
+    ``_highlights``, a ``defaultdict(list)`` of row -> ``(start byte, end byte or None,
+    name)``, from tree-sitter), ``_line_cache`` (rendered lines, cleared when highlights
+    change) and ``_rewrap_and_refresh_virtual_size()``.
+    """
+
+    def plain_document(self, text: str) -> Document | None:
+        """A document to use instead of Textual's plain :class:`Document` (None: keep it)."""
+        return None
+
+    def fill_highlights(self, highlights: dict[int, list[Highlight]]) -> None:
+        """Fill the emptied highlight map (row -> spans) for the current text."""
+
+    def rebuild_highlights(self) -> None:
+        """Build the highlight map again (after the highlighter's inputs changed)."""
+        self._build_highlight_map()
+
+    def _set_document(self, text: str, language: str | None) -> None:
+        super()._set_document(text, language)
+        if type(self.document) is not Document:   # tree-sitter's document: keep it
+            return
+        document = self.plain_document(text)
+        if document is None:
+            return
+        self.document = document
+        self.wrapped_document = WrappedDocument(document, tab_width=self.indent_width)
+        self.navigator = DocumentNavigator(self.wrapped_document)
+        self._build_highlight_map()
+        self.move_cursor((0, 0))
+        self._rewrap_and_refresh_virtual_size()
+
+    def _build_highlight_map(self) -> None:
+        self._line_cache.clear()
+        self._highlights.clear()
+        self.fill_highlights(self._highlights)
+
+
+__all__ = [
+    "DocumentHookTextArea",
+    "FaceCheckbox",
+    "ForwardHookModalScreen",
+    "KeyHookInput",
+    "TESTED_TEXTUAL",
+    "bind_on_instance",
+    "forward_event",
+    "mode_screens",
+    "run_key_bindings",
+]
