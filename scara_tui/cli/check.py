@@ -9,12 +9,12 @@ planning error (unreachable point, singular path, undefined point, runaway loop.
 from __future__ import annotations
 
 import argparse
-import json
 
 from scara_tui.cli import exitcodes
 from scara_tui.cli.options import add_input_options, limits_from
 from scara_tui.cli.output import Output, guarded, report_error
 from scara_tui.core.errors import ScaraError
+from scara_tui.core.json_text import json_text
 from scara_tui.language.diagnostics import Diagnostic, ProgramError
 from scara_tui.language.limits import Limits
 from scara_tui.language.plan import Plan
@@ -47,7 +47,7 @@ def _check(args: argparse.Namespace, out: Output, err: Output) -> int:
         if not args.json:
             _print_text(out, err, result, error, plan, args.quiet)
     if args.json:
-        print(json.dumps({"schema": SCHEMA, "ok": code == exitcodes.OK, "programs": results}, indent=2))
+        out.stream.write(json_text({"schema": SCHEMA, "ok": code == exitcodes.OK, "programs": results}))
     return code
 
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 
@@ -61,8 +62,8 @@ def _app_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run ``scara-tui`` with ``argv`` (default: ``sys.argv[1:]``); returns the exit code."""
     args_list = list(sys.argv[1:] if argv is None else argv)
-    modules = _available_commands()
     try:
+        modules = _available_commands()
         if args_list and args_list[0] in modules:
             args = build_parser(modules).parse_args(args_list)
             return int(modules[args.command].execute(args))  # type: ignore[attr-defined]
@@ -77,6 +78,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return exitcodes.INTERRUPTED
+    except BrokenPipeError:
+        # The reader went away (``scara-tui check --json ... | head -1``): nothing more to say,
+        # and Python must not complain when it flushes stdout at exit.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+        return exitcodes.OUTPUT_CLOSED
 
 
 if __name__ == "__main__":  # pragma: no cover

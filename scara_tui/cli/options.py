@@ -4,6 +4,12 @@ the error for a wrong command-line value (exit code 2)."""
 from __future__ import annotations
 
 import argparse
+import errno
+import math
+import os
+import stat
+from collections.abc import Iterable
+from pathlib import Path
 
 from scara_tui.core.errors import ScaraError
 from scara_tui.language.limits import Limits
@@ -37,3 +43,62 @@ def limits_from(args: argparse.Namespace) -> Limits:
                       max_motion_time=args.max_motion_time, max_steps=args.max_steps)
     except ValueError as exc:
         raise ArgumentProblem(f"runaway bound: {exc}") from None
+
+
+def in_range(option: str, value: float | None, low: float, high: float, unit: str = "", *,
+             low_open: bool = False) -> None:
+    """Refuse ``value`` of ``option`` unless it is finite and within [low, high] (or
+    (low, high] with ``low_open``); the message gives the range. None (not given) passes."""
+    if value is None:
+        return
+    inside = math.isfinite(value) and (value > low if low_open else value >= low) and value <= high
+    if not inside:
+        bracket = "(" if low_open else "["
+        raise ArgumentProblem(f"{option} must be within {bracket}{low:g}, {high:g}]{(' ' + unit) if unit else ''}, "
+                              f"got {value:g}")
+
+
+def check_output(option: str, target: str | None, inputs: Iterable[str | os.PathLike[str] | None] = ()) -> None:
+    """Refuse an output file before any work is done: a folder, a name the system cannot
+    hold, a folder that cannot be written, a FIFO that no process reads, or one of the run's
+    own input files (``inputs``), which the output would overwrite."""
+    if target is None:
+        return
+    path = Path(target)
+    try:
+        status = os.stat(path)
+    except FileNotFoundError:
+        status = None
+    except OSError as exc:
+        raise ArgumentProblem(f"{option} {target}: {_reason(exc)}") from None
+    if status is not None and stat.S_ISDIR(status.st_mode):
+        raise ArgumentProblem(f"{option} {target}: is a folder; name a file")
+    real = os.path.realpath(path)
+    for source in inputs:
+        if source is not None and os.path.exists(source) and os.path.realpath(source) == real:
+            raise ArgumentProblem(f"{option} {target}: is an input of this run ({source}); "
+                                  "the output would overwrite it, name another file")
+    if status is not None and stat.S_ISFIFO(status.st_mode):
+        try:
+            os.close(os.open(path, os.O_WRONLY | os.O_NONBLOCK))
+        except OSError as exc:
+            if exc.errno == errno.ENXIO:
+                raise ArgumentProblem(f"{option} {target}: a FIFO that no process reads; start the reader first") from None
+            raise ArgumentProblem(f"{option} {target}: {_reason(exc)}") from None
+        return
+    if status is not None and not stat.S_ISREG(status.st_mode):
+        return  # a terminal or /dev/null: written directly
+    folder = Path(real).parent
+    if len(path.name.encode()) > 200:
+        raise ArgumentProblem(f"{option}: the file name is {len(path.name.encode())} bytes long; "
+                              "at most 200 are allowed (the system's limit is 255)")
+    if not folder.is_dir():
+        raise ArgumentProblem(f"{option} {target}: the folder {folder} does not exist")
+    if not os.access(folder, os.W_OK | os.X_OK) or (status is not None and not os.access(real, os.W_OK)):
+        raise ArgumentProblem(f"{option} {target}: permission denied")
+
+
+def _reason(exc: OSError) -> str:
+    if exc.errno == errno.ENAMETOOLONG:
+        return "the name is too long for the system"
+    return exc.strerror or str(exc)

@@ -5,12 +5,14 @@
 from __future__ import annotations
 
 import os
+import re
 import sys
 from collections.abc import Callable
 from typing import TextIO
 
 from scara_tui.cli import exitcodes
 from scara_tui.core.errors import ScaraError
+from scara_tui.core.text import escape_controls
 from scara_tui.language.diagnostics import Diagnostic, ProgramError, format_diagnostic
 
 
@@ -31,7 +33,9 @@ class Output:
         return f"\x1b[{codes}m{text}\x1b[0m"
 
     def line(self, text: str = "", *styles: str) -> None:
-        print(self.style(text, *styles), file=self.stream)
+        """Print ``text``: control characters from files are shown escaped, only the colours
+        this class makes reach the terminal."""
+        print(self._safe(self.style(text, *styles)), file=self.stream)
 
     def diagnostic(self, diag: Diagnostic, source: str | None) -> None:
         text = format_diagnostic(diag, source)
@@ -39,7 +43,17 @@ class Output:
             head, _, rest = text.partition("\n")
             colour = "red" if diag.severity == "error" else "yellow"
             text = self.style(head, "bold", colour) + ("\n" + rest if rest else "")
-        print(text, file=self.stream)
+        print(self._safe(text), file=self.stream)
+
+    def _safe(self, text: str) -> str:
+        if not self.colour:
+            return escape_controls(text)
+        return "".join(part if self._SGR.fullmatch(part) else escape_controls(part)
+                       for part in self._SGR_SPLIT.split(text))
+
+    #: The colour sequences :meth:`style` writes; any other escape sequence is shown escaped.
+    _SGR = re.compile(r"\x1b\[(?:[0-9]+;)*[0-9]+m")
+    _SGR_SPLIT = re.compile(r"(\x1b\[(?:[0-9]+;)*[0-9]+m)")
 
 
 def _wants_colour(stream: TextIO) -> bool:
@@ -119,6 +133,8 @@ def guarded(body: Callable[[Output, Output], int]) -> int:
     except ScaraError as exc:
         report_error(err, exc)
         return exitcodes.PROGRAM_ERROR
+    except BrokenPipeError:
+        raise  # the reader went away: the entry point ends quietly
     except Exception as exc:  # noqa: BLE001 - a bug: one plain message, never a traceback
         report_internal(err, exc)
         return exitcodes.INTERNAL_ERROR

@@ -15,7 +15,7 @@ import os
 import sys
 
 from scara_tui.cli import exitcodes
-from scara_tui.cli.options import ArgumentProblem
+from scara_tui.cli.options import ArgumentProblem, in_range
 from scara_tui.cli.output import Output, guarded
 from scara_tui.core.units import joints_from_human, pose_from_human
 
@@ -63,15 +63,18 @@ def _render(args: argparse.Namespace, out: Output) -> int:
 
 def render_text(args: argparse.Namespace) -> str:
     """The frame the arguments ask for, as text (with ANSI colour when wanted)."""
-    import numpy as np
 
     from scara_tui.engine import load_robot
     from scara_tui.graphics import Camera, Overlays, Renderer, Scene, fit_camera, load_workcell, preset
+    from scara_tui.graphics.camera import D_RANGE, RHO_RANGE
     from scara_tui.graphics.layers import SGR
 
     cols, rows = parse_size(args.size)
-    if not (args.cell_aspect > 0 and np.isfinite(args.cell_aspect)):
-        raise ArgumentProblem(f"--cell-aspect must be a positive number, got {args.cell_aspect:g}")
+    in_range("--cell-aspect", args.cell_aspect, 0.1, 10.0)
+    in_range("--theta", args.theta, -3600.0, 3600.0, "degrees")
+    in_range("--phi", args.phi, -90.0, 90.0, "degrees")
+    in_range("--rho", args.rho, RHO_RANGE[0] * 1000.0, RHO_RANGE[1] * 1000.0, "mm")
+    in_range("--D", args.D, *D_RANGE)
     robot = load_robot(args.robot)
     workcell = None if (args.workcell or "").lower() == "none" else load_workcell(args.workcell)
     if args.pose is not None:

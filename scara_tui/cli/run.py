@@ -13,7 +13,6 @@ program, a points/robot file or an argument is wrong (or the simulation diverged
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 import sys
@@ -25,9 +24,10 @@ import numpy as np
 
 from scara_tui import __version__
 from scara_tui.cli import exitcodes
-from scara_tui.cli.options import ArgumentProblem, add_input_options, limits_from
+from scara_tui.cli.options import ArgumentProblem, add_input_options, check_output, in_range, limits_from
 from scara_tui.cli.output import Output, Progress, guarded
 from scara_tui.core.fileio import atomic_write_text
+from scara_tui.core.json_text import json_text
 from scara_tui.engine import ControllerConfig
 from scara_tui.engine.evaluate import Evaluation
 from scara_tui.engine.result import JOINT_NAMES, SimulationResult
@@ -115,6 +115,12 @@ def controller_from(args: argparse.Namespace) -> ControllerConfig:
                             saturate=not args.no_saturation, **kwargs)  # type: ignore[arg-type]
 
 
+#: Largest --bandwidth (rad/s): far above any servo loop, and ω² still a plain number.
+MAX_BANDWIDTH = 10_000.0
+#: Largest --mass-error / --inertia-error (%): a model ten times off is already absurd.
+MAX_MODEL_ERROR_PCT = 1000.0
+
+
 def _check_arguments(args: argparse.Namespace) -> None:
     if not (math.isfinite(args.dt) and 0.0 < args.dt <= 0.1):
         raise ArgumentProblem(f"--dt must be a time step in seconds, more than 0 and at most 0.1, got {args.dt:g}")
@@ -122,10 +128,15 @@ def _check_arguments(args: argparse.Namespace) -> None:
         value = getattr(args, option)
         if value is not None and not (math.isfinite(value) and value >= 0.0):
             raise ArgumentProblem(f"--{option.replace('_', '-')} must be a number of 0 or more, got {value:g}")
+    in_range("--bandwidth", args.bandwidth, 0.0, MAX_BANDWIDTH, "rad/s", low_open=True)
+    in_range("--mass-error", args.mass_error, -100.0, MAX_MODEL_ERROR_PCT, "%", low_open=True)
+    in_range("--inertia-error", args.inertia_error, -100.0, MAX_MODEL_ERROR_PCT, "%", low_open=True)
+    inputs = (args.program, args.robot, args.points, Path(args.program).parent / "points.yaml",
+              Path(args.program).parent / "robot.yaml", Path(args.program).parent / "workcell.yaml")
     for option in ("report", "csv"):
-        value = getattr(args, option)
-        if value is not None and Path(value).is_dir():
-            raise ArgumentProblem(f"--{option} {value}: is a folder; name a file")
+        check_output(f"--{option}", getattr(args, option), inputs)
+    if args.report and args.csv and os.path.realpath(args.report) == os.path.realpath(args.csv):
+        raise ArgumentProblem(f"--report and --csv name the same file ({args.csv}); name two files")
 
 
 def _run(args: argparse.Namespace, out: Output, err: Output) -> int:
@@ -163,7 +174,7 @@ def _run(args: argparse.Namespace, out: Output, err: Output) -> int:
         csv_name = os.path.relpath(Path(args.csv).resolve(), Path(args.report).resolve().parent) if args.csv else None
         name = f"{loaded.path.name} ({describe_controller(controller)})"
         report["run"] = record_document(outcome.record(name), csv_name)
-        _write(args.report, json.dumps(report, indent=2, ensure_ascii=False) + "\n")
+        _write(args.report, json_text(report))
     if args.csv:
         _write(args.csv, evaluation.csv_text())
     verdict = out.style("PASS", "green", "bold") if code == exitcodes.OK else out.style("FAIL", "red", "bold")

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 
-__all__ = ["BYTE_ORDER_MARK", "position_after", "split_lines", "without_byte_order_mark"]
+__all__ = ["BYTE_ORDER_MARK", "escape_controls", "position_after", "split_lines", "without_byte_order_mark"]
 
 #: What some editors write at the start of a UTF-8 file; it is not part of the text.
 BYTE_ORDER_MARK = "\ufeff"
@@ -43,3 +43,16 @@ def position_after(text: str) -> tuple[int, int]:
 def without_byte_order_mark(text: str) -> str:
     """``text`` without a leading UTF-8 byte-order mark (U+FEFF), which editors do not show."""
     return text[1:] if text.startswith(BYTE_ORDER_MARK) else text
+
+
+#: Characters a terminal acts on instead of showing: C0 controls but tab and line feed, DEL,
+#: C1 controls, and the bidirectional overrides that reorder what is shown.
+_CONTROL = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069]")
+
+
+def escape_controls(text: str) -> str:
+    """``text`` with every character a terminal would act on shown as an escape (``\\x1b``,
+    ``\\u202e``), so text from a file (a PRINT, a point or file name) cannot move the cursor,
+    clear the screen or retitle the window. Tab and line feed stay."""
+    return _CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}" if ord(m.group()) < 0x100
+                        else f"\\u{ord(m.group()):04x}", text)

@@ -8,7 +8,6 @@ its name says. :meth:`Evaluation.to_dict` converts to human units and names them
 from __future__ import annotations
 
 import io
-import json
 import os
 from dataclasses import dataclass
 
@@ -16,6 +15,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from scara_tui.core.fileio import atomic_write_text
+from scara_tui.core.json_text import json_text
 from scara_tui.core.units import DEG_PER_RAD, EFFORT_IDS, EFFORT_NAMES, JOINT_IDS, JOINT_SCALE, JOINT_UNITS, MM_PER_M
 from scara_tui.engine.kinematics import wrap_angle
 from scara_tui.engine.result import Event, SimulationResult
@@ -115,7 +115,7 @@ class Evaluation:
 
     def to_json(self) -> str:
         """:meth:`to_dict` as indented JSON text."""
-        return json.dumps(self.to_dict(), indent=2, ensure_ascii=False) + "\n"
+        return json_text(self.to_dict())
 
     def write_json(self, path: str | os.PathLike[str]) -> None:
         """Write :meth:`to_json` atomically."""

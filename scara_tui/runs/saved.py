@@ -27,6 +27,7 @@ import numpy as np
 
 from scara_tui.core.errors import ScaraError
 from scara_tui.core.fileio import atomic_write_text
+from scara_tui.core.json_text import json_text
 from scara_tui.core.units import joints_from_human, pose_from_human
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.engine.evaluate import SCHEMA as EVALUATION_SCHEMA
@@ -88,7 +89,7 @@ def export_run(record: RunRecord, folder: Path, stem: str | None = None) -> tupl
     atomic_write_text(csv_path, record.evaluation.csv_text())
     document = record.evaluation.to_dict()
     document["run"] = record_document(record, csv_path.name)
-    atomic_write_text(json_path, json.dumps(document, indent=2, ensure_ascii=False) + "\n")
+    atomic_write_text(json_path, json_text(document))
     return csv_path, json_path
 
 

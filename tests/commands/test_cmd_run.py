@@ -142,7 +142,7 @@ def test_runaway_loop_is_refused_and_the_bound_is_configurable(capsys, tmp_path)
 
 @pytest.mark.parametrize("extra, fragment", [
     (["--dt", "0"], "--dt"), (["--dt", "nan"], "--dt"), (["--max-path-dev", "-1"], "--max-path-dev"),
-    (["--mass-error", "-100"], "mass_error_pct"), (["--bandwidth", "0"], "bandwidth"),
+    (["--mass-error", "-100"], "--mass-error must be within (-100, 1000] %"), (["--bandwidth", "0"], "bandwidth"),
     (["--points", "missing.yaml"], "file not found"), (["--robot", "missing.yaml"], "file not found"),
     (["--max-moves", "0"], "max_moves"),
 ])

@@ -42,9 +42,11 @@ def test_size_joint_values_and_no_workcell(capsys):
     (["--q", "1,2,3"], "--q expects 4"),
     (["--q", "1,2,x,4"], "--q expects 4 numbers"),
     (["--pose", "900,0,100,0"], "beyond the outer reach"),
-    (["--D", "0"], "D (screen distance, zoom) must be greater than 0"),
-    (["--rho", "-5"], "ρ (eye distance) must be greater than 0 mm"),
-    (["--phi", "95"], "-90°..90°"),
+    (["--D", "0"], "--D must be within [0.05, 200], got 0"),
+    (["--D", "1e308"], "--D must be within [0.05, 200], got 1e+308"),
+    (["--rho", "-5"], "--rho must be within [50, 100000] mm, got -5"),
+    (["--phi", "95"], "--phi must be within [-90, 90] degrees"),
+    (["--theta", "1e308"], "--theta must be within [-3600, 3600] degrees"),
     (["--highlight", "gripper"], "no part called 'gripper'"),
     (["--workcell", "/no/such/cell.yaml"], "file not found"),
     (["--robot", "/no/such/robot.yaml"], "file not found"),
@@ -53,7 +55,7 @@ def test_size_joint_values_and_no_workcell(capsys):
 def test_mistakes_exit_2_with_a_message_and_no_traceback(argv, words, capsys):
     assert main(["render", *argv]) == exitcodes.PROGRAM_ERROR
     captured = capsys.readouterr()
-    assert words in captured.err and "Traceback" not in captured.err
+    assert words in captured.err and "Traceback" not in captured.err and "Warning" not in captured.err
     assert captured.out == ""
 
 
