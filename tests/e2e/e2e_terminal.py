@@ -136,33 +136,48 @@ class SshServer:
             subprocess.run([keygen, "-q", "-t", "ed25519", "-N", "", "-f", str(key)], check=True,
                            capture_output=True, timeout=30)
         (folder / "authorized_keys").write_text(Path(f"{self.user_key}.pub").read_text())
-        self.port = free_port()
         self.user = _user_name()
         self.log = folder / "sshd.log"
-        config = folder / "sshd_config"
+        _privilege_separation_folder()
+        # The port is picked free, then bound by sshd: something else may take it in between.
+        # sshd then stops at once saying so, and it starts again on another port.
+        for _attempt in range(5):
+            self.port = free_port()
+            self.process = self._start()
+            if self._wait_until_listening():
+                return
+        pytest.fail(f"sshd found no free port in 5 attempts: {self.log.read_text()[-2000:]}")
+
+    def _start(self) -> subprocess.Popen:
+        config = self.folder / "sshd_config"
         config.write_text("\n".join([
             f"Port {self.port}", "ListenAddress 127.0.0.1", f"HostKey {self.host_key}",
-            f"PidFile {folder / 'sshd.pid'}", f"AuthorizedKeysFile {folder / 'authorized_keys'}",
+            f"PidFile {self.folder / 'sshd.pid'}", f"AuthorizedKeysFile {self.folder / 'authorized_keys'}",
             "StrictModes no", "UsePAM no", "PubkeyAuthentication yes", "PasswordAuthentication no",
             "KbdInteractiveAuthentication no", "PermitRootLogin yes", "PrintMotd no", "PrintLastLog no",
             "AcceptEnv LANG LC_*", "ClientAliveInterval 0", "LogLevel VERBOSE", "",
         ]))
-        _privilege_separation_folder()
-        self.process = subprocess.Popen([self.sshd, "-D", "-e", "-f", str(config)],
-                                        stdout=subprocess.DEVNULL, stderr=open(self.log, "w"))
-        self._wait_until_listening()
+        with open(self.log, "w") as log:
+            return subprocess.Popen([self.sshd, "-D", "-e", "-f", str(config)],
+                                    stdout=subprocess.DEVNULL, stderr=log)
 
-    def _wait_until_listening(self, timeout: float = 15.0) -> None:
+    def _wait_until_listening(self, timeout: float = 30.0) -> bool:
+        """True once this sshd says it listens on its port (its own log, so another program
+        on the port cannot pass for it); False when it stopped because the port was taken."""
+        listening = f"Server listening on 127.0.0.1 port {self.port}"
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
+            log = self.log.read_text(errors="replace")
+            if listening in log:
+                return True
             if self.process.poll() is not None:
-                pytest.fail(f"sshd stopped at once: {self.log.read_text()[-2000:]}")
-            try:
-                with socket.create_connection(("127.0.0.1", self.port), timeout=0.5):
-                    return
-            except OSError:
-                time.sleep(0.1)
-        pytest.fail(f"sshd did not listen on port {self.port}: {self.log.read_text()[-2000:]}")
+                log = self.log.read_text(errors="replace")
+                if "Address already in use" in log:
+                    return False
+                pytest.fail(f"sshd stopped at once: {log[-2000:]}")
+            time.sleep(0.05)
+        pytest.fail(f"sshd did not listen on port {self.port} in {timeout:.0f} s: "
+                    f"{self.log.read_text()[-2000:]}")
 
     def client_command(self, remote: list[str], pid_file: Path) -> list[str]:
         """``ssh -t`` running ``remote`` on this server; the client's pid is written to ``pid_file``."""
@@ -231,6 +246,20 @@ def wait_gone(pid: int, timeout: float = SCREEN_TIMEOUT) -> bool:
         if not process_alive(pid):
             return True
         time.sleep(0.1)
+    return False
+
+
+def wait_for_file_text(folder: Path, text: str, timeout: float = SCREEN_TIMEOUT) -> bool:
+    """Wait until a file in ``folder`` contains ``text`` (an autosave, a recovery record)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        for path in folder.glob("*") if folder.is_dir() else ():
+            try:
+                if text in path.read_text(errors="replace"):
+                    return True
+            except OSError:
+                pass
+        time.sleep(0.05)
     return False
 
 

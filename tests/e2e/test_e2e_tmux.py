@@ -46,9 +46,8 @@ def test_killed_mid_edit_the_work_comes_back_on_restart(workspace, tmp_path):
     """SIGTERM: the recovery is written at once and the app exits restoring the terminal;
     SIGKILL (a crash): the last autosave (every 2 s while dirty) survives."""
     import signal
-    import time
 
-    from e2e_terminal import kill, read_pid, wait_gone
+    from e2e_terminal import kill, read_pid, wait_for_file_text, wait_gone
 
     saved = (workspace / "demo.prg").read_text()
     for sig, text in ((signal.SIGTERM, "DELAY 0.1 ' before SIGTERM"), (signal.SIGKILL, "DELAY 0.2 ' before SIGKILL")):
@@ -63,8 +62,8 @@ def test_killed_mid_edit_the_work_comes_back_on_restart(workspace, tmp_path):
             open_editor_at_the_end(term)
             term.type(text)
             term.wait_for("modified")
-            if sig == signal.SIGKILL:
-                time.sleep(2.5)                             # one autosave period
+            if sig == signal.SIGKILL:                       # the autosave (every 2 s) has it
+                assert wait_for_file_text(workspace / ".scara-recovery", text), "no autosave"
             pid = read_pid(pid_file)
             kill(pid, sig)
             assert wait_gone(pid)
