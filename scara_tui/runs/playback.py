@@ -267,7 +267,8 @@ class Playback:
         since :meth:`play`). Either way at most :data:`MAX_TICK` of wall time counts.
 
         Returns the markers passed on the way (time in (old, new]; at the very start, a
-        marker at time 0 is included when playback starts there).
+        marker at time 0 is included when playback starts there, once: on the tick that
+        moves the cursor off the start).
         """
         if wall_seconds is None:
             now = self.clock()
@@ -280,7 +281,9 @@ class Playback:
         self.seek(old + wall * self._speed)
         if self.at_end:
             self.playing = False
-        return self.markers_between(old, self._time, include_start=old <= self.start)
+        # a marker at the very start counts once, on the tick that leaves the start (a tick
+        # that does not move, e.g. a clock that has not moved on, passes nothing)
+        return self.markers_between(old, self._time, include_start=old <= self.start < self._time)
 
     def markers_between(self, t0: float, t1: float, include_start: bool = False) -> list[Marker]:
         """Markers with ``t0 < time <= t1`` (``t0 <= time`` when ``include_start``)."""
