@@ -141,9 +141,9 @@ def parse_numbers(option: str, text: str, count: int) -> list[float]:
 
 def _note_limits(robot: object, q: object) -> None:
     """A note on stderr for joints outside their limits (the frame is drawn anyway)."""
-    from scara_tui.core.units import joints_to_human
+    from scara_tui.core.units import JOINT_NAMES, JOINT_SUFFIXES, joints_to_human
 
-    names, units = ("θ1", "θ2", "d3", "θ4"), ("°", "°", " mm", "°")
+    names, units = JOINT_NAMES, JOINT_SUFFIXES
     value = joints_to_human(q)
     low, high = joints_to_human(robot.q_lower), joints_to_human(robot.q_upper)  # type: ignore[attr-defined]
     for j in range(4):

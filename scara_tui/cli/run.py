@@ -28,9 +28,10 @@ from scara_tui.cli.options import ArgumentProblem, add_input_options, check_outp
 from scara_tui.cli.output import Output, Progress, guarded
 from scara_tui.core.fileio import atomic_write_text
 from scara_tui.core.json_text import json_text
+from scara_tui.core.units import JOINT_NAMES, JOINT_SCALE, JOINT_SUFFIXES, JOINT_UNITS
 from scara_tui.engine import ControllerConfig
 from scara_tui.engine.evaluate import Evaluation
-from scara_tui.engine.result import JOINT_NAMES, SimulationResult
+from scara_tui.engine.result import SimulationResult
 from scara_tui.language.plan import Plan
 from scara_tui.language.points import Point
 from scara_tui.runs.describe import describe_controller
@@ -42,8 +43,6 @@ HELP = "plan, simulate and evaluate a robot program headless (for CI)"
 SCHEMA = "scara-tui/run-report/1"
 #: Show a progress bar (on a terminal) when a run has more steps than this.
 PROGRESS_STEPS = 5000
-_POS_UNIT = ("°", "°", " mm", "°")
-_POS_SCALE = np.array([180.0 / math.pi, 180.0 / math.pi, 1000.0, 180.0 / math.pi])
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
@@ -246,7 +245,7 @@ def _print_summary(out: Output, ev: Evaluation) -> None:
     out.line("results", "bold")
     out.line(f"  cycle time       {ev.cycle_time:.3f} s")
     out.line(f"  path deviation   max {ev.path_deviation_max_mm:.3f} mm, rms {ev.path_deviation_rms_mm:.3f} mm")
-    errors = "  ".join(f"{JOINT_NAMES[j]} {ev.position_error_max[j] * _POS_SCALE[j]:.3f}{_POS_UNIT[j]}"
+    errors = "  ".join(f"{JOINT_NAMES[j]} {ev.position_error_max[j] * JOINT_SCALE[j]:.3f}{JOINT_SUFFIXES[j]}"
                        for j in range(4))
     out.line(f"  joint error max  {errors}")
     efforts = "  ".join(f"{JOINT_NAMES[j]} {ev.peak_effort_pct[j]:.0f}%" for j in range(4))
@@ -291,9 +290,9 @@ def _gates(args: argparse.Namespace, ev: Evaluation) -> list[Gate]:
     if args.max_path_dev is not None:
         gates.append(Gate("path deviation", "--max-path-dev", args.max_path_dev, ev.path_deviation_max_mm, "mm"))
     if args.max_joint_error is not None:
-        scaled = ev.position_error_max * _POS_SCALE
+        scaled = ev.position_error_max * JOINT_SCALE
         worst = int(np.argmax(scaled))
-        unit = "mm" if worst == 2 else "deg"
+        unit = JOINT_UNITS[worst]
         gates.append(Gate(f"joint error ({JOINT_NAMES[worst]})", "--max-joint-error", args.max_joint_error,
                           float(scaled[worst]), unit))
     if args.max_cycle_time is not None:

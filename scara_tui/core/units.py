@@ -98,3 +98,17 @@ def pose_to_human(pose: ArrayLike) -> NDArray[np.float64]:
 def pose_from_human(pose: ArrayLike) -> NDArray[np.float64]:
     """Pose(s) (mm, mm, mm, deg) to (x, y, z [m], roll [rad]). Shape (..., 4) preserved."""
     return np.asarray(pose, dtype=float) / POSE_SCALE
+
+
+def pose_text(pose: ArrayLike) -> str:
+    """``pose (x=350.0 mm, y=0.0 mm, z=200.0 mm, roll=0.0°)`` of a pose in SI, the roll shown
+    within (-180°, 180°]: how messages name a pose."""
+    x, y, z, roll = (float(v) for v in np.asarray(pose, dtype=float)[:4])
+    shown = -math.degrees(math.remainder(-roll, 2.0 * math.pi))
+    return f"pose (x={x * MM_PER_M:.1f} mm, y={y * MM_PER_M:.1f} mm, z={z * MM_PER_M:.1f} mm, roll={shown:.1f}°)"
+
+
+def position_text(pose_mm_deg: ArrayLike) -> str:
+    """``X 350.0 Y 0.0 Z 200.0 U 0.0`` of a pose in mm and degrees: how readouts show one."""
+    x, y, z, u = (float(v) for v in np.asarray(pose_mm_deg, dtype=float)[:4])
+    return f"X {x:.1f} Y {y:.1f} Z {z:.1f} U {u:.1f}"

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from scara_tui.core.units import JOINT_NAMES, JOINT_SCALE, JOINT_SUFFIXES
+from scara_tui.core.units import JOINT_NAMES, JOINT_SCALE, JOINT_SUFFIXES, pose_text
 from scara_tui.engine.errors import UnreachableError
 
 if TYPE_CHECKING:
@@ -214,8 +214,7 @@ def ik(robot: "Robot", pose: ArrayLike, hand: str = "right",
 
 def _unreachable(robot: "Robot", pose: NDArray[np.float64], q: NDArray[np.float64], code: int,
                  hand: str, index: int | None) -> UnreachableError:
-    where = (f"pose (x={pose[0] * 1000:.1f} mm, y={pose[1] * 1000:.1f} mm, "
-             f"z={pose[2] * 1000:.1f} mm, roll={math.degrees(pose[3]):.1f}°)")
+    where = pose_text(pose)
     r = math.hypot(pose[0], pose[1])
     if code == 1:
         msg = (f"{where} is beyond the outer reach: radius {r * 1000:.1f} mm > "

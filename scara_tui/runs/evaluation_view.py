@@ -17,17 +17,20 @@ from typing import Any, Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from scara_tui.core.units import joints_to_human, pose_to_human
+from scara_tui.core.units import (
+    EFFORT_UNITS,
+    EFFORT_UNITS_ASCII,
+    JOINT_IDS,
+    JOINT_NAMES,
+    JOINT_RATE_UNITS,
+    JOINT_UNITS,
+    joints_to_human,
+    pose_to_human,
+)
 from scara_tui.language.diagnostics import Diagnostic
 from scara_tui.runs.record import RunRecord
 
 QUANTITIES = ("position", "velocity", "error", "effort")
-JOINT_NAMES = ("θ1", "θ2", "d3", "θ4")
-ASCII_JOINT_NAMES = ("theta1", "theta2", "d3", "theta4")
-POSITION_UNITS = ("deg", "deg", "mm", "deg")
-RATE_UNITS = ("deg/s", "deg/s", "mm/s", "deg/s")
-EFFORT_UNITS = ("N·m", "N·m", "N", "N·m")
-ASCII_EFFORT_UNITS = ("N*m", "N*m", "N", "N*m")
 QUANTITY_TITLES = {"position": "position", "velocity": "velocity", "error": "tracking error",
                    "effort": "torque"}
 
@@ -225,15 +228,15 @@ class PlotData:
 
 
 def joint_label(joint: int, ascii_only: bool = False) -> str:
-    return (ASCII_JOINT_NAMES if ascii_only else JOINT_NAMES)[joint]
+    return (JOINT_IDS if ascii_only else JOINT_NAMES)[joint]
 
 
 def quantity_unit(quantity: str, joint: int, ascii_only: bool = False) -> str:
     if quantity in ("position", "error"):
-        return POSITION_UNITS[joint]
+        return JOINT_UNITS[joint]
     if quantity == "velocity":
-        return RATE_UNITS[joint]
-    return (ASCII_EFFORT_UNITS if ascii_only else EFFORT_UNITS)[joint]
+        return JOINT_RATE_UNITS[joint]
+    return (EFFORT_UNITS_ASCII if ascii_only else EFFORT_UNITS)[joint]
 
 
 def _suffix(run: int, compare: bool) -> str:
@@ -391,7 +394,7 @@ def summary_rows(view: RunView, ascii_only: bool = False) -> list[SummaryRow]:
                                float(diverged_at), "s"))
     scale = joints_to_human(np.ones(4))
     for j in range(4):
-        name, unit = joint_label(j, ascii_only), POSITION_UNITS[j]
+        name, unit = joint_label(j, ascii_only), JOINT_UNITS[j]
         value = float(ev.position_error_max[j] * scale[j])
         rows.append(SummaryRow(f"{name} max error", f"{_number(value)} {unit}", value, unit))
         value = float(ev.position_error_rms[j] * scale[j])
@@ -400,7 +403,7 @@ def summary_rows(view: RunView, ascii_only: bool = False) -> list[SummaryRow]:
                            float(ev.path_deviation_max_mm), "mm"))
     rows.append(SummaryRow("path deviation RMS", f"{_number(ev.path_deviation_rms_mm)} mm",
                            float(ev.path_deviation_rms_mm), "mm"))
-    units = ASCII_EFFORT_UNITS if ascii_only else EFFORT_UNITS
+    units = EFFORT_UNITS_ASCII if ascii_only else EFFORT_UNITS
     for j in range(4):
         pct = float(ev.peak_effort_pct[j])
         rows.append(SummaryRow(f"{joint_label(j, ascii_only)} peak effort",

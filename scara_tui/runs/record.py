@@ -13,6 +13,8 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from scara_tui.core.units import position_text
+
 if TYPE_CHECKING:
     from scara_tui.engine.control import ControllerConfig
     from scara_tui.engine.evaluate import Evaluation
@@ -54,8 +56,7 @@ class RunStart:
         """``HOME`` or ``X 300.0 Y 200.0 Z 150.0 U 45.0 (right)``."""
         if self.is_home:
             return "HOME"
-        x, y, z, u = self.pose_mm_deg
-        return f"X {x:.1f} Y {y:.1f} Z {z:.1f} U {u:.1f}" + (f" ({self.hand})" if self.hand else "")
+        return position_text(self.pose_mm_deg) + (f" ({self.hand})" if self.hand else "")
 
 
 @dataclass(frozen=True, eq=False)

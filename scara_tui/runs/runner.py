@@ -6,11 +6,17 @@ so a command line continues from the state a program run (or the previous comman
 points, variables and settings (SPEED ...) persist; the joints are taken from the caller
 (``session.q``) each time. Every run returns a :class:`RunOutcome` with what the screen shows
 (the result, the segment → line labels, DISPLAY markers, log messages) and stores.
+
+A Runner may be used from several threads (the TUI runs programs and command lines in a
+worker thread while Tab completion reads point names on the UI thread): every use of its
+interpreter holds :attr:`Runner.lock`, so the interpreter is never used by two threads at
+once. The simulation after planning runs without the lock.
 """
 
 from __future__ import annotations
 
 import os
+import threading
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,7 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from scara_tui.core.errors import ScaraError
-from scara_tui.core.units import pose_to_human
+from scara_tui.core.units import pose_to_human, position_text
 from scara_tui.engine.batch import SimulationCancelled
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.engine.evaluate import Evaluation, evaluate
@@ -152,8 +158,7 @@ def describe_start(robot: Robot, q: ArrayLike) -> str:
     start = start_of(robot, q)
     if start.is_home:
         return "from HOME"
-    x, y, z, u = start.pose_mm_deg
-    return f"from the current pose X {x:.1f} Y {y:.1f} Z {z:.1f} U {u:.1f} ({start.hand} hand)"
+    return f"from the current pose {position_text(start.pose_mm_deg)} ({start.hand} hand)"
 
 
 def display_text(marker: Any) -> str:
@@ -198,6 +203,8 @@ class Runner:
     def __init__(self, workspace: Any, dt: float = 1e-3) -> None:
         self.workspace = workspace
         self.dt = dt
+        #: Held around every use of :attr:`interpreter` (re-entrant).
+        self.lock = threading.RLock()
         self.interpreter = Interpreter(workspace.robot, folder=workspace.folder)
         self._points_stamp = self._points_file_stamp()
 
@@ -213,26 +220,29 @@ class Runner:
     def refresh_points(self) -> None:
         """Reload ``points.yaml`` when it changed on disk (TEACH saved a point), keeping the
         command line's variables and settings."""
-        stamp = self._points_file_stamp()
-        if stamp == self._points_stamp:
-            return
-        self._points_stamp = stamp
-        if stamp is not None:
-            self.interpreter.execute_line(f'POINTS "{DEFAULT_POINTS_FILE}"', file="<points>")
+        with self.lock:
+            stamp = self._points_file_stamp()
+            if stamp == self._points_stamp:
+                return
+            self._points_stamp = stamp
+            if stamp is not None:
+                self.interpreter.execute_line(f'POINTS "{DEFAULT_POINTS_FILE}"', file="<points>")
 
     def point_names(self) -> list[str]:
         """Names of the points defined now (points file and assignments)."""
-        try:
-            self.refresh_points()
-        except ScaraError:
-            pass
-        return sorted(self.interpreter.points, key=str.upper)
+        with self.lock:
+            try:
+                self.refresh_points()
+            except ScaraError:
+                pass
+            return sorted(self.interpreter.points, key=str.upper)
 
     def completion_words(self, before: str = "") -> list[str]:
         """What Tab completes after the text ``before`` the word: at the start of a line the
         statements, points and variables; later on functions, points, variables and the other
         reserved words (HERE, TO, STEP, LIMZ ...)."""
-        names = self.point_names() + sorted(self.interpreter.variables, key=str.upper)
+        with self.lock:
+            names = self.point_names() + sorted(self.interpreter.variables, key=str.upper)
         if not before.strip():
             return sorted(STATEMENTS) + names
         words = set(FUNCTIONS) | (set(RESERVED) - set(STATEMENTS)) | {"LIMZ"}
@@ -240,8 +250,9 @@ class Runner:
 
     @property
     def settings(self) -> dict[str, object]:
-        """The command line's motion settings (SPEED, ACCEL, SPEEDS ...)."""
-        return self.interpreter.settings
+        """The command line's motion settings (SPEED, ACCEL, SPEEDS ...), a copy."""
+        with self.lock:
+            return dict(self.interpreter.settings)
 
     # --------------------------------------------------------------- runs
     def run_program(self, path: Path, q0: ArrayLike, controller: ControllerConfig, *,
@@ -256,10 +267,12 @@ class Runner:
             When ``cancel`` returned True.
         """
         text = read_program(Path(path), Path(path).name)
-        self.interpreter.q = np.asarray(q0, dtype=float)
-        self._points_stamp = self._points_file_stamp()
-        plan = self.interpreter.execute_program(text, file=Path(path).name)
-        return run_plan(plan, Path(path).name, Path(path), controller, dt=self.dt, limits=self.interpreter.limits,
+        with self.lock:
+            self.interpreter.q = np.asarray(q0, dtype=float)
+            self._points_stamp = self._points_file_stamp()
+            plan = self.interpreter.execute_program(text, file=Path(path).name)
+            limits = self.interpreter.limits
+        return run_plan(plan, Path(path).name, Path(path), controller, dt=self.dt, limits=limits,
                         progress=progress, cancel=cancel)
 
     def execute(self, line: str, q0: ArrayLike, controller: ControllerConfig, *,
@@ -271,14 +284,16 @@ class Runner:
         ProgramError
             The line does not parse or cannot be planned (the interpreter's state is unchanged).
         """
-        self.refresh_points()
-        self.interpreter.q = np.asarray(q0, dtype=float)
-        plan = self.interpreter.execute_line(line, file="<command>")
+        with self.lock:
+            self.refresh_points()
+            self.interpreter.q = np.asarray(q0, dtype=float)
+            plan = self.interpreter.execute_line(line, file="<command>")
+            limits = self.interpreter.limits
         if plan.trajectory is None or plan.duration <= 0.0:
             messages = plan_messages(plan, None)
             return CommandOutcome(tuple(messages), None, bool(plan.displays), plan.q_end.copy())
         run = run_plan(plan, f"command: {line.strip()}", None, controller, dt=self.dt,
-                       limits=self.interpreter.limits, progress=progress, cancel=cancel)
+                       limits=limits, progress=progress, cancel=cancel)
         return CommandOutcome(run.messages, run, False, run.final_q)
 
 

@@ -242,7 +242,7 @@ class Trajectory:
             qj, qdj, qddj = value[sel], rate[sel], accel[sel]
             jac = robot.jacobian(qj)
             q[sel], qd[sel], qdd[sel] = qj, qdj, qddj
-            pose[sel] = _fk_unwrapped(robot, qj)
+            pose[sel] = robot.fk_path(qj)
             pose_d[sel] = np.einsum("nij,nj->ni", jac, qdj)
             if accelerations:
                 jdot = robot.jacobian_dot(qj, qdj)
@@ -337,12 +337,6 @@ def _world_joints(robot: "Robot", x: NDArray[np.float64], xd: NDArray[np.float64
     else:
         qddw = np.full_like(qdw, np.nan)
     return qw, qdw, qddw, code
-
-
-def _fk_unwrapped(robot: "Robot", q: NDArray[np.float64]) -> NDArray[np.float64]:
-    pose = robot.fk(q)
-    pose[..., 3] = q[..., 0] + q[..., 1] - q[..., 3]
-    return pose
 
 
 def concatenate(trajectories: Sequence[Trajectory]) -> Trajectory:

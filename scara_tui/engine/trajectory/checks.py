@@ -16,8 +16,8 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
+from scara_tui.core.units import JOINT_NAMES, pose_text
 from scara_tui.engine.errors import PlanningError
-from scara_tui.engine.kinematics import wrap_angle
 from scara_tui.engine.trajectory.jacobian import solve_jacobian
 
 if TYPE_CHECKING:
@@ -34,7 +34,6 @@ CHECK_STEP = 1e-3
 #: Most samples one check uses (the step grows for very long motions).
 MAX_CHECK_SAMPLES = 40_001
 
-JOINT_NAMES = ("θ1", "θ2", "d3", "θ4")
 #: Inverse-kinematics codes of a pose outside the workspace: (reason, what the message says).
 _WORKSPACE = {
     1: ("workspace", "it leaves the workspace beyond the outer reach"),
@@ -48,8 +47,7 @@ _ACCEL_TOL = 1e-6
 
 def describe_pose(pose: NDArray[np.float64]) -> str:
     """'pose (x=… mm, y=… mm, z=… mm, roll=…°)' of a pose in SI (roll wrapped for display)."""
-    return (f"pose (x={pose[0] * 1000:.1f} mm, y={pose[1] * 1000:.1f} mm, "
-            f"z={pose[2] * 1000:.1f} mm, roll={math.degrees(float(wrap_angle(pose[3]))):.1f}°)")
+    return pose_text(pose)
 
 
 def describe_joint_value(joint: int, value: float, rate: bool = False, accel: bool = False) -> str:
