@@ -200,6 +200,7 @@ def _print_header(out: Output, loaded: LoadedProgram, plan: Plan) -> None:
     out.line(f"program  {loaded.name}", "bold")
     out.line(f"robot    {loaded.robot.name} ({loaded.robot_source})")
     out.line(f"points   {loaded.points_source}")
+    out.line(f"workcell {loaded.workcell.name} ({loaded.workcell_source})")
     out.line(f"plan     {plan.statements} statements, {plan.motions} motions, "
              f"planned cycle time {plan.duration:.3f} s")
 
@@ -222,15 +223,10 @@ def _print_events(out: Output, plan: Plan, result: SimulationResult, loaded: Loa
             out.line(_frame(scene, result, k, frames))
 
 
-def _scene(loaded: LoadedProgram) -> object | None:
-    try:
-        from scara_tui.graphics import Scene, load_workcell
-    except ImportError:  # pragma: no cover - the graphics package ships with scara-tui
-        return None
-    folder = loaded.path.resolve().parent
-    workcell_path = folder / "workcell.yaml"
-    workcell = load_workcell(workcell_path if workcell_path.is_file() else None)
-    return Scene(loaded.robot, workcell)
+def _scene(loaded: LoadedProgram) -> object:
+    from scara_tui.graphics import Scene
+
+    return Scene(loaded.robot, loaded.workcell)
 
 
 def _frame(scene: object, result: SimulationResult, k: int, mode: str) -> str:

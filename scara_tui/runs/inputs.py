@@ -15,16 +15,18 @@ from pathlib import Path
 from scara_tui.core.fileio import UnreadableFile, read_bounded
 from scara_tui.core.text import position_after, without_byte_order_mark
 from scara_tui.engine import Robot, load_robot
+from scara_tui.graphics.workcell import Workcell, load_workcell
 from scara_tui.language.diagnostics import Diagnostic, ProgramError
 from scara_tui.language.interpreter import Interpreter
 from scara_tui.language.limits import Limits
 from scara_tui.language.points import DEFAULT_POINTS_FILE, load_points
-from scara_tui.workspace.folder import robot_file_in
+from scara_tui.workspace.folder import WORKCELL_FILE, robot_file_in
 
 #: Largest program file read (bytes): a program is text a person writes.
 MAX_PROGRAM_BYTES = 1_000_000
-#: How messages name the robot when no file was found.
+#: How messages name the robot and the cell when no file was found.
 BUNDLED_ROBOT = "bundled FARA"
+BUNDLED_WORKCELL = "bundled default cell"
 
 
 def read_program(path: Path, name: str) -> str:
@@ -61,8 +63,10 @@ class LoadedProgram:
     text : str
     robot : Robot
     interpreter : Interpreter
-    robot_source, points_source : str
-        Where the robot and the points came from, as the user would name them.
+    robot_source, points_source, workcell_source : str
+        Where the robot, the points and the workcell came from, as the user would name them.
+    workcell : Workcell
+        The program folder's ``workcell.yaml``, else the bundled default cell.
     """
 
     path: Path
@@ -72,6 +76,8 @@ class LoadedProgram:
     interpreter: Interpreter
     robot_source: str
     points_source: str
+    workcell: Workcell
+    workcell_source: str
 
 
 def _beside(program: Path, file_name: str) -> str:
@@ -89,7 +95,8 @@ def load_program(program: str, robot_file: str | None, points_file: str | None,
         The program file.
     robot_file, points_file : str or None
         Explicit files; default: the program folder's ``robot.yaml`` (else the bundled robot)
-        and ``points.yaml`` (else none).
+        and ``points.yaml`` (else none). Its ``workcell.yaml`` (else the bundled cell) is read
+        too.
     limits : Limits
 
     Raises
@@ -119,4 +126,10 @@ def load_program(program: str, robot_file: str | None, points_file: str | None,
             points_source = _beside(path, DEFAULT_POINTS_FILE)
         else:
             points_source = "none"
-    return LoadedProgram(path, program, text, robot, interp, robot_source, points_source)
+    cell_file = folder / WORKCELL_FILE
+    if cell_file.exists():
+        # A broken workcell file is an error of this run even where nothing draws it.
+        workcell, workcell_source = load_workcell(cell_file), _beside(path, WORKCELL_FILE)
+    else:
+        workcell, workcell_source = load_workcell(None), BUNDLED_WORKCELL
+    return LoadedProgram(path, program, text, robot, interp, robot_source, points_source, workcell, workcell_source)

@@ -117,3 +117,11 @@ def test_a_reader_that_goes_away_is_not_a_traceback(folder):
     err = child.stderr.read().decode()
     assert child.wait(timeout=300) == exitcodes.OUTPUT_CLOSED
     assert "Traceback" not in err and "internal error" not in err
+
+
+@pytest.mark.parametrize("command", ["check", "run"])
+def test_a_broken_workcell_beside_the_program_is_an_error_of_the_run(capsys, folder, command):
+    (folder / "workcell.yaml").write_text("objects: [{name: feeder}]\n", encoding="utf-8")
+    code = main([command, str(folder / "demo.prg")])
+    err = capsys.readouterr().err
+    assert code == exitcodes.PROGRAM_ERROR and "workcell.yaml: objects[0].shape: missing" in err
