@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import re
 from collections import defaultdict
+from collections.abc import Sequence
+from functools import lru_cache
 
 from scara_tui.core.text import split_lines
 from scara_tui.language.lexer import tokenize
@@ -20,7 +22,7 @@ from scara_tui.language.tokens import FUNCTIONS, RESERVED, STATEMENTS, Kind
 
 #: One highlighted range: (start byte, end byte or None for "to the end of the line", name).
 Highlight = tuple[int, "int | None", str]
-HighlightMap = dict[int, list[Highlight]]
+HighlightMap = dict[int, Sequence[Highlight]]
 
 KEYWORD = "keyword"
 RESERVED_WORD = "keyword.operator"
@@ -35,6 +37,8 @@ ERROR_TOKEN = "scara.error"       # characters the lexer could not read
 FIELD = "yaml.field"
 
 _STATEMENTS = frozenset(STATEMENTS)
+#: Distinct lines whose highlights are kept (about 100 bytes each plus the line).
+LINE_CACHE_SIZE = 65_536
 _COMMENT_START = ("'", ";")
 
 
@@ -68,14 +72,23 @@ def program_highlights(text: str) -> HighlightMap:
     """
     result: HighlightMap = {}
     for row, line in enumerate(split_lines(text)):
-        spans = line_highlights(line)
+        spans = _line_highlights(line)
         if spans:
             result[row] = spans
     return result
 
 
 def line_highlights(line: str) -> list[Highlight]:
-    """Highlight ranges of one program line (UTF-8 byte offsets)."""
+    """Highlight ranges of one program line (UTF-8 byte offsets).
+
+    Lines are lexed once: an edit re-lexes only the lines it changed, so a keystroke in a
+    megabyte-long program costs a look-up per line, not a lexer pass over the whole file.
+    """
+    return list(_line_highlights(line))
+
+
+@lru_cache(maxsize=LINE_CACHE_SIZE)
+def _line_highlights(line: str) -> tuple[Highlight, ...]:
     tokens, _diagnostics = tokenize(line)
     table = _byte_offsets(line)
     spans: list[Highlight] = []
@@ -93,7 +106,7 @@ def line_highlights(line: str) -> list[Highlight]:
     stripped = rest.lstrip(" \t\f\v")
     if stripped.startswith(_COMMENT_START):
         spans.append((table[last_end + len(rest) - len(stripped)], None, COMMENT))
-    return spans
+    return tuple(spans)
 
 
 def _token_style(tok, following) -> str | None:
