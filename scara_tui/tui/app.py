@@ -1,47 +1,48 @@
 """The Textual application: the seed's menu-driven OLP, one mode per menu entry.
 
 Modes (Textual's ``MODES``) each own a stack of screens; the base screen of each lives in
-``scara_tui/screens/<mode>.py``. State shared between modes is the :class:`Session`.
+``scara_tui/tui/screens/<mode>.py`` and is a :class:`~scara_tui.tui.screens.base.ScaraScreen`.
+State shared between modes is the :class:`Session`; the app's reactive ``ascii_mode`` and
+``program`` mirror it and the screens watch them. Screens ask the app by message
+(:mod:`scara_tui.tui.messages`).
 """
 
 from __future__ import annotations
 
-import importlib
 import os
 from pathlib import Path
 from typing import Iterable
 
 from textual.app import App, SystemCommand
 from textual.binding import Binding
+from textual.reactive import reactive
 from textual.screen import Screen
 
 from scara_tui.engine import ScaraError
+from scara_tui.tui.messages import RunProgram
+from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.screens.dialogs import ConfirmScreen
+from scara_tui.tui.screens.editor import EditorScreen
+from scara_tui.tui.screens.evaluate import EvaluateScreen
+from scara_tui.tui.screens.files import FilesScreen
 from scara_tui.tui.screens.menu import MENU_ENTRIES, MenuScreen
+from scara_tui.tui.screens.program import ProgramScreen
+from scara_tui.tui.screens.teach import TeachScreen
+from scara_tui.tui.screens.view import ViewScreen
 from scara_tui.tui.session import Session
 from scara_tui.tui.textual_private import mode_screens
 from scara_tui.workspace.folder import Workspace
 
-#: mode -> (module, class) of its base screen.
-SCREEN_CLASSES = {
-    "view": ("scara_tui.tui.screens.view", "ViewScreen"),
-    "teach": ("scara_tui.tui.screens.teach", "TeachScreen"),
-    "program": ("scara_tui.tui.screens.program", "ProgramScreen"),
-    "evaluate": ("scara_tui.tui.screens.evaluate", "EvaluateScreen"),
-    "files": ("scara_tui.tui.screens.files", "FilesScreen"),
-    "edit": ("scara_tui.tui.screens.editor", "EditorScreen"),
+#: mode -> its base screen.
+SCREEN_CLASSES: dict[str, type[ScaraScreen]] = {
+    "menu": MenuScreen,
+    "view": ViewScreen,
+    "teach": TeachScreen,
+    "program": ProgramScreen,
+    "evaluate": EvaluateScreen,
+    "files": FilesScreen,
+    "edit": EditorScreen,
 }
-
-
-def _screen_class(mode: str) -> type[Screen] | None:
-    module_name, class_name = SCREEN_CLASSES[mode]
-    try:
-        module = importlib.import_module(module_name)
-    except ModuleNotFoundError as exc:
-        if exc.name == module_name:
-            return None
-        raise
-    return getattr(module, class_name, None)
 
 
 class ScaraApp(App):
@@ -62,21 +63,30 @@ class ScaraApp(App):
         Binding("ctrl+t", "toggle_ascii", "ASCII/Braille", show=False, id="app.ascii"),
     ]
 
+    #: Draw with ASCII instead of Braille (mirrors ``session.ascii_mode``; screens watch it).
+    ascii_mode: reactive[bool] = reactive(False, init=False)
+    #: The current program (mirrors ``session.program``; screens watch it).
+    program: reactive[Path | None] = reactive(None, init=False, always_update=True)
+
     def __init__(self, session: Session, **kwargs) -> None:
         super().__init__(**kwargs)
         self.session = session
-        modes = {"menu": MenuScreen}
-        for mode in SCREEN_CLASSES:
-            cls = _screen_class(mode)
-            if cls is not None:
-                modes[mode] = cls
-        self._modes_available = modes
-        for mode, cls in modes.items():
+        self.set_reactive(ScaraApp.ascii_mode, session.ascii_mode)
+        self.set_reactive(ScaraApp.program, session.program)
+        for mode, cls in SCREEN_CLASSES.items():
             self.add_mode(mode, cls)
 
-    # ------------------------------------------------------------------ modes
-    def mode_available(self, mode: str) -> bool:
-        return mode == "quit" or mode in self._modes_available
+    # ------------------------------------------------------------------ state
+    def watch_ascii_mode(self, ascii_mode: bool) -> None:
+        self.session.ascii_mode = ascii_mode
+
+    def watch_program(self, program: Path | None) -> None:
+        self.session.program = program
+        self.update_titles()
+
+    def set_program(self, program: Path | None) -> None:
+        """Make ``program`` the current program (the screens watching ``program`` follow)."""
+        self.program = program
 
     def on_mount(self) -> None:
         self.update_titles()
@@ -104,9 +114,8 @@ class ScaraApp(App):
         except ScaraError as exc:
             self.notify(str(exc), severity="error", timeout=8)
             return
-        self.session.program = self.session.workspace.default_program()
+        self.set_program(self.session.workspace.default_program())
         self.notify(f"Copied {len(copied)} demo files into {self.session.workspace.folder}.")
-        self.update_titles()
         if isinstance(self.screen, MenuScreen):
             self.screen.refresh_info()
 
@@ -123,31 +132,42 @@ class ScaraApp(App):
         if mode == "quit":
             self.action_request_quit()
             return
-        if mode not in self._modes_available:
-            self.notify(f"{mode.upper()} is not available in this build.", severity="warning")
-            return
         if self.current_mode != mode:
             self.switch_mode(mode)
 
     def action_toggle_ascii(self) -> None:
-        self.session.ascii_mode = not self.session.ascii_mode
-        self.notify("ASCII drawing" if self.session.ascii_mode else "Braille drawing")
-        for screen in self._mode_stack_screens():
-            hook = getattr(screen, "on_ascii_changed", None)
-            if hook is not None:
-                hook(self.session.ascii_mode)
+        self.ascii_mode = not self.ascii_mode
+        self.notify("ASCII drawing" if self.ascii_mode else "Braille drawing")
+
+    def on_run_program(self, message: RunProgram) -> None:
+        """A screen asks to run a program: make it current, switch to PROGRAM and run it."""
+        self.set_program(message.path)
+        self.open_mode("program")
+        self.call_after_refresh(self._run_on_program_screen)
+
+    def _run_on_program_screen(self) -> None:
+        if isinstance(self.screen, ProgramScreen):
+            self.screen.action_run()
+
+    # ------------------------------------------------------------ the screens
+    def scara_screens(self) -> Iterable[ScaraScreen]:
+        """The screens of every mode's stack (not dialogs)."""
+        for screen in mode_screens(self):
+            if isinstance(screen, ScaraScreen):
+                yield screen
+
+    def file_moved(self, old: Path, new: Path | None, by: ScaraScreen | None = None) -> None:
+        """Tell every screen (except ``by``) that FILES renamed ``old`` to ``new`` or deleted it."""
+        for screen in self.scara_screens():
+            if screen is not by:
+                screen.file_moved(old, new)
 
     # ------------------------------------------------------------------- quit
-    def _mode_stack_screens(self) -> Iterable[Screen]:
-        yield from mode_screens(self)
-
     def unsaved_changes(self) -> list[str]:
-        """Descriptions of unsaved work on any screen (screens expose ``unsaved_changes()``)."""
+        """Descriptions of unsaved work on any screen."""
         found: list[str] = []
-        for screen in self._mode_stack_screens():
-            hook = getattr(screen, "unsaved_changes", None)
-            if hook is not None:
-                found.extend(hook())
+        for screen in self.scara_screens():
+            found.extend(screen.unsaved_changes())
         return found
 
     def action_request_quit(self) -> None:
@@ -167,13 +187,12 @@ class ScaraApp(App):
     def get_system_commands(self, screen: Screen) -> Iterable[SystemCommand]:
         yield from super().get_system_commands(screen)
         for mode, key, _letter, title, description in MENU_ENTRIES:
-            if self.mode_available(mode):
-                yield SystemCommand(f"{title.title()} ({key.upper()})", description,
-                                    lambda m=mode: self.open_mode(m))
+            yield SystemCommand(f"{title.title()} ({key.upper()})", description,
+                                lambda m=mode: self.open_mode(m))
         yield SystemCommand("Toggle ASCII / Braille drawing", "for terminals without Braille glyphs",
                             self.action_toggle_ascii)
-        for command in getattr(screen, "palette_commands", lambda: [])():
-            yield command
+        if isinstance(screen, ScaraScreen):
+            yield from screen.palette_commands()
 
 
 def run_app(folder: str | os.PathLike[str] = ".", ascii_mode: bool = False,

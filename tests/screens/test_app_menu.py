@@ -57,8 +57,6 @@ async def test_letters_and_function_keys_switch_modes(workspace):
         await pilot.pause()
         for mode, key, letter in (("view", "f2", "v"), ("teach", "f3", "t"), ("program", "f4", "p"),
                                   ("evaluate", "f5", "e"), ("files", "f6", "f"), ("edit", "f7", "d")):
-            if not app.mode_available(mode):
-                continue
             await pilot.press("f1")
             await pilot.pause()
             assert app.current_mode == "menu"
@@ -101,9 +99,7 @@ async def test_palette_offers_every_mode(workspace):
         await pilot.pause()
         titles = [command.title for command in app.get_system_commands(app.screen)]
         for name in ("View", "Teach", "Program", "Evaluate", "Files", "Edit"):
-            mode = name.lower()
-            if app.mode_available(mode):
-                assert any(t.startswith(name) for t in titles), name
+            assert any(t.startswith(name) for t in titles), name
         assert any("ASCII" in t for t in titles)
 
 

@@ -181,10 +181,9 @@ async def test_function_keys_still_switch_modes_from_the_text(workspace):
         await pilot.press("f7")
         await pilot.pause()
         assert app.current_mode == "edit"
-        if app.mode_available("files"):
-            await pilot.press("f6")
-            await pilot.pause()
-            assert app.current_mode == "files"
+        await pilot.press("f6")
+        await pilot.pause()
+        assert app.current_mode == "files"
 
 
 async def test_quit_with_unsaved_changes_asks(workspace):
@@ -374,9 +373,7 @@ async def test_run_refuses_a_program_with_errors(workspace):
 async def test_run_saves_and_runs_on_the_program_screen(workspace):
     app = make_app(workspace)
     async with app.run_test(size=(80, 24)) as pilot:
-        editor = await open_editor(pilot)
-        if not app.mode_available("program"):
-            pytest.skip("the PROGRAM screen is not in this build")
+        await open_editor(pilot)
         await pilot.press("ctrl+end", *"DELAY 0.1", "enter")
         await pilot.press("f9")
         await settle(pilot)

@@ -200,8 +200,6 @@ async def test_run_starts_the_program_on_the_program_screen(workspace):
     app = make_app(workspace)
     async with app.run_test(size=(80, 24)) as pilot:
         files = await open_files(pilot)
-        if not app.mode_available("program"):
-            pytest.skip("the PROGRAM screen is not in this build")
         app.session.program = workspace / "other.prg"
         await select(pilot, files, "points.yaml")
         await pilot.press("x")                      # not a program

@@ -18,7 +18,6 @@ from textual import work
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
-from textual.screen import Screen
 from textual.widgets import Footer, Header, Input, Label, Static, TextArea
 from textual.widgets.text_area import Selection
 
@@ -27,11 +26,14 @@ from scara_tui.core.fileio import atomic_write_text
 from scara_tui.core.text import position_after, split_lines
 from scara_tui.language.diagnostics import Diagnostic
 from scara_tui.runs.check import check_text
+from scara_tui.tui.messages import CheckFinished, RunProgram
+from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.screens.dialogs import ConfirmScreen, PromptScreen
 from scara_tui.tui.screens.save_changes import SaveChangesScreen
 from scara_tui.tui.widgets.diagnostics_list import DiagnosticsList
 from scara_tui.tui.widgets.program_editor import Mark, ProgramTextArea
 from scara_tui.workspace.files import check_name, plain_reason, read_text
+from scara_tui.workspace.folder import Workspace
 from scara_tui.workspace.recovery import (
     AUTOSAVE_SECONDS,
     Autosaver,
@@ -44,7 +46,7 @@ from scara_tui.workspace.recovery import (
 )
 
 
-class EditorScreen(Screen):
+class EditorScreen(ScaraScreen):
     """The editor of the workspace's programs and text files."""
 
     CSS_PATH = "editor.tcss"
@@ -97,10 +99,6 @@ class EditorScreen(Screen):
     @property
     def text_area(self) -> ProgramTextArea:
         return self._area
-
-    @property
-    def session(self):
-        return self.app.session  # type: ignore[attr-defined]
 
     def on_mount(self) -> None:
         self.text_area.cursor_blink = False
@@ -204,8 +202,7 @@ class EditorScreen(Screen):
 
     def _keep_current_program(self) -> None:
         if self.path is not None:
-            self.session.program = self.path
-            self.app.update_titles()  # type: ignore[attr-defined]
+            self.app.set_program(self.path)
 
     def _load(self, path: Path) -> None:
         workspace = self.session.workspace
@@ -229,8 +226,7 @@ class EditorScreen(Screen):
         area.set_file(relative, text)
         self._show_problems(())
         if self.session.program != self.path:
-            self.session.program = self.path
-            self.app.update_titles()  # type: ignore[attr-defined]
+            self.app.set_program(self.path)
         self.call_after_refresh(self._offer_recovery)
         self._update_status()
 
@@ -336,8 +332,7 @@ class EditorScreen(Screen):
             if self._store is not None and old_relative:
                 self._store.discard(old_relative)
             self.text_area.rename(relative)
-            self.session.program = target
-            self.app.update_titles()  # type: ignore[attr-defined]
+            self.app.set_program(target)
             self._update_status()
 
         self.app.push_screen(PromptScreen("Save as (a name in the same folder):",
@@ -377,12 +372,13 @@ class EditorScreen(Screen):
             return
         self.checking = True
         self.query_one("#edit-status", Static).update(Text(f"checking {self.relative} …"))
-        self._check_worker(self.text_area.text, self.relative or self.path.name,
+        self._check_worker(self.session.workspace, self.text_area.text, self.relative or self.path.name,
                            np.array(self.session.q), then_run)
 
     @work(thread=True, exclusive=True, group="edit-check")
-    def _check_worker(self, text: str, name: str, q0: np.ndarray, then_run: bool) -> None:
-        workspace = self.session.workspace
+    def _check_worker(self, workspace: Workspace, text: str, name: str, q0: np.ndarray,
+                      then_run: bool) -> None:
+        """Check ``text`` (in a thread); posts :class:`CheckFinished` (no DOM access here)."""
 
         def deep_check(source: str, file_name: str) -> list[Diagnostic]:
             from scara_tui.language.interpreter import Interpreter
@@ -394,9 +390,10 @@ class EditorScreen(Screen):
             diagnostics = check_text(text, name, deep_check)
         except Exception as exc:  # noqa: BLE001 - a bug in a checker must not kill the editor
             diagnostics = [Diagnostic(name, 0, 0, f"internal error while checking: {exc}")]
-        self.app.call_from_thread(self._check_done, text, diagnostics, then_run)
+        self.post_message(CheckFinished(text, tuple(diagnostics), then_run))
 
-    def _check_done(self, text: str, diagnostics: list[Diagnostic], then_run: bool) -> None:
+    def on_check_finished(self, message: CheckFinished) -> None:
+        text, diagnostics, then_run = message.text, message.diagnostics, message.then_run
         self.checking = False
         self.diagnostics = tuple(diagnostics)
         self.checked_text = text
@@ -459,18 +456,8 @@ class EditorScreen(Screen):
     def _run_checked(self) -> None:
         if self.dirty and not self._write(self.text_area.text):
             return
-        self.session.program = self.path
-        self.app.update_titles()  # type: ignore[attr-defined]
-        if not self.app.mode_available("program"):  # type: ignore[attr-defined]
-            self.notify("PROGRAM is not available in this build.", severity="warning")
-            return
-        self.app.open_mode("program")  # type: ignore[attr-defined]
-        self.app.call_after_refresh(self._start_run_on_program_screen)
-
-    def _start_run_on_program_screen(self) -> None:
-        run = getattr(self.app.screen, "action_run", None)
-        if run is not None:
-            run()
+        assert self.path is not None
+        self.post_message(RunProgram(self.path))
 
     # ------------------------------------------------------------------ find
     def action_find(self) -> None:
@@ -546,16 +533,16 @@ class EditorScreen(Screen):
     def action_leave(self, mode: str) -> None:
         """Switch to ``mode``; with unsaved changes, ask: save, leave them unsaved, or stay."""
         if not self.dirty:
-            self.app.open_mode(mode)  # type: ignore[attr-defined]
+            self.app.open_mode(mode)
             return
 
         def answered(choice: str | None) -> None:
             if choice == "save":
                 if self._write(self.text_area.text):
-                    self.app.open_mode(mode)  # type: ignore[attr-defined]
+                    self.app.open_mode(mode)
             elif choice == "discard":
                 self._autosave()           # the buffer stays here and in its recovery file
-                self.app.open_mode(mode)  # type: ignore[attr-defined]
+                self.app.open_mode(mode)
 
         self.app.push_screen(SaveChangesScreen(
             f"{self.relative} has unsaved changes. Save before leaving EDIT?\n"

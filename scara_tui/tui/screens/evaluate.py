@@ -16,11 +16,12 @@ from textual import work
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Grid, Horizontal, Vertical
-from textual.screen import Screen
 from textual.widgets import ContentSwitcher, Footer, Header, ProgressBar, Static
 
 from scara_tui.core.errors import ScaraError
 from scara_tui.core.fileio import atomic_write_text
+from scara_tui.engine.control import ControllerConfig
+from scara_tui.runs.describe import describe_controller
 from scara_tui.runs.evaluation_view import (
     QUANTITIES,
     RunView,
@@ -35,12 +36,16 @@ from scara_tui.runs.evaluation_view import (
     run_view,
 )
 from scara_tui.runs.record import RunRecord
+from scara_tui.runs.runner import Runner
 from scara_tui.runs.saved import export_run, free_stem, load_run
+from scara_tui.tui.messages import ComparisonFailed, ComparisonFinished, RunProgress
+from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.screens.dialogs import PromptScreen
 from scara_tui.tui.screens.picker import RunPickerScreen
 from scara_tui.tui.widgets.plots import EvaluationPlot
 from scara_tui.tui.widgets.summary_table import EventsTable, SummaryTable
 from scara_tui.workspace.files import plain_reason
+from scara_tui.workspace.folder import Workspace
 
 VIEWS = ("joints", "world", "summary")
 #: Joint view layouts: one plot; the four joints of one quantity; the four quantities of one joint.
@@ -78,7 +83,7 @@ def run_labels(a: str, b: str | None) -> tuple[str, str]:
     return label_a, f"{match_b['program']} ({match_b['controller']}){match_b['rest']}"
 
 
-class EvaluateScreen(Screen):
+class EvaluateScreen(ScaraScreen):
     """Plots and tables of the session's runs."""
 
     CSS_PATH = "evaluate.tcss"
@@ -121,6 +126,7 @@ class EvaluateScreen(Screen):
         self.compare_index: int | None = None
         self.window: TimeWindow | None = None
         self.running = False
+        self._comparison = 0              # the number of the latest comparison run
         self._seen_runs = 0
         self._views: dict[int, RunView] = {}
         self.exported: list[Path] = []
@@ -144,12 +150,8 @@ class EvaluateScreen(Screen):
         yield ProgressBar(total=1.0, show_eta=False, id="eval-progress")
         yield Footer(compact=True)      # every shown key fits 80 columns; ? lists the rest
 
-    @property
-    def session(self):
-        return self.app.session  # type: ignore[attr-defined]
-
     def on_mount(self) -> None:
-        self.on_ascii_changed(self.session.ascii_mode)
+        self.ascii_mode_changed(self.session.ascii_mode)
         self._take_new_runs()
         self.refresh_all()
 
@@ -157,7 +159,7 @@ class EvaluateScreen(Screen):
         self._take_new_runs()
         self.refresh_all()
 
-    def on_ascii_changed(self, flag: bool) -> None:
+    def ascii_mode_changed(self, flag: bool) -> None:
         for plot in self.query(EvaluationPlot):
             plot.set_ascii(flag)
         if self.is_mounted:
@@ -431,34 +433,42 @@ class EvaluateScreen(Screen):
         self.query_one(ProgressBar).update(total=1.0, progress=0.0)
         self._update_status()
         q0 = np.array(record.start.q) if record.start is not None else np.array(record.result.q[0])
-        self._comparison_worker(Path(record.program), q0, config)
+        self._comparison += 1
+        self._comparison_worker(self._comparison, self.session.workspace, Path(record.program), q0, config)
 
     @work(thread=True, exclusive=True, group="evaluate-compare")
-    def _comparison_worker(self, program: Path, q0: np.ndarray, config) -> None:
-        from scara_tui.runs.runner import Runner
-
+    def _comparison_worker(self, run: int, workspace: Workspace, program: Path, q0: np.ndarray,
+                           config: ControllerConfig) -> None:
+        """Run ``program`` again (in a thread); posts progress and the outcome (no DOM access here)."""
         def progress(fraction: float) -> None:
-            self.app.call_from_thread(self.query_one(ProgressBar).update, progress=fraction)
+            self.post_message(RunProgress(run, fraction))
 
         try:
-            outcome = Runner(self.session.workspace).run_program(program, q0, config, progress=progress)
+            outcome = Runner(workspace).run_program(program, q0, config, progress=progress)
         except ScaraError as exc:
-            self.app.call_from_thread(self._comparison_failed, str(exc))
+            self.post_message(ComparisonFailed(run, str(exc)))
             return
         except Exception as exc:  # noqa: BLE001 - a bug must not kill the screen
-            self.app.call_from_thread(self._comparison_failed, f"internal error: {type(exc).__name__}: {exc}")
+            self.post_message(ComparisonFailed(run, f"internal error: {type(exc).__name__}: {exc}"))
             return
-        self.app.call_from_thread(self._comparison_done, outcome)
+        self.post_message(ComparisonFinished(run, outcome))
 
-    def _comparison_failed(self, message: str) -> None:
+    def on_run_progress(self, message: RunProgress) -> None:
+        if message.run == self._comparison and self.running:
+            self.query_one(ProgressBar).update(progress=message.fraction)
+
+    def on_comparison_failed(self, message: ComparisonFailed) -> None:
+        if message.run != self._comparison:
+            return
         self.running = False
         self.remove_class("-running")
-        self.notify(message, severity="error", timeout=10)
+        self.notify(message.reason, severity="error", timeout=10)
         self._update_status()
 
-    def _comparison_done(self, outcome) -> None:
-        from scara_tui.runs.describe import describe_controller
-
+    def on_comparison_finished(self, message: ComparisonFinished) -> None:
+        if message.run != self._comparison:
+            return
+        outcome = message.outcome
         self.running = False
         self.remove_class("-running")
         base = self.run_index

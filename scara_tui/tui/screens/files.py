@@ -15,10 +15,12 @@ from rich.text import Text
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical, VerticalScroll
-from textual.screen import Screen
 from textual.widgets import DataTable, Footer, Header, Static
 
 from scara_tui.core.errors import ScaraError
+from scara_tui.runs.saved import load_run
+from scara_tui.tui.messages import RunProgram
+from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.screens.dialogs import ConfirmScreen, PromptScreen
 from scara_tui.tui.screens.file_viewer import FileViewerScreen
 from scara_tui.workspace.files import (
@@ -46,7 +48,7 @@ def format_time(stamp: float | None) -> str:
     return time.strftime("%m-%d %H:%M", time.localtime(stamp))
 
 
-class FilesScreen(Screen):
+class FilesScreen(ScaraScreen):
     """The file manager."""
 
     CSS_PATH = "files.tcss"
@@ -77,10 +79,6 @@ class FilesScreen(Screen):
             with VerticalScroll(id="files-preview-box"):
                 yield Static("", id="files-preview", markup=False)
         yield Footer()
-
-    @property
-    def session(self):
-        return self.app.session  # type: ignore[attr-defined]
 
     @property
     def table(self) -> DataTable:
@@ -191,12 +189,8 @@ class FilesScreen(Screen):
         self._open_in_editor(entry)
 
     def _open_in_editor(self, entry: Entry) -> None:
-        if not self.app.mode_available("edit"):  # type: ignore[attr-defined]
-            self.action_show()
-            return
-        self.session.program = self.session.workspace.folder / entry.relative
-        self.app.update_titles()  # type: ignore[attr-defined]
-        self.app.open_mode("edit")  # type: ignore[attr-defined]
+        self.app.set_program(self.session.workspace.folder / entry.relative)
+        self.app.open_mode("edit")
 
     def action_up(self) -> None:
         if not self.folder:
@@ -300,16 +294,11 @@ class FilesScreen(Screen):
         if session.program is not None and (Path(session.program) == old
                                             or old in Path(session.program).parents):
             if new is not None:
-                session.program = new / Path(session.program).relative_to(old) \
-                    if old in Path(session.program).parents else new
+                self.app.set_program(new / Path(session.program).relative_to(old)
+                                     if old in Path(session.program).parents else new)
             else:
-                session.program = session.workspace.default_program()
-            self.app.update_titles()  # type: ignore[attr-defined]
-        screens = getattr(self.app, "_mode_stack_screens", None)
-        for screen in (screens() if screens else ()):
-            hook = getattr(screen, "file_moved", None)
-            if hook is not None and screen is not self:
-                hook(old, new)
+                self.app.set_program(session.workspace.default_program())
+        self.app.file_moved(old, new, by=self)
 
     def action_run(self) -> None:
         """Run a program on the PROGRAM screen."""
@@ -319,18 +308,7 @@ class FilesScreen(Screen):
         if entry.kind != "program":
             self.notify("Only programs (.prg) can be run.", severity="warning")
             return
-        if not self.app.mode_available("program"):  # type: ignore[attr-defined]
-            self.notify("PROGRAM is not available in this build.", severity="warning")
-            return
-        self.session.program = self.session.workspace.folder / entry.relative
-        self.app.update_titles()  # type: ignore[attr-defined]
-        self.app.open_mode("program")  # type: ignore[attr-defined]
-        self.app.call_after_refresh(self._start_run)
-
-    def _start_run(self) -> None:
-        run = getattr(self.app.screen, "action_run", None)
-        if run is not None:
-            run()
+        self.post_message(RunProgram(self.session.workspace.folder / entry.relative))
 
     def action_show(self) -> None:
         """Show a file: saved runs in EVALUATE, anything else in a read-only viewer."""
@@ -341,7 +319,7 @@ class FilesScreen(Screen):
             self.action_open()
             return
         path = self.session.workspace.folder / entry.relative
-        if entry.kind == "result" and path.suffix == ".json" and self.app.mode_available("evaluate"):  # type: ignore[attr-defined]
+        if entry.kind == "result" and path.suffix == ".json":
             if self._show_in_evaluate(path):
                 return
         try:
@@ -353,17 +331,13 @@ class FilesScreen(Screen):
 
     def _show_in_evaluate(self, path: Path) -> bool:
         try:
-            from scara_tui.tui.screens.evaluate import load_saved_run
-        except ImportError:
-            return False
-        try:
-            record = load_saved_run(path, self.session.workspace)
+            record = load_run(path, self.session.workspace)
         except ScaraError:
             return False
         if record is None:
             return False
         self.session.add_run(record)
-        self.app.open_mode("evaluate")  # type: ignore[attr-defined]
+        self.app.open_mode("evaluate")
         return True
 
     def palette_commands(self) -> Iterable[SystemCommand]:

@@ -10,10 +10,10 @@ from rich.text import Text
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
-from textual.screen import Screen
 from textual.widgets import Footer, Header, OptionList, Static
 from textual.widgets.option_list import Option
 
+from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.widgets.robot_view import make_view, session_workcell, show_robot
 from scara_tui.tui.widgets.view3d import WireframeView
 
@@ -29,7 +29,7 @@ MENU_ENTRIES = (
 )
 
 
-class MenuScreen(Screen):
+class MenuScreen(ScaraScreen):
     """The main menu."""
 
     CSS_PATH = "menu.tcss"
@@ -45,16 +45,15 @@ class MenuScreen(Screen):
                 yield Static("MAIN MENU", id="menu-title")
                 yield OptionList(*[self._option(entry) for entry in MENU_ENTRIES], id="menu-options")
                 yield Static(id="menu-info")
-            workcell, _problem = session_workcell(self.app.session)  # type: ignore[attr-defined]
-            yield make_view(self.app.session, id="menu-view", workcell=workcell)  # type: ignore[attr-defined]
+            workcell, _problem = session_workcell(self.session)
+            yield make_view(self.session, id="menu-view", workcell=workcell)
         yield Footer()
 
     def _option(self, entry: tuple[str, str, str, str, str]) -> Option:
         mode, key, letter, title, description = entry
         label = Text.assemble((f"{key.upper():>3} ", "bold"), (f"{title:<9}", "bold"),
                               (f" {description}", "dim"))
-        available = self.app.mode_available(mode) if hasattr(self.app, "mode_available") else True
-        return Option(label, id=mode, disabled=not available)
+        return Option(label, id=mode)
 
     def on_mount(self) -> None:
         self.query_one(OptionList).focus()
@@ -62,13 +61,16 @@ class MenuScreen(Screen):
 
     def on_screen_resume(self) -> None:
         self.refresh_info()
-        show_robot(self.query_one("#menu-view", WireframeView), self.app.session)  # type: ignore[attr-defined]
+        show_robot(self.query_one("#menu-view", WireframeView), self.session)
 
-    def on_ascii_changed(self, ascii_mode: bool) -> None:
+    def ascii_mode_changed(self, ascii_mode: bool) -> None:
         self.query_one("#menu-view", WireframeView).set_ascii(ascii_mode)
 
+    def program_changed(self, program: Path | None) -> None:
+        self.refresh_info()
+
     def refresh_info(self) -> None:
-        session = self.app.session  # type: ignore[attr-defined]
+        session = self.session
         robot = session.robot
         pose = robot.fk(session.q)
         program = session.program.name if session.program else "(none)"
@@ -94,7 +96,7 @@ class MenuScreen(Screen):
             self.action_choose(event.option.id)
 
     def action_choose(self, mode: str) -> None:
-        self.app.open_mode(mode)  # type: ignore[attr-defined]
+        self.app.open_mode(mode)
 
 
 def display_folder(folder: Path) -> str:

@@ -14,7 +14,9 @@ Layout (80x24 and up)::
     footer
 
 Planning and simulation run in a thread worker with a progress bar; Escape cancels. The
-animation is a :class:`scara_tui.runs.playback.Playback` ticked by a timer at ~25 frames per second.
+worker posts its progress and outcome as messages (:mod:`scara_tui.tui.messages`); the
+command line is :class:`~scara_tui.tui.screens.program_commands.CommandLineControls`, the
+animation and its keys :class:`~scara_tui.tui.screens.program_playback.PlaybackControls`.
 Below 72 columns the side panel hides (``l`` shows it over the view's right part).
 """
 
@@ -22,29 +24,37 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 
 import numpy as np
-from rich.text import Text
-from textual import on, work
+from textual import work
 from textual.actions import SkipAction
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
 from textual.events import Resize
-from textual.screen import Screen
 from textual.widgets import Footer, Header, ProgressBar, Static
 from textual.worker import get_current_worker
 
 from scara_tui.core.errors import ScaraError
 from scara_tui.engine.control import ControllerConfig
-from scara_tui.language.diagnostics import ProgramError, format_diagnostic
+from scara_tui.language.diagnostics import ProgramError
 from scara_tui.runs import runner as program_run
 from scara_tui.runs.describe import describe_controller
-from scara_tui.runs.playback import FRAME_RATE, Marker, Playback, format_speed
+from scara_tui.runs.playback import FRAME_RATE, Playback
+from scara_tui.tui.messages import (
+    CommandFinished,
+    RunCancelled,
+    RunFailed,
+    RunFinished,
+    RunProgress,
+)
+from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.screens.controller_settings import ControllerSettingsScreen
 from scara_tui.tui.screens.picker import ProgramPickerScreen
+from scara_tui.tui.screens.program_commands import CommandLineControls
+from scara_tui.tui.screens.program_playback import PlaybackControls
 from scara_tui.tui.widgets.command_line import CommandLine, History
 from scara_tui.tui.widgets.listing import ProgramListing
 from scara_tui.tui.widgets.log_pane import LogPane
@@ -57,7 +67,7 @@ NARROW_WIDTH = 72
 WIDE_WIDTH = 120
 
 
-class ProgramScreen(Screen):
+class ProgramScreen(CommandLineControls, PlaybackControls, ScaraScreen):
     """The programming mode: run, animate, command line."""
 
     CSS_PATH = "program.tcss"
@@ -95,15 +105,11 @@ class ProgramScreen(Screen):
         self._failed_line: str | None = None
         self.running = False
         self.run_kind = ""
+        self.clock: Callable[[], float] = time.monotonic
+        self._run = 0                    # the number of the latest run or command
         self._cancel = threading.Event()
-        self._last_progress = -1.0
-        self._last_tick: float | None = None
         self._listing_program: Path | None = None
         self._q_at_suspend: np.ndarray | None = None
-
-    @property
-    def session(self):
-        return self.app.session  # type: ignore[attr-defined]
 
     # ---------------------------------------------------------------- layout
     def compose(self) -> ComposeResult:
@@ -158,7 +164,7 @@ class ProgramScreen(Screen):
         self.set_class(narrow, "-narrow")
         self.set_class(width >= WIDE_WIDTH, "-wide")
 
-    def on_ascii_changed(self, flag: bool) -> None:
+    def ascii_mode_changed(self, flag: bool) -> None:
         self.query_one(ProgramStage).set_ascii(flag)
         self.query_one(Timeline).ascii_mode = flag
         listing = self.query_one(ProgramListing)
@@ -204,9 +210,13 @@ class ProgramScreen(Screen):
 
     def select_program(self, path: Path) -> None:
         """Make ``path`` the session's program and list it."""
-        self.session.program = path
-        self.app.update_titles()  # type: ignore[attr-defined]
-        self._load_listing()
+        self.app.set_program(path)          # program_changed lists it
+        if self._listing_program != path:   # (not while a run is in progress)
+            self._load_listing()
+
+    def program_changed(self, program: Path | None) -> None:
+        if not self.running:
+            self._load_listing()
 
     # ------------------------------------------------------------------- log
     def _log(self, kind: str, text: str, line: object = None) -> None:
@@ -238,13 +248,13 @@ class ProgramScreen(Screen):
         self._log("info", f"run {path.name} {program_run.describe_start(robot, q0)} "
                           f"({describe_controller(self.controller)})")
         self._start("program")
-        self._run_program_worker(path, np.array(q0, dtype=float), self.controller)
+        self._run_program_worker(self.runner, self._run, path, np.array(q0, dtype=float), self.controller)
 
     def _start(self, kind: str) -> None:
         self.running = True
         self.run_kind = kind
+        self._run += 1
         self._cancel.clear()
-        self._last_progress = -1.0
         if self.playback is not None:
             self.playback.pause()
         self._timer.pause()
@@ -257,31 +267,59 @@ class ProgramScreen(Screen):
         self.remove_class("-running")
         self._update_status()
 
-    def _progress_from_thread(self, fraction: float) -> None:
-        if fraction - self._last_progress >= 0.01 or fraction >= 1.0:
-            self._last_progress = fraction
-            self.app.call_from_thread(self.query_one(ProgressBar).update, progress=fraction)
+    def _progress_poster(self, run: int) -> Callable[[float], None]:
+        """A progress callback for the worker of ``run``: posts every 1 % (and the end)."""
+        last = [-1.0]
+
+        def progress(fraction: float) -> None:
+            if fraction - last[0] >= 0.01 or fraction >= 1.0:
+                last[0] = fraction
+                self.post_message(RunProgress(run, fraction))
+
+        return progress
 
     def _cancelled(self) -> bool:
         worker = get_current_worker()
         return self._cancel.is_set() or worker.is_cancelled
 
     @work(thread=True, exclusive=True, group="program-run", exit_on_error=False)
-    def _run_program_worker(self, path: Path, q0: np.ndarray, controller: ControllerConfig) -> None:
+    def _run_program_worker(self, runner: program_run.Runner, run: int, path: Path, q0: np.ndarray,
+                            controller: ControllerConfig) -> None:
+        """Plan and simulate (in a thread); posts progress and the outcome (no DOM access here)."""
         try:
-            outcome = self.runner.run_program(path, q0, controller,
-                                              progress=self._progress_from_thread,
-                                              cancel=self._cancelled)
+            outcome = runner.run_program(path, q0, controller, progress=self._progress_poster(run),
+                                         cancel=self._cancelled)
         except program_run.RunCancelled:
-            self.app.call_from_thread(self._run_cancelled)
-        except ProgramError as exc:
-            self.app.call_from_thread(self._run_failed, exc)
-        except ScaraError as exc:
-            self.app.call_from_thread(self._run_failed, exc)
-        except Exception as exc:  # noqa: BLE001 - shown to the user, never a traceback
-            self.app.call_from_thread(self._run_failed, exc)
+            self.post_message(RunCancelled(run))
+        except Exception as exc:  # noqa: BLE001 - ProgramError, ScaraError or a bug: shown, never a traceback
+            self.post_message(RunFailed(run, exc))
         else:
-            self.app.call_from_thread(self._run_finished, outcome)
+            self.post_message(RunFinished(run, outcome))
+
+    # ------------------------------------------------------- worker messages
+    def on_run_progress(self, message: RunProgress) -> None:
+        if message.run == self._run and self.running:
+            self.query_one(ProgressBar).update(progress=message.fraction)
+
+    def on_run_cancelled(self, message: RunCancelled) -> None:
+        if message.run == self._run:
+            self._run_cancelled()
+
+    def on_run_failed(self, message: RunFailed) -> None:
+        if message.run != self._run:
+            return
+        if message.line is None:
+            self._run_failed(message.error)
+        else:
+            self._command_failed(message.error, message.line)
+
+    def on_run_finished(self, message: RunFinished) -> None:
+        if message.run == self._run:
+            self._run_finished(message.outcome)
+
+    def on_command_finished(self, message: CommandFinished) -> None:
+        if message.run == self._run:
+            self._command_finished(message.outcome)
 
     def _run_cancelled(self) -> None:
         self._finish()
@@ -318,22 +356,6 @@ class ProgramScreen(Screen):
         return (f"{outcome.name} #{len(self.session.runs) + 1} "
                 f"({describe_controller(outcome.controller)})")
 
-    def show_outcome(self, outcome: program_run.RunOutcome, play: bool = True) -> None:
-        """Play ``outcome``'s animation from the start."""
-        self.outcome = outcome
-        self.playback = Playback.from_result(outcome.result, outcome.labels, outcome.markers)
-        timeline = self.query_one(Timeline)
-        duration = self.playback.duration
-        timeline.marks = tuple((m.time - self.playback.start) / duration
-                               for m in outcome.markers if duration > 0)
-        self.query_one(ProgramStage).set_run(outcome.result)
-        if outcome.program is None:
-            self.query_one(ProgramListing).current = None
-        if play:
-            self._play()
-        else:
-            self._show_frame()
-
     # --------------------------------------------------------------- commands
     @property
     def runner(self) -> program_run.Runner:
@@ -344,106 +366,6 @@ class ProgramScreen(Screen):
 
     def _completion_words(self, before: str) -> list[str]:
         return self.runner.completion_words(before)
-
-    def action_focus_command(self) -> None:
-        command_line = self.query_one(CommandLine)
-        if command_line.has_focus:
-            raise SkipAction()          # ':' and 'i' are typed into the command line
-        self.set_focus(command_line)    # at once, not call_later
-
-    @on(CommandLine.Submitted, "#program-command")
-    def _command_submitted(self, event: CommandLine.Submitted) -> None:
-        line = event.value.strip()
-        command_line = self.query_one(CommandLine)
-        if not line:
-            return
-        if self.running:
-            self._show_diagnostic(Text("A run is in progress: wait or press Esc to cancel it."))
-            return
-        self.history.add(line)
-        command_line.value = ""
-        self._clear_diagnostic()
-        self._log("command", line)
-        self._start("command")
-        self._command_worker(line, np.array(self.session.q), self.controller)
-
-    @on(CommandLine.CompletionOptions)
-    def _completion_options(self, event: CommandLine.CompletionOptions) -> None:
-        hint = self.query_one("#program-hint", Static)
-        if len(event.options) > 1:
-            hint.update("  ".join(event.options[:20]))
-            hint.add_class("-shown")
-        elif not event.options:
-            hint.update("no completion")
-            hint.add_class("-shown")
-        else:
-            hint.remove_class("-shown")
-
-    @work(thread=True, exclusive=True, group="program-run", exit_on_error=False)
-    def _command_worker(self, line: str, q0: np.ndarray, controller: ControllerConfig) -> None:
-        try:
-            outcome = self.runner.execute(line, q0, controller, progress=self._progress_from_thread,
-                                       cancel=self._cancelled)
-        except program_run.RunCancelled:
-            self.app.call_from_thread(self._run_cancelled)
-        except ProgramError as exc:
-            self.app.call_from_thread(self._command_failed, exc, line)
-        except ScaraError as exc:
-            self.app.call_from_thread(self._command_failed, exc, line)
-        except Exception as exc:  # noqa: BLE001 - shown to the user, never a traceback
-            self.app.call_from_thread(self._command_failed, exc, line)
-        else:
-            self.app.call_from_thread(self._command_finished, outcome)
-
-    def _command_failed(self, exc: Exception, line: str) -> None:
-        self._finish()
-        if isinstance(exc, ProgramError):
-            text = "\n".join(format_diagnostic(d, line) for d in exc.diagnostics)
-            self._log("error", exc.first.message)
-        elif isinstance(exc, ScaraError):
-            text = str(exc)
-            self._log("error", text)
-        else:
-            text = f"internal error: {type(exc).__name__}: {exc}"
-            self._log("error", text)
-        self._show_diagnostic(Text(text))
-        command_line = self.query_one(CommandLine)
-        self._failed_line = line
-        command_line.value = line
-        command_line.select_all()       # kept for editing; typing replaces it (arrows edit it)
-        command_line.focus()
-
-    @on(CommandLine.Changed, "#program-command")
-    def _command_edited(self, event: CommandLine.Changed) -> None:
-        if self._failed_line is not None and event.value != self._failed_line:
-            self._failed_line = None
-            self._clear_diagnostic()    # the error was about the old text
-
-    def _command_finished(self, outcome: program_run.CommandOutcome) -> None:
-        self._finish()
-        self._log_messages(outcome.messages)
-        if outcome.run is not None:
-            run = outcome.run
-            self.session.add_run(run.record(self._record_name(run)))
-            if run.final_q is not None:
-                self.session.set_q(run.final_q)
-            self.show_outcome(run, play=True)
-        elif outcome.replay and self.playback is not None:
-            self.playback.seek(self.playback.start)
-            self._play()
-        elif outcome.final_q is not None:
-            self.session.set_q(outcome.final_q)
-            self.query_one(ProgramStage).show_q(self.session.q)
-        self._update_status()
-
-    def _show_diagnostic(self, text: Text) -> None:
-        box = self.query_one("#program-diagnostic", Static)
-        box.update(text)
-        box.add_class("-shown")
-
-    def _clear_diagnostic(self) -> None:
-        self.query_one("#program-diagnostic", Static).remove_class("-shown")
-        self.query_one("#program-hint", Static).remove_class("-shown")
 
     def action_escape(self) -> None:
         if self.running:
@@ -465,136 +387,6 @@ class ProgramScreen(Screen):
         self._cancel.set()
         self.workers.cancel_group(self, "program-run")
         self._log("warning", "cancelling ...")
-
-    # --------------------------------------------------------------- playback
-    def _play(self) -> None:
-        if self.playback is None:
-            return
-        self.playback.play()
-        self._last_tick = time.monotonic()
-        if self.playback.playing:
-            self._timer.resume()
-        self._show_frame()
-
-    def _pause(self) -> None:
-        if self.playback is not None:
-            self.playback.pause()
-        self._timer.pause()
-        self._show_frame()
-
-    def _tick(self) -> None:
-        playback = self.playback
-        if playback is None or not playback.playing:
-            self._timer.pause()
-            return
-        now = time.monotonic()
-        elapsed = now - (self._last_tick or now)
-        self._last_tick = now
-        for marker in playback.tick(elapsed):
-            self._note_marker(marker)
-        if not playback.playing:
-            self._timer.pause()
-        self._show_frame()
-
-    def _note_marker(self, marker: Marker) -> None:
-        self._log(marker.kind if marker.kind in ("display", "print") else "event",
-                  marker.text, marker.line)
-
-    def action_toggle_play(self) -> None:
-        if self.playback is None:
-            self.notify("Nothing to play yet: r runs the program.", severity="warning")
-            return
-        if self.playback.playing:
-            self._pause()
-        else:
-            self._play()
-
-    def action_step(self, frames: int) -> None:
-        if self.playback is None:
-            return
-        self._timer.pause()
-        self.playback.step(frames)
-        self._show_frame()
-
-    def action_slower(self) -> None:
-        if self.playback is not None:
-            self.playback.slower()
-            self._update_status()
-
-    def action_faster(self) -> None:
-        if self.playback is not None:
-            self.playback.faster()
-            self._update_status()
-
-    def action_to_start(self) -> None:
-        if self.playback is not None:
-            self._timer.pause()
-            self.playback.to_start()
-            self._show_frame()
-
-    def action_to_end(self) -> None:
-        if self.playback is not None:
-            self._timer.pause()
-            self.playback.to_end()
-            self._show_frame()
-
-    def seek(self, time_s: float) -> None:
-        """Pause and show the run at ``time_s`` (s)."""
-        if self.playback is None:
-            return
-        self._pause()
-        self.playback.seek(time_s)
-        self._show_frame()
-
-    @on(Timeline.Scrubbed)
-    def _scrubbed(self, event: Timeline.Scrubbed) -> None:
-        if self.playback is None:
-            return
-        self._pause()
-        self.playback.seek_fraction(event.fraction)
-        self._show_frame()
-
-    @on(ProgramListing.LineSelected)
-    def _line_selected(self, event: ProgramListing.LineSelected) -> None:
-        if self.playback is None or self.outcome is None or self.outcome.program is None:
-            return
-        when = self.playback.first_time_of_line(event.line)
-        if when is None:
-            self.notify(f"Line {event.line} moves nothing.", timeout=3)
-            return
-        self.seek(when)
-
-    def _show_frame(self) -> None:
-        playback = self.playback
-        if playback is None:
-            self._update_status()
-            return
-        index = playback.index
-        self.query_one(ProgramStage).show_index(index, playback.trace_indices(index))
-        if self.outcome is not None and self.outcome.program is not None:
-            line = playback.line
-            self.query_one(ProgramListing).current = line if isinstance(line, int) else None
-        self.query_one(Timeline).fraction = playback.fraction
-        self._update_status()
-
-    def _show_idle(self) -> None:
-        self.query_one(ProgramStage).show_q(self.session.q)
-        self._update_status()
-
-    def _update_status(self) -> None:
-        status = self.query_one("#program-status", Static)
-        if self.running:
-            status.update(Text("running… Esc cancels", style="bold"), layout=False)
-            return
-        playback = self.playback
-        if playback is None:
-            program = self.session.program.name if self.session.program else "a program (o)"
-            status.update(Text(f"r runs {program}", style="dim"), layout=False)
-            return
-        glyph = (">" if playback.playing else "||") if self.session.ascii_mode else (
-            "▶" if playback.playing else "⏸")
-        status.update(Text(f"{glyph} {playback.time:6.2f}/{playback.end:.2f}s "
-                           f"x{format_speed(playback.speed)}"), layout=False)
 
     # ---------------------------------------------------------------- palette
     def action_controller(self) -> None:

@@ -18,7 +18,7 @@ from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
 from textual.markup import escape
-from textual.screen import ModalScreen, Screen
+from textual.screen import ModalScreen
 from textual.widgets import Footer, Header, OptionList, Static
 
 from scara_tui.engine import ScaraError
@@ -38,6 +38,7 @@ from scara_tui.teaching import (
     step_text,
     switch_hand,
 )
+from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.screens.dialogs import ConfirmScreen, PromptScreen, keep_key_order
 from scara_tui.tui.screens.merge_choice import MergeChoiceScreen
 from scara_tui.tui.widgets.jog_panel import JOG_KEYS, JogPanel
@@ -75,7 +76,7 @@ def _jog_bindings() -> list[Binding]:
     return bindings
 
 
-class TeachScreen(Screen):
+class TeachScreen(ScaraScreen):
     """Jog, record and manage taught points."""
 
     CSS_PATH = "teach.tcss"
@@ -119,10 +120,6 @@ class TeachScreen(Screen):
                 yield Static("", id="teach-message")
                 yield PointList(id="teach-points")
         yield Footer()
-
-    @property
-    def session(self):  # type: ignore[no-untyped-def]
-        return self.app.session  # type: ignore[attr-defined]
 
     async def on_key(self, event: events.Key) -> None:
         await keep_key_order(self, event)
@@ -191,7 +188,7 @@ class TeachScreen(Screen):
         assert self.points is not None
         return self.points.name + (" *" if self.points.book.modified else "")
 
-    def on_ascii_changed(self, ascii_mode: bool) -> None:
+    def ascii_mode_changed(self, ascii_mode: bool) -> None:
         view_set_ascii(self.query_one("#teach-view", WireframeView), ascii_mode)
         self.refresh_robot()
 

@@ -18,10 +18,10 @@ from textual import events, on
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Grid, Horizontal
-from textual.screen import Screen
 from textual.widgets import Button, Footer, Header, Input, Label, Static
 
 from scara_tui.graphics import Camera, CameraError, Overlays, preset
+from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.screens.dialogs import OrderedInput, keep_key_order
 from scara_tui.tui.widgets.robot_view import (
     make_view,
@@ -82,7 +82,7 @@ def parse_camera(texts: dict[str, str], base: Camera) -> Camera:
     return Camera.from_human(values["theta"], values["phi"], values["rho"], values["D"], base=base)
 
 
-class ViewScreen(Screen):
+class ViewScreen(ScaraScreen):
     """The 3-D view with the camera's numbers, presets, four views and overlay toggles."""
 
     CSS_PATH = "view.tcss"
@@ -132,10 +132,6 @@ class ViewScreen(Screen):
         yield Static("", id="view-message")
         yield Footer()
 
-    @property
-    def session(self):  # type: ignore[no-untyped-def]
-        return self.app.session  # type: ignore[attr-defined]
-
     async def on_key(self, event: events.Key) -> None:
         await keep_key_order(self, event)
 
@@ -172,7 +168,7 @@ class ViewScreen(Screen):
             for view in self.views:
                 show_last_run(view, self.session)
 
-    def on_ascii_changed(self, ascii_mode: bool) -> None:
+    def ascii_mode_changed(self, ascii_mode: bool) -> None:
         for view in self.views:
             view_set_ascii(view, ascii_mode)
         self._apply_overlays()

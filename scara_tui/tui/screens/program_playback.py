@@ -1,0 +1,187 @@
+"""PROGRAM's playback control: the animation of the last run, its keys, timeline and status.
+
+The animation is a :class:`scara_tui.runs.playback.Playback` on the screen's ``clock``
+(default :func:`time.monotonic`; tests hand a clock they move by hand), ticked by a timer at
+:data:`~scara_tui.runs.playback.FRAME_RATE` frames per second. :class:`PlaybackControls` is
+mixed into :class:`~scara_tui.tui.screens.program.ProgramScreen`; it holds no state of its own
+beyond ``playback``, ``outcome`` and the timer the screen sets up.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
+from rich.text import Text
+from textual.timer import Timer
+from textual.widgets import Static
+
+from scara_tui.runs import runner as program_run
+from scara_tui.runs.playback import Marker, Playback, format_speed
+from scara_tui.tui.widgets.listing import ProgramListing
+from scara_tui.tui.widgets.program_stage import ProgramStage
+from scara_tui.tui.widgets.timeline import Timeline
+
+if TYPE_CHECKING:
+    from scara_tui.tui.screens.base import ScaraScreen
+
+    _Base = ScaraScreen
+else:
+    _Base = object
+
+
+class PlaybackControls(_Base):
+    """Play, pause, step, seek and the status line of PROGRAM's animation."""
+
+    playback: Playback | None
+    outcome: program_run.RunOutcome | None
+    running: bool
+    clock: Callable[[], float]          # the playback's wall clock (set by the screen)
+    _timer: Timer
+
+    if TYPE_CHECKING:              # provided by ProgramScreen
+        def _log(self, kind: str, text: str, line: object = None) -> None: ...
+
+    def show_outcome(self, outcome: program_run.RunOutcome, play: bool = True) -> None:
+        """Play ``outcome``'s animation from the start."""
+        self.outcome = outcome
+        self.playback = Playback.from_result(outcome.result, outcome.labels, outcome.markers,
+                                             clock=self.clock)
+        timeline = self.query_one(Timeline)
+        duration = self.playback.duration
+        timeline.marks = tuple((m.time - self.playback.start) / duration
+                               for m in outcome.markers if duration > 0)
+        self.query_one(ProgramStage).set_run(outcome.result)
+        if outcome.program is None:
+            self.query_one(ProgramListing).current = None
+        if play:
+            self._play()
+        else:
+            self._show_frame()
+
+    # ------------------------------------------------------------------ play
+    def _play(self) -> None:
+        if self.playback is None:
+            return
+        self.playback.clock = self.clock
+        self.playback.play()
+        if self.playback.playing:
+            self._timer.resume()
+        self._show_frame()
+
+    def _pause(self) -> None:
+        if self.playback is not None:
+            self.playback.pause()
+        self._timer.pause()
+        self._show_frame()
+
+    def _tick(self) -> None:
+        playback = self.playback
+        if playback is None or not playback.playing:
+            self._timer.pause()
+            return
+        for marker in playback.tick():
+            self._note_marker(marker)
+        if not playback.playing:
+            self._timer.pause()
+        self._show_frame()
+
+    def _note_marker(self, marker: Marker) -> None:
+        self._log(marker.kind if marker.kind in ("display", "print") else "event",
+                  marker.text, marker.line)
+
+    # --------------------------------------------------------------- actions
+    def action_toggle_play(self) -> None:
+        if self.playback is None:
+            self.notify("Nothing to play yet: r runs the program.", severity="warning")
+            return
+        if self.playback.playing:
+            self._pause()
+        else:
+            self._play()
+
+    def action_step(self, frames: int) -> None:
+        if self.playback is None:
+            return
+        self._timer.pause()
+        self.playback.step(frames)
+        self._show_frame()
+
+    def action_slower(self) -> None:
+        if self.playback is not None:
+            self.playback.slower()
+            self._update_status()
+
+    def action_faster(self) -> None:
+        if self.playback is not None:
+            self.playback.faster()
+            self._update_status()
+
+    def action_to_start(self) -> None:
+        if self.playback is not None:
+            self._timer.pause()
+            self.playback.to_start()
+            self._show_frame()
+
+    def action_to_end(self) -> None:
+        if self.playback is not None:
+            self._timer.pause()
+            self.playback.to_end()
+            self._show_frame()
+
+    def seek(self, time_s: float) -> None:
+        """Pause and show the run at ``time_s`` (s)."""
+        if self.playback is None:
+            return
+        self._pause()
+        self.playback.seek(time_s)
+        self._show_frame()
+
+    def on_timeline_scrubbed(self, event: Timeline.Scrubbed) -> None:
+        if self.playback is None:
+            return
+        self._pause()
+        self.playback.seek_fraction(event.fraction)
+        self._show_frame()
+
+    def on_program_listing_line_selected(self, event: ProgramListing.LineSelected) -> None:
+        if self.playback is None or self.outcome is None or self.outcome.program is None:
+            return
+        when = self.playback.first_time_of_line(event.line)
+        if when is None:
+            self.notify(f"Line {event.line} moves nothing.", timeout=3)
+            return
+        self.seek(when)
+
+    # --------------------------------------------------------------- showing
+    def _show_frame(self) -> None:
+        playback = self.playback
+        if playback is None:
+            self._update_status()
+            return
+        index = playback.index
+        self.query_one(ProgramStage).show_index(index, playback.trace_indices(index))
+        if self.outcome is not None and self.outcome.program is not None:
+            line = playback.line
+            self.query_one(ProgramListing).current = line if isinstance(line, int) else None
+        self.query_one(Timeline).fraction = playback.fraction
+        self._update_status()
+
+    def _show_idle(self) -> None:
+        self.query_one(ProgramStage).show_q(self.session.q)
+        self._update_status()
+
+    def _update_status(self) -> None:
+        status = self.query_one("#program-status", Static)
+        if self.running:
+            status.update(Text("running… Esc cancels", style="bold"), layout=False)
+            return
+        playback = self.playback
+        if playback is None:
+            program = self.session.program.name if self.session.program else "a program (o)"
+            status.update(Text(f"r runs {program}", style="dim"), layout=False)
+            return
+        glyph = (">" if playback.playing else "||") if self.session.ascii_mode else (
+            "▶" if playback.playing else "⏸")
+        status.update(Text(f"{glyph} {playback.time:6.2f}/{playback.end:.2f}s "
+                           f"x{format_speed(playback.speed)}"), layout=False)
