@@ -175,7 +175,10 @@ def _run(args: argparse.Namespace, out: Output, err: Output) -> int:
         report["run"] = record_document(outcome.record(name), csv_name)
         _write(args.report, json_text(report))
     if args.csv:
-        _write(args.csv, evaluation.csv_text())
+        try:
+            evaluation.write_csv(args.csv)              # streamed block by block, atomically
+        except OSError as exc:
+            raise ArgumentProblem(f"cannot write {args.csv}: {exc.strerror or exc}") from None
     verdict = out.style("PASS", "green", "bold") if code == exitcodes.OK else out.style("FAIL", "red", "bold")
     reason = ""
     if failed:

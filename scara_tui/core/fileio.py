@@ -8,6 +8,8 @@
 * :func:`atomic_write_text` writes through a temporary file in the same folder and renames it
   over the target, so a crash leaves the old file or the new one, never a truncated one. It
   writes through symbolic links (keeping them) and writes devices and pipes directly.
+  :func:`atomic_write_chunks` does the same with text given in pieces (a large CSV is never
+  held whole).
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import os
 import re
 import stat
 import tempfile
+from collections.abc import Callable, Iterable
 from pathlib import Path
 
 try:
@@ -155,6 +158,67 @@ def _write_temporary(folder: Path, name: str, text: str, mode: int) -> str:
         _lock(fd)
         with os.fdopen(fd, "w", encoding="utf-8", newline="") as handle:
             handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+            os.chmod(tmp_name, mode)
+    except BaseException:
+        _unlink(tmp_name)
+        raise
+    return tmp_name
+
+
+def atomic_write_chunks(path: str | os.PathLike[str], chunks: Callable[[], Iterable[str]]) -> None:
+    """Write the pieces ``chunks()`` yields to ``path``, one after the other, as
+    :func:`atomic_write_text` writes one text: atomically for regular files (the same locked
+    temporary file beside the target, fsync, rename), through symbolic links, directly to
+    devices and pipes, keeping the file's permission bits.
+
+    Only one piece is held at a time, so writing adds the memory of the largest piece, not of
+    the whole text. ``chunks`` is called once, or once more (for a fresh iterable) if the
+    temporary vanished before the rename.
+
+    Raises
+    ------
+    OSError
+        As :func:`atomic_write_text`; an exception from ``chunks`` removes the temporary file
+        and leaves the target as it was.
+    """
+    try:
+        status = os.stat(path)
+    except FileNotFoundError:
+        status = None
+    if status is not None and not stat.S_ISREG(status.st_mode):
+        descriptor = os.open(path, os.O_WRONLY | getattr(os, "O_NONBLOCK", 0))
+        os.set_blocking(descriptor, True)
+        with os.fdopen(descriptor, "w", encoding="utf-8", newline="") as handle:
+            for piece in chunks():
+                handle.write(piece)
+        return
+    target = Path(os.path.realpath(path))
+    folder = target.parent
+    remove_stale_temporaries(folder, target.name)
+    for attempt in range(2):
+        tmp_name = _write_temporary_chunks(folder, target.name, chunks,
+                                           status.st_mode & 0o7777 if status is not None else _new_file_mode())
+        try:
+            os.replace(tmp_name, target)
+            break
+        except FileNotFoundError:
+            if attempt or not folder.is_dir():  # our temporary vanished: written again once
+                raise
+        except BaseException:
+            _unlink(tmp_name)
+            raise
+    _sync_folder(folder)
+
+
+def _write_temporary_chunks(folder: Path, name: str, chunks: Callable[[], Iterable[str]], mode: int) -> str:
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{name[:_TEMPORARY_NAME_CHARS]}.", suffix=".tmp", dir=folder)
+    try:
+        _lock(fd)
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as handle:
+            for piece in chunks():
+                handle.write(piece)
             handle.flush()
             os.fsync(handle.fileno())
             os.chmod(tmp_name, mode)

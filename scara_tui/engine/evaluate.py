@@ -7,16 +7,17 @@ its name says. :meth:`Evaluation.to_dict` converts to human units and names them
 
 from __future__ import annotations
 
-import io
 import os
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
-from scara_tui.core.fileio import atomic_write_text
+from scara_tui.core.fileio import atomic_write_chunks, atomic_write_text
 from scara_tui.core.json_text import json_text
-from scara_tui.core.units import DEG_PER_RAD, EFFORT_IDS, EFFORT_NAMES, JOINT_IDS, JOINT_SCALE, JOINT_UNITS, MM_PER_M
+from scara_tui.core.units import (DEG_PER_RAD, EFFORT_IDS, EFFORT_NAMES, JOINT_IDS, JOINT_SCALE, JOINT_UNITS, JOINTS,
+                                  MM_PER_M)
 from scara_tui.engine.kinematics import wrap_angle
 from scara_tui.engine.result import Event, SimulationResult
 
@@ -121,32 +122,110 @@ class Evaluation:
         """Write :meth:`to_json` atomically."""
         atomic_write_text(path, self.to_json())
 
-    def csv_text(self) -> str:
-        """The run's time series as CSV, one row per sample, units in the header."""
-        res = self.result
-        columns: list[tuple[str, NDArray[np.float64]]] = [("t_s", res.t), ("segment", res.segment.astype(float))]
-        for j in range(4):
-            name, unit, scale = JOINT_IDS[j], JOINT_UNITS[j], JOINT_SCALE[j]
-            effort, eunit = EFFORT_NAMES[j], EFFORT_IDS[j]
-            columns += [
-                (f"{name}_desired_{unit}", res.q_d[:, j] * scale), (f"{name}_{unit}", res.q[:, j] * scale),
-                (f"{name}_error_{unit}", res.error[:, j] * scale),
-                (f"{name}_rate_desired_{unit}_s", res.qd_d[:, j] * scale), (f"{name}_rate_{unit}_s", res.qd[:, j] * scale),
-                (f"{name}_{effort}_{eunit}", res.tau[:, j]),
-                (f"{name}_{effort}_commanded_{eunit}", res.commanded_effort[:, j]),
-            ]
-        for prefix, pose in (("desired_", res.x_d), ("", res.x)):
-            columns += [(f"{prefix}{axis}_mm", pose[:, i] * MM_PER_M) for i, axis in enumerate("xyz")]
-            columns.append((f"{prefix}roll_deg", pose[:, 3] * DEG_PER_RAD))
-        columns.append(("path_deviation_mm", path_deviation(res) * MM_PER_M))
-        table = np.column_stack([values for _, values in columns])
-        buffer = io.StringIO()
-        np.savetxt(buffer, table, fmt="%.9g", delimiter=",", header=",".join(n for n, _ in columns), comments="")
-        return buffer.getvalue()
+    def csv_chunks(self, rows: int | None = None) -> Iterator[str]:
+        """The run's time series as CSV text (:data:`CSV_COLUMNS`), in pieces: the header line,
+        then blocks of ``rows`` rows (default :data:`CSV_CHUNK_ROWS`), so that only one block is
+        ever formatted in memory. Joined, they are :meth:`csv_text`."""
+        return csv_chunks(self.result, CSV_CHUNK_ROWS if rows is None else rows)
 
-    def write_csv(self, path: str | os.PathLike[str]) -> None:
-        """Write :meth:`csv_text` atomically."""
-        atomic_write_text(path, self.csv_text())
+    def csv_text(self) -> str:
+        """The run's time series as one CSV text (:data:`CSV_COLUMNS`), one row per sample, units
+        in the header. For small runs: :meth:`write_csv` streams it to a file instead."""
+        return "".join(self.csv_chunks())
+
+    def write_csv(self, path: str | os.PathLike[str], rows: int | None = None) -> None:
+        """Write the CSV time series atomically, block by block (:meth:`csv_chunks`, ``rows`` a
+        block): the extra memory is one block's, whatever the run's length."""
+        atomic_write_chunks(path, lambda: self.csv_chunks(rows))
+
+
+@dataclass(frozen=True)
+class CsvColumn:
+    """One column of the CSV time series.
+
+    Attributes
+    ----------
+    name : str
+        Its header, unit included (``"theta1_desired_deg"``).
+    series : str
+        What it holds: an attribute of :class:`SimulationResult` (``"t"``, ``"segment"``,
+        ``"q_d"``, ``"q"``, ``"error"``, ``"qd_d"``, ``"qd"``, ``"tau"``, ``"commanded_effort"``,
+        ``"x_d"``, ``"x"``) or ``"path_deviation"`` (:func:`path_deviation`).
+    index : int or None
+        The column of an (N, 4) series (joint or pose axis); None for an (N,) series.
+    scale : float
+        Value in the file = SI value x scale (mm, degrees; efforts are written in N·m / N).
+    """
+
+    name: str
+    series: str
+    index: int | None = None
+    scale: float = 1.0
+
+
+def _csv_columns() -> tuple[CsvColumn, ...]:
+    columns = [CsvColumn("t_s", "t"), CsvColumn("segment", "segment")]
+    for j, joint in enumerate(JOINTS):
+        name, unit, scale = joint.ident, joint.unit, joint.scale
+        effort, eunit = joint.effort, joint.effort_ident
+        columns += [
+            CsvColumn(f"{name}_desired_{unit}", "q_d", j, scale), CsvColumn(f"{name}_{unit}", "q", j, scale),
+            CsvColumn(f"{name}_error_{unit}", "error", j, scale),
+            CsvColumn(f"{name}_rate_desired_{unit}_s", "qd_d", j, scale),
+            CsvColumn(f"{name}_rate_{unit}_s", "qd", j, scale),
+            CsvColumn(f"{name}_{effort}_{eunit}", "tau", j),
+            CsvColumn(f"{name}_{effort}_commanded_{eunit}", "commanded_effort", j),
+        ]
+    for prefix, series in (("desired_", "x_d"), ("", "x")):
+        columns += [CsvColumn(f"{prefix}{axis}_mm", series, i, MM_PER_M) for i, axis in enumerate("xyz")]
+        columns.append(CsvColumn(f"{prefix}roll_deg", series, 3, DEG_PER_RAD))
+    columns.append(CsvColumn("path_deviation_mm", "path_deviation", None, MM_PER_M))
+    return tuple(columns)
+
+
+#: The columns of the CSV time series, in file order: ``t_s``, ``segment``, per joint (from
+#: :data:`scara_tui.core.units.JOINTS`) desired and actual position, error, desired and actual
+#: rate, applied and commanded effort, then the desired and actual tool pose and
+#: ``path_deviation_mm``. The one definition the writer (:func:`csv_chunks`) and the reader
+#: (:mod:`scara_tui.runs.saved`) share; docs/headless.md lists them.
+CSV_COLUMNS: tuple[CsvColumn, ...] = _csv_columns()
+#: The CSV's header line (without its newline).
+CSV_HEADER = ",".join(column.name for column in CSV_COLUMNS)
+#: How every value is written: 9 significant digits (round trip within 5e-9 relative).
+CSV_FORMAT = "%.9g"
+#: Rows formatted at a time by :func:`csv_chunks`: a block takes about 2.7 kB per row while it
+#: is formatted (0.7 MB), and larger blocks write no faster (the %.9g formatting dominates).
+CSV_CHUNK_ROWS = 250
+
+
+def _chunk_series(result: SimulationResult, rows: slice) -> dict[str, NDArray[np.float64]]:
+    """The series :data:`CSV_COLUMNS` name, for the samples ``rows`` only (SI units)."""
+    q_d, q, x_d, x = result.q_d[rows], result.q[rows], result.x_d[rows], result.x[rows]
+    return {"t": result.t[rows], "segment": result.segment[rows].astype(float), "q_d": q_d, "q": q,
+            "error": q_d - q, "qd_d": result.qd_d[rows], "qd": result.qd[rows], "tau": result.tau[rows],
+            "commanded_effort": result.commanded_effort[rows], "x_d": x_d, "x": x,
+            "path_deviation": np.linalg.norm(x[:, :3] - x_d[:, :3], axis=1)}
+
+
+def csv_chunks(result: SimulationResult, rows: int = CSV_CHUNK_ROWS) -> Iterator[str]:
+    """``result``'s time series as CSV text in pieces: the header line (:data:`CSV_HEADER`), then
+    blocks of at most ``rows`` rows, each value in :data:`CSV_FORMAT`, comma-separated, every
+    line ending in a newline."""
+    if rows < 1:
+        raise ValueError(f"rows must be at least 1, got {rows!r}")
+    yield CSV_HEADER + "\n"
+    width = len(CSV_COLUMNS)
+    line = ",".join([CSV_FORMAT] * width) + "\n"
+    total = result.t.size
+    for start in range(0, total, rows):
+        part = slice(start, min(start + rows, total))
+        series = _chunk_series(result, part)
+        table = np.empty((part.stop - part.start, width))
+        for k, column in enumerate(CSV_COLUMNS):
+            values = series[column.series]
+            table[:, k] = (values if column.index is None else values[:, column.index]) * column.scale
+        del series
+        yield (line * table.shape[0]) % tuple(table.ravel().tolist())
 
 
 def path_deviation(result: SimulationResult) -> NDArray[np.float64]:

@@ -3,7 +3,7 @@
 
 A saved run is two files in the workspace's ``results/`` folder::
 
-    results/demo_1_ideal.csv    the time series (Evaluation.csv_text: mm, degrees, N·m, N)
+    results/demo_1_ideal.csv    the time series (Evaluation.write_csv: mm, degrees, N·m, N)
     results/demo_1_ideal.json   the evaluation (schema scara-tui/evaluation/1) plus the
                                 record: "run": {"name", "program", "csv", "segment_lines",
                                 "warnings", "via_points_mm", "via_point_names",
@@ -86,7 +86,7 @@ def export_run(record: RunRecord, folder: Path, stem: str | None = None) -> tupl
     folder.mkdir(parents=True, exist_ok=True)
     stem = free_stem(folder, stem or export_stem(record.name), (".csv", ".json"))
     csv_path, json_path = folder / f"{stem}.csv", folder / f"{stem}.json"
-    atomic_write_text(csv_path, record.evaluation.csv_text())
+    record.evaluation.write_csv(csv_path)
     document = record.evaluation.to_dict()
     document["run"] = record_document(record, csv_path.name)
     atomic_write_text(json_path, json_text(document))
