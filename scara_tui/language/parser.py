@@ -32,7 +32,8 @@ from scara_tui.language.diagnostics import Diagnostic, Failure, ProgramError, cl
 from scara_tui.language.lexer import tokenize
 from scara_tui.language.tokens import AXES, FUNCTIONS, RESERVED, STATEMENTS, Kind, Token
 
-#: Deepest nesting of parentheses, signs, powers and calls in one expression, and of FOR loops.
+#: Deepest nesting in one expression -- of parentheses, signs, powers, calls, hands (/L /R),
+#: coordinate replacements (:Z(...)) and point arithmetic alike -- and of FOR loops.
 MAX_EXPRESSION_DEPTH = 60
 MAX_LOOP_DEPTH = 16
 #: Most operands (numbers, names, HERE, calls) in one expression, counting those inside its
@@ -97,6 +98,10 @@ class _Parser:
         self.diags = list(diags)
         self.depth = 0
         self.operands = 0
+        # The height of each node built in the current top-level expression, by id (with the
+        # node, which keeps the id its own): how deep evaluating it recurses. Postfixes build their nodes in a loop, so the
+        # parser's own depth does not see them; the height does.
+        self.heights: dict[int, tuple[ast.Expr, int]] = {}
 
     # ------------------------------------------------------------ utilities
     @property
@@ -345,6 +350,7 @@ class _Parser:
     def expression(self) -> ast.Expr:
         if self.depth == 0:
             self.operands = 0
+            self.heights.clear()
         with self._nested(self.tok, "split it with a variable"):
             return self._additive()
 
@@ -354,21 +360,21 @@ class _Parser:
         left = self._term()
         while self.tok.kind is Kind.OP and self.tok.text in "+-":
             op = self.advance()
-            left = ast.Binary(op.line, op.column, op.text, left, self._term())
+            left = self._built(op, ast.Binary(op.line, op.column, op.text, left, self._term()))
         return left
 
     def _term(self) -> ast.Expr:
         left = self._unary()
         while (self.tok.kind is Kind.OP and self.tok.text in "*/") or self.is_word("MOD"):
             op = self.advance()
-            left = ast.Binary(op.line, op.column, op.upper, left, self._unary())
+            left = self._built(op, ast.Binary(op.line, op.column, op.upper, left, self._unary()))
         return left
 
     def _unary(self) -> ast.Expr:
         if self.tok.kind is Kind.OP and self.tok.text in "+-":
             op = self.advance()
             with self._nested(op):
-                return ast.Unary(op.line, op.column, op.text, self._unary())
+                return self._built(op, ast.Unary(op.line, op.column, op.text, self._unary()))
         return self._power()
 
     def _power(self) -> ast.Expr:
@@ -376,7 +382,7 @@ class _Parser:
         if self.is_op("^"):
             op = self.advance()
             with self._nested(op):
-                return ast.Binary(op.line, op.column, "^", base, self._unary())
+                return self._built(op, ast.Binary(op.line, op.column, "^", base, self._unary()))
         return base
 
     @contextmanager
@@ -391,12 +397,40 @@ class _Parser:
         finally:
             self.depth -= 1
 
+    def _built(self, at: Token, node: ast.Expr) -> ast.Expr:
+        """``node``, just built, with its height recorded; refused at ``at`` when evaluating it
+        would nest deeper than :data:`MAX_EXPRESSION_DEPTH`.
+
+        A node's height is one more than its tallest child's, but for the left operand of a
+        binary operator: a left-associative chain (``1 + 2 + 3``) is evaluated in a loop
+        (:func:`~scara_tui.language.expressions.evaluate`), so it adds no depth.
+        """
+        height = self._height
+        if isinstance(node, ast.Binary):
+            tall = max(height(node.left), 1 + height(node.right))
+        elif isinstance(node, (ast.Unary, ast.WithHand)):
+            tall = 1 + height(node.operand)
+        elif isinstance(node, ast.SetCoordinate):
+            tall = 1 + max(height(node.operand), height(node.value))
+        else:  # ast.Call
+            tall = 1 + max((height(arg) for arg in node.args), default=0)  # type: ignore[attr-defined]
+        if tall > MAX_EXPRESSION_DEPTH:
+            raise self.fail(at, f"expression nested more than {MAX_EXPRESSION_DEPTH} deep",
+                            "split it with a variable")
+        self.heights[id(node)] = (node, tall)
+        return node
+
+    def _height(self, node: ast.Expr) -> int:
+        """The recorded height of ``node`` (1 for a leaf: a number, a name, HERE)."""
+        entry = self.heights.get(id(node))
+        return entry[1] if entry is not None and entry[0] is node else 1
+
     def _postfix(self) -> ast.Expr:
         node = self._primary()
         while True:
             if self.tok.kind is Kind.HAND:
                 hand = self.advance()
-                node = ast.WithHand(hand.line, hand.column, node, str(hand.value))
+                node = self._built(hand, ast.WithHand(hand.line, hand.column, node, str(hand.value)))
             elif self.is_op(":"):
                 colon = self.advance()
                 axis = self.tok
@@ -407,7 +441,7 @@ class _Parser:
                 self.expect_op("(", f"after :{axis.text}")
                 value = self.expression()
                 self.expect_op(")", f"to close :{axis.text}(")
-                node = ast.SetCoordinate(colon.line, colon.column, node, axis.upper, value)
+                node = self._built(colon, ast.SetCoordinate(colon.line, colon.column, node, axis.upper, value))
             else:
                 return node
 
@@ -464,4 +498,4 @@ class _Parser:
             signature = _FUNCTION_SIGNATURES.get(name, f"{name}(value)")
             raise self.fail(tok, f"{name} takes {wanted} argument(s), got {len(args)}",
                             f"write {signature}", length=len(tok.text))
-        return ast.Call(tok.line, tok.column, name, tuple(args))
+        return self._built(tok, ast.Call(tok.line, tok.column, name, tuple(args)))
