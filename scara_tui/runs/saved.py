@@ -17,8 +17,8 @@ them with another controller.
 from __future__ import annotations
 
 import csv
-import io
 import json
+import warnings
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -28,20 +28,14 @@ import numpy as np
 from scara_tui.core.errors import ScaraError
 from scara_tui.core.fileio import atomic_write_text
 from scara_tui.core.json_text import json_text
-from scara_tui.core.units import joints_from_human, pose_from_human
 from scara_tui.engine.control import ControllerConfig
+from scara_tui.engine.evaluate import CSV_COLUMNS
 from scara_tui.engine.evaluate import SCHEMA as EVALUATION_SCHEMA
 from scara_tui.engine.evaluate import evaluate
 from scara_tui.engine.result import Event, SimulationResult
 from scara_tui.language.diagnostics import Diagnostic
 from scara_tui.runs.evaluation_view import export_stem
 from scara_tui.runs.record import RunRecord, RunStart
-
-_NAMES = ("theta1", "theta2", "d3", "theta4")
-_UNITS = ("deg", "deg", "mm", "deg")
-_EFFORT = ("torque_nm", "torque_nm", "force_n", "torque_nm")
-_EFFORT_COMMANDED = ("torque_commanded_nm", "torque_commanded_nm", "force_commanded_n", "torque_commanded_nm")
-
 
 def free_stem(folder: Path, stem: str, suffixes: tuple[str, ...]) -> str:
     """``stem``, or ``stem-2``, ``stem-3``... so that no ``stem<suffix>`` file exists yet."""
@@ -184,28 +178,40 @@ def _events(items: Any) -> tuple[Event, ...]:
     return tuple(sorted(events, key=lambda e: e.time))
 
 
-def _columns(text: str, name: str) -> dict[str, np.ndarray]:
-    reader = csv.reader(io.StringIO(text))
-    try:
-        header = next(reader)
-    except StopIteration:
-        raise ScaraError(f"{name}: the CSV file is empty") from None
-    try:
-        table = np.array([[float(v) for v in row] for row in reader if row], dtype=float)
-    except ValueError:
-        raise ScaraError(f"{name}: the CSV file holds something that is not a number") from None
-    if table.ndim != 2 or table.shape[1] != len(header) or table.shape[0] < 2:
+def _columns(path: Path) -> dict[str, np.ndarray]:
+    """The CSV time series at ``path``, column by column (named by its header), read without
+    holding the text: numpy parses the rows straight into one table."""
+    name = path.name
+    with open(path, encoding="utf-8", newline="") as handle:
+        header = next(csv.reader([handle.readline()]), None)
+        if not header:
+            raise ScaraError(f"{name}: the CSV file is empty")
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")              # numpy warns about a file without rows
+                table = np.loadtxt(handle, delimiter=",", dtype=float, ndmin=2, comments=None)
+        except ValueError:                                   # also text that is not UTF-8
+            raise ScaraError(f"{name}: the CSV file holds something that is not a number") from None
+    if table.shape[1] != len(header) or table.shape[0] < 2:
         raise ScaraError(f"{name}: the CSV file has no time series")
     return {column: table[:, i] for i, column in enumerate(header)}
+
+
+def _series(columns: dict[str, np.ndarray], series: str) -> np.ndarray:
+    """A SimulationResult series (SI units) from its CSV columns (:data:`CSV_COLUMNS`): shape
+    (N,) or (N, 4). Raises KeyError naming the first column the file lacks."""
+    parts = [c for c in CSV_COLUMNS if c.series == series]
+    values = [columns[c.name] / c.scale for c in parts]
+    return values[0] if parts[0].index is None else np.column_stack(values)
 
 
 def _commanded_effort(columns: dict[str, np.ndarray]) -> np.ndarray | None:
     """The commanded (before clipping) effort columns, shape (N, 4); None in files from before
     they were written (the applied effort then stands for it)."""
-    names = [f"{n}_{e}" for n, e in zip(_NAMES, _EFFORT_COMMANDED)]
-    if not all(name in columns for name in names):
+    try:
+        return _series(columns, "commanded_effort")
+    except KeyError:
         return None
-    return np.column_stack([columns[name] for name in names])
 
 
 def _robot(robot: Any, payload_kg: Any) -> Any:
@@ -242,20 +248,13 @@ def load_run(json_path: Path, workspace: Any) -> RunRecord | None:
     csv_name = meta.get("csv") or Path(json_path).with_suffix(".csv").name
     csv_path = workspace.resolve((Path(json_path).parent / csv_name).relative_to(workspace.folder))
     try:
-        columns = _columns(csv_path.read_text(encoding="utf-8"), csv_path.name)
+        columns = _columns(csv_path)
     except OSError:
         raise ScaraError(f"{Path(json_path).name}: its time series {csv_path.name} cannot be read") from None
     try:
-        t = columns["t_s"]
-        stack = lambda fmt: np.column_stack([columns[fmt.format(n=n, u=u)] for n, u in zip(_NAMES, _UNITS)])  # noqa: E731
-        q_d = joints_from_human(stack("{n}_desired_{u}"))
-        q = joints_from_human(stack("{n}_{u}"))
-        qd_d = joints_from_human(stack("{n}_rate_desired_{u}_s"))
-        qd = joints_from_human(stack("{n}_rate_{u}_s"))
-        tau = np.column_stack([columns[f"{n}_{e}"] for n, e in zip(_NAMES, _EFFORT)])
-        x_d = pose_from_human(np.column_stack([columns[f"desired_{a}"] for a in ("x_mm", "y_mm", "z_mm", "roll_deg")]))
-        x = pose_from_human(np.column_stack([columns[a] for a in ("x_mm", "y_mm", "z_mm", "roll_deg")]))
-        segment = columns["segment"].astype(np.int64)
+        t, q_d, q, qd_d, qd, tau, x_d, x = (_series(columns, s) for s in ("t", "q_d", "q", "qd_d", "qd", "tau",
+                                                                            "x_d", "x"))
+        segment = _series(columns, "segment").astype(np.int64)
     except KeyError as exc:
         raise ScaraError(f"{csv_path.name}: column {exc.args[0]} is missing") from None
     dt = float(document.get("dt_s") or (t[1] - t[0]))
