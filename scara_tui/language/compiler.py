@@ -10,6 +10,7 @@ becomes a diagnostic at the statement's line, with a hint from :mod:`scara_tui.l
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,6 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from scara_tui.core.errors import ScaraError
+from scara_tui.core.paths import PathOutside, resolve_inside
 from scara_tui.engine.errors import PlanningError, UnreachableError
 from scara_tui.engine.robot import Robot
 from scara_tui.engine.trajectory import Trajectory, concatenate, dwell, joint_move, jump_move, linear_path
@@ -408,17 +410,17 @@ class Compilation:
         if folder is None:
             raise self.fail(st, "POINTS needs a program folder; this program has none",
                             "run the program from a file in its workspace")
-        relative = Path(st.path)
-        if not st.path or relative.is_absolute() or ".." in relative.parts:
-            raise self.fail(st, f"POINTS \"{st.path}\": name a file inside the program's folder "
-                                f"(no absolute path, no '..')")
-        path = (folder / relative).resolve()
-        if path != folder and folder not in path.parents:
-            raise self.fail(st, f"POINTS \"{st.path}\" leads outside the program's folder")
+        if not st.path:
+            raise self.fail(st, 'POINTS "": name a file inside the program\'s folder', length=6)
+        try:
+            path = resolve_inside(folder, st.path)
+        except PathOutside as exc:
+            raise self.fail(st, f"POINTS: {exc}", length=6) from None
         try:
             loaded = load_points(path)
         except ScaraError as exc:
-            hint = "check the file name (it is relative to the program's folder)" if not path.exists() else None
+            # os.path.exists, not Path.exists: it answers False for any name the system refuses
+            hint = None if os.path.exists(path) else "check the file name (it is relative to the program's folder)"
             raise self.fail(st, f"POINTS: {exc}", hint, length=6) from None
         self.state.replace_file_points(loaded, st.path)
 
