@@ -3,12 +3,13 @@
 Nothing is ever lost: saves are atomic; leaving a file or quitting with unsaved changes asks;
 while the buffer is dirty it is autosaved every few seconds (and on SIGHUP/SIGTERM) to a
 recovery file that is offered back the next time the file is opened, and removed after a
-clean save.
+clean save (:mod:`scara_tui.tui.screens.editor_recovery`). The find bar and go-to-line are in
+:mod:`scara_tui.tui.screens.editor_find`; F8's check runs in a thread worker that posts
+:class:`~scara_tui.tui.messages.CheckFinished`.
 """
 
 from __future__ import annotations
 
-import asyncio
 from pathlib import Path
 from typing import Iterable
 
@@ -19,35 +20,31 @@ from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
 from textual.widgets import Footer, Header, Input, Label, Static, TextArea
-from textual.widgets.text_area import Selection
 
 from scara_tui.core.errors import ScaraError
 from scara_tui.core.fileio import atomic_write_text
-from scara_tui.core.text import position_after, split_lines
 from scara_tui.language.diagnostics import Diagnostic
 from scara_tui.runs.check import check_text
 from scara_tui.tui.messages import CheckFinished, RunProgram
 from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.screens.dialogs import ConfirmScreen, PromptScreen
+from scara_tui.tui.screens.editor_find import FindControls
+from scara_tui.tui.screens.editor_recovery import RecoveryControls
 from scara_tui.tui.screens.save_changes import SaveChangesScreen
 from scara_tui.tui.widgets.diagnostics_list import DiagnosticsList
 from scara_tui.tui.widgets.program_editor import Mark, ProgramTextArea
 from scara_tui.workspace.files import check_name, plain_reason, read_text
 from scara_tui.workspace.folder import Workspace
 from scara_tui.workspace.recovery import (
-    AUTOSAVE_SECONDS,
     Autosaver,
     RecoveryStore,
-    install_signal_handlers,
-    register_flusher,
     text_digest,
-    uninstall_signal_handlers,
-    unregister_flusher,
 )
 
 
-class EditorScreen(ScaraScreen):
-    """The editor of the workspace's programs and text files."""
+class EditorScreen(FindControls, RecoveryControls, ScaraScreen):
+    """The editor of the workspace's programs and text files (find bar: :class:`FindControls`,
+    recovery files: :class:`RecoveryControls`)."""
 
     CSS_PATH = "editor.tcss"
     AUTO_FOCUS = "#edit-text"
@@ -102,34 +99,12 @@ class EditorScreen(ScaraScreen):
 
     def on_mount(self) -> None:
         self.text_area.cursor_blink = False
-        self._store = RecoveryStore(self.session.workspace.folder)
-        self._autosaver = Autosaver(self._store, lambda: self.relative, lambda: self.text_area.text,
-                                    lambda: self.dirty, lambda: self.base_digest)
-        register_flusher(self._autosaver.flush)
-        install_signal_handlers(on_terminate=self._terminate_requested)
-        self.set_interval(AUTOSAVE_SECONDS, self._autosave)
+        self._start_recovery()
         if self.session.program is not None:
             self._load(Path(self.session.program))
         else:
             self._update_status()
-        others = [r.relative for r in self._store.pending() if r.relative != self.relative]
-        if others:
-            self.notify(f"Unsaved work was recovered for {', '.join(others)}: open it here "
-                        "(FILES, F6, marks it with !) to restore it.", severity="warning", timeout=12)
-
-    def on_unmount(self) -> None:
-        if self._autosaver is not None:
-            self._autosaver.flush()
-            unregister_flusher(self._autosaver.flush)
-        uninstall_signal_handlers()
-
-    def _terminate_requested(self) -> None:
-        """SIGTERM (after the recovery flush): exit cleanly so the terminal is restored."""
-        try:
-            loop = asyncio.get_running_loop()
-        except RuntimeError:
-            raise SystemExit(143) from None
-        loop.call_soon_threadsafe(lambda: self.app.exit(return_code=143))
+        self._tell_other_recoveries()
 
     def on_screen_resume(self) -> None:
         wanted = self.session.program
@@ -230,37 +205,6 @@ class EditorScreen(ScaraScreen):
         self.call_after_refresh(self._offer_recovery)
         self._update_status()
 
-    def _offer_recovery(self) -> None:
-        if self._store is None or self.relative is None:
-            return
-        recovery = self._store.load(self.relative)
-        if recovery is None:
-            return
-        if recovery.text == self.saved_text:
-            self._store.discard(self.relative)
-            return
-        changed = (recovery.base_digest is not None and recovery.base_digest != self.base_digest)
-        lines = len(split_lines(recovery.text))
-        question = (f"Unsaved changes to {self.relative} from {recovery.describe_age()} were "
-                    f"recovered ({lines} lines): the editor was closed without saving them "
-                    "(a crash, a kill, a lost connection, or quitting without saving).")
-        if changed:
-            question += "\nThe file on disk has changed since then."
-        question += "\nRestore the recovered text?"
-
-        def answered(yes: bool | None) -> None:
-            if yes:
-                area = self.text_area
-                area.replace(recovery.text, (0, 0), area.document.end)
-                area.move_cursor((0, 0))
-                self.notify(f"Restored the recovered text of {self.relative}; "
-                            "Ctrl+S saves it, Ctrl+Z returns to the file's text.")
-            else:
-                self._store.discard(recovery.relative)  # type: ignore[union-attr]
-            self._update_status()
-
-        self.app.push_screen(ConfirmScreen(question, yes="Restore", no="Discard it"), answered)
-
     # ------------------------------------------------------------------ save
     def action_save(self) -> None:
         if self.path is None:
@@ -352,15 +296,6 @@ class EditorScreen(ScaraScreen):
         self.app.push_screen(ConfirmScreen(f"Throw away the changes to {self.relative} and "
                                            "reload the saved file?", yes="Revert", no="Keep"),
                              answered)
-
-    def _autosave(self) -> None:
-        if self._autosaver is None:
-            return
-        self._autosaver.maybe_save()
-        if self._autosaver.last_error is not None and not self._autosave_warned:
-            self._autosave_warned = True
-            self.notify(f"cannot write the recovery file: {plain_reason(self._autosaver.last_error)}",
-                        severity="warning", timeout=8)
 
     # ----------------------------------------------------------------- check
     def action_check(self) -> None:
@@ -459,74 +394,6 @@ class EditorScreen(ScaraScreen):
         assert self.path is not None
         self.post_message(RunProgram(self.path))
 
-    # ------------------------------------------------------------------ find
-    def action_find(self) -> None:
-        bar = self.query_one("#edit-find")
-        bar.remove_class("-hidden")
-        field = self.query_one("#edit-find-input", Input)
-        selected = self.text_area.selected_text
-        if selected and "\n" not in selected:
-            field.value = selected
-        field.focus()
-
-    def on_input_submitted(self, event: Input.Submitted) -> None:
-        if event.input.id == "edit-find-input":
-            event.stop()
-            self.last_query = event.value
-            self.find_next(self.last_query)
-
-    def action_find_next(self) -> None:
-        if not self.last_query:
-            self.action_find()
-            return
-        self.find_next(self.last_query)
-
-    def find_next(self, query: str) -> bool:
-        """Select the next match of ``query`` (case-insensitive) after the cursor, wrapping."""
-        if not query:
-            return False
-        area = self.text_area
-        text = area.text
-        lower = text.lower()
-        needle = query.lower()
-        row, column = area.selection.end
-        offset = _offset_of(area.document.lines, area.document.newline, row, column)
-        index = lower.find(needle, offset)
-        wrapped = False
-        if index < 0:
-            index = lower.find(needle)
-            wrapped = True
-        if index < 0:
-            self.notify(f"'{query}' not found", severity="warning")
-            return False
-        start = _location_of(text, index)
-        end = _location_of(text, index + len(needle))
-        area.selection = Selection(start, end)
-        area.scroll_cursor_visible(center=True)
-        if wrapped:
-            self.notify("Search wrapped to the top")
-        return True
-
-    def action_close_panels(self) -> None:
-        self.query_one("#edit-find").add_class("-hidden")
-        self.text_area.focus()
-
-    def action_goto_line(self) -> None:
-        def answered(value: str | None) -> None:
-            if value is None:
-                return
-            try:
-                line = int(value)
-            except ValueError:
-                self.notify(f"'{value}' is not a line number", severity="error")
-                return
-            area = self.text_area
-            row = max(0, min(line - 1, area.document.line_count - 1))
-            area.move_cursor((row, 0), center=True)
-            area.focus()
-
-        self.app.push_screen(PromptScreen("Go to line:"), answered)
-
     def action_open_files(self) -> None:
         self.action_leave("files")
 
@@ -617,14 +484,3 @@ class EditorScreen(ScaraScreen):
             self.open_file(path)
 
         self.app.push_screen(PromptScreen("Name of the new program:", "", "e.g. pick.prg"), answered)
-
-
-def _offset_of(lines: list[str], newline: str, row: int, column: int) -> int:
-    """The index in ``newline.join(lines)`` (the text area's text) of 0-based (row, column)."""
-    return sum(len(line) + len(newline) for line in lines[:row]) + column
-
-
-def _location_of(text: str, offset: int) -> tuple[int, int]:
-    """The 0-based (row, column) of ``text[offset]``, rows split as the language splits lines."""
-    line, column = position_after(text[:offset])
-    return line - 1, column - 1

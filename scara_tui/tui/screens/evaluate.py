@@ -1,27 +1,23 @@
 """EVALUATE: the results of a simulated run (seed §6.3) — joint space (Fig. 11), world
 coordinates (Fig. 12), a summary with every warning and limit hit, and a comparison with the
-same program run under a changed controller model.
+same program run under a changed controller model (:mod:`~scara_tui.tui.screens.evaluate_compare`,
+a thread worker that posts messages); export to results/ in
+:mod:`~scara_tui.tui.screens.evaluate_export`.
 """
 
 from __future__ import annotations
 
-import asyncio
 import re
 from pathlib import Path
 from typing import Iterable
 
-import numpy as np
 from rich.text import Text
-from textual import work
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Grid, Horizontal, Vertical
 from textual.widgets import ContentSwitcher, Footer, Header, ProgressBar, Static
 
 from scara_tui.core.errors import ScaraError
-from scara_tui.core.fileio import atomic_write_text
-from scara_tui.engine.control import ControllerConfig
-from scara_tui.runs.describe import describe_controller
 from scara_tui.runs.evaluation_view import (
     QUANTITIES,
     RunView,
@@ -36,22 +32,18 @@ from scara_tui.runs.evaluation_view import (
     run_view,
 )
 from scara_tui.runs.record import RunRecord
-from scara_tui.runs.runner import Runner
-from scara_tui.runs.saved import export_run, free_stem, load_run
-from scara_tui.tui.messages import ComparisonFailed, ComparisonFinished, RunProgress
+from scara_tui.runs.saved import load_run
 from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.screens.dialogs import PromptScreen
+from scara_tui.tui.screens.evaluate_compare import ComparisonControls
+from scara_tui.tui.screens.evaluate_export import SCREENSHOT_SETTLE_S, ExportControls
 from scara_tui.tui.screens.picker import RunPickerScreen
 from scara_tui.tui.widgets.plots import EvaluationPlot
 from scara_tui.tui.widgets.summary_table import EventsTable, SummaryTable
-from scara_tui.workspace.files import plain_reason
-from scara_tui.workspace.folder import Workspace
 
 VIEWS = ("joints", "world", "summary")
 #: Joint view layouts: one plot; the four joints of one quantity; the four quantities of one joint.
 LAYOUTS = ("single", "joints", "quantities")
-#: Seconds to wait after switching views before an SVG screenshot (a few frames).
-SCREENSHOT_SETTLE_S = 0.25
 
 
 def load_saved_run(path: Path, workspace) -> RunRecord | None:
@@ -83,8 +75,9 @@ def run_labels(a: str, b: str | None) -> tuple[str, str]:
     return label_a, f"{match_b['program']} ({match_b['controller']}){match_b['rest']}"
 
 
-class EvaluateScreen(ScaraScreen):
-    """Plots and tables of the session's runs."""
+class EvaluateScreen(ComparisonControls, ExportControls, ScaraScreen):
+    """Plots and tables of the session's runs (the rerun with a changed controller:
+    :class:`ComparisonControls`; export: :class:`ExportControls`)."""
 
     CSS_PATH = "evaluate.tcss"
     BINDINGS = [
@@ -405,119 +398,6 @@ class EvaluateScreen(ScaraScreen):
         self.window = None
         self.refresh_all()
 
-    def action_compare_controller(self) -> None:
-        """Run the same program again with a changed controller model, then compare."""
-        record = self.session.runs[self.run_index] if self.run_index is not None else None
-        if record is None:
-            self.notify("No run to compare: run a program in PROGRAM (F4) first.", severity="warning")
-            return
-        if record.program is None or not Path(record.program).is_file():
-            self.notify("This run has no program file to run again.", severity="warning")
-            return
-        if self.running:
-            self.notify("A comparison run is in progress.", severity="warning")
-            return
-        from scara_tui.tui.screens.controller_settings import ControllerSettingsScreen
-
-        def chosen(config) -> None:
-            if config is not None:
-                self.compare_with_controller(config)
-
-        self.app.push_screen(ControllerSettingsScreen(record.result.controller), chosen)
-
-    def compare_with_controller(self, config) -> None:
-        """Start the comparison run of the current run's program with controller ``config``."""
-        record = self.session.runs[self.run_index]  # type: ignore[index]
-        self.running = True
-        self.add_class("-running")
-        self.query_one(ProgressBar).update(total=1.0, progress=0.0)
-        self._update_status()
-        q0 = np.array(record.start.q) if record.start is not None else np.array(record.result.q[0])
-        self._comparison += 1
-        self._comparison_worker(self._comparison, self.session.workspace, Path(record.program), q0, config)
-
-    @work(thread=True, exclusive=True, group="evaluate-compare")
-    def _comparison_worker(self, run: int, workspace: Workspace, program: Path, q0: np.ndarray,
-                           config: ControllerConfig) -> None:
-        """Run ``program`` again (in a thread); posts progress and the outcome (no DOM access here)."""
-        def progress(fraction: float) -> None:
-            self.post_message(RunProgress(run, fraction))
-
-        try:
-            outcome = Runner(workspace).run_program(program, q0, config, progress=progress)
-        except ScaraError as exc:
-            self.post_message(ComparisonFailed(run, str(exc)))
-            return
-        except Exception as exc:  # noqa: BLE001 - a bug must not kill the screen
-            self.post_message(ComparisonFailed(run, f"internal error: {type(exc).__name__}: {exc}"))
-            return
-        self.post_message(ComparisonFinished(run, outcome))
-
-    def on_run_progress(self, message: RunProgress) -> None:
-        if message.run == self._comparison and self.running:
-            self.query_one(ProgressBar).update(progress=message.fraction)
-
-    def on_comparison_failed(self, message: ComparisonFailed) -> None:
-        if message.run != self._comparison:
-            return
-        self.running = False
-        self.remove_class("-running")
-        self.notify(message.reason, severity="error", timeout=10)
-        self._update_status()
-
-    def on_comparison_finished(self, message: ComparisonFinished) -> None:
-        if message.run != self._comparison:
-            return
-        outcome = message.outcome
-        self.running = False
-        self.remove_class("-running")
-        base = self.run_index
-        name = f"{outcome.name} #{len(self.session.runs) + 1} ({describe_controller(outcome.controller)})"
-        self.session.add_run(outcome.record(name))
-        self._seen_runs = len(self.session.runs)
-        self.run_index = base
-        self.compare_index = len(self.session.runs) - 1
-        self.window = None
-        self.notify(f"Comparison run stored as #{len(self.session.runs)}: B in the plots and summary.")
-        self.refresh_all()
-
-    # ---------------------------------------------------------------- export
-    async def action_export(self) -> None:
-        """Write the run's data (CSV, JSON) and SVG screenshots of its plots to results/; with a
-        comparison shown, run B's CSV and JSON too (under B's own names)."""
-        if self.run_index is None or self.run is None:
-            self.notify("No run to export.", severity="warning")
-            return
-        record = self.session.runs[self.run_index]
-        folder = self.session.workspace.results_folder
-        compared = self.session.runs[self.compare_index] if self.compare is not None else None
-        try:
-            csv_path, json_path = export_run(record, folder)
-            written = [csv_path, json_path]
-            if compared is not None:            # B too, under its own names
-                written.extend(export_run(compared, folder))
-        except OSError as exc:
-            self.notify(f"cannot export to {folder.name}/: {plain_reason(exc)}", severity="error", timeout=10)
-            return
-        stem = free_stem(folder, csv_path.stem, ("-joints.svg", "-world.svg"))
-        previous = self.view
-        for view in ("joints", "world"):
-            self.view = view
-            self.refresh_all()
-            await asyncio.sleep(SCREENSHOT_SETTLE_S)     # let the switched view lay out and draw
-            path = folder / f"{stem}-{view}.svg"
-            try:
-                atomic_write_text(path, self.app.export_screenshot(title=f"{record.name} — {view}"))
-            except OSError as exc:
-                self.notify(f"cannot write {path.name}: {plain_reason(exc)}", severity="error")
-            else:
-                written.append(path)
-        self.view = previous
-        self.refresh_all()
-        self.exported = written
-        both = " (A and B; the plots show both)" if compared is not None else ""
-        self.notify(f"Exported{both} to {folder.name}/: " + ", ".join(p.name for p in written), timeout=8)
-
     def action_keys(self) -> None:
         """Show (or hide) the panel listing every key of this screen."""
         if self.query("HelpPanel"):
@@ -549,4 +429,4 @@ class EvaluateScreen(ScaraScreen):
         yield SystemCommand("Evaluate: all time", "show the whole run (0)", self.action_reset_zoom)
 
 
-__all__ = ["EvaluateScreen", "export_stem", "load_saved_run"]
+__all__ = ["SCREENSHOT_SETTLE_S", "EvaluateScreen", "export_stem", "load_saved_run"]

@@ -4,6 +4,8 @@ A teach pendant on screen: a +/− button (and key) per axis in joint mode (θ1,
 world mode (X, Y, Z, roll), a step size from 0.1 to 50 mm/°, the hand (elbow) switch, the live
 readout with each joint's limits, and the taught points beside the wireframe. The logic lives
 in :mod:`scara_tui.teaching`; this screen wires it to the session, the view and the keys.
+Saving, reloading and merging the points file are in
+:mod:`scara_tui.tui.screens.teach_points_file`.
 """
 
 from __future__ import annotations
@@ -26,8 +28,6 @@ from scara_tui.language.points import point_name_problem
 from scara_tui.teaching import (
     STEPS,
     JogMode,
-    MergeResult,
-    PointsChangedOnDisk,
     PointsFile,
     TeachError,
     axis_names,
@@ -40,7 +40,7 @@ from scara_tui.teaching import (
 )
 from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.screens.dialogs import ConfirmScreen, PromptScreen, keep_key_order
-from scara_tui.tui.screens.merge_choice import MergeChoiceScreen
+from scara_tui.tui.screens.teach_points_file import PointsFileControls
 from scara_tui.tui.widgets.jog_panel import JOG_KEYS, JogPanel
 from scara_tui.tui.widgets.point_list import PointList
 from scara_tui.tui.widgets.readout import PoseReadout
@@ -76,8 +76,8 @@ def _jog_bindings() -> list[Binding]:
     return bindings
 
 
-class TeachScreen(ScaraScreen):
-    """Jog, record and manage taught points."""
+class TeachScreen(PointsFileControls, ScaraScreen):
+    """Jog, record and manage taught points (the points file: :class:`PointsFileControls`)."""
 
     CSS_PATH = "teach.tcss"
     BINDINGS = [
@@ -387,73 +387,6 @@ class TeachScreen(ScaraScreen):
             return
         self.start_move(q_goal, name)
 
-    # ------------------------------------------------------------------ file
-    def action_save(self) -> None:
-        if self.points is None:
-            return
-        if self.load_problem:
-            self.app.push_screen(
-                ConfirmScreen(escape(f"{self.points.name} could not be read:\n{self.load_problem}\n"
-                              "Replace it with the points shown here?"), yes="Replace", no="Cancel"),
-                lambda yes: self._save(force=True) if yes else None)
-            return
-        self._save()
-
-    def _save(self, force: bool = False) -> None:
-        assert self.points is not None
-        try:
-            self.points.save(force=force)
-        except PointsChangedOnDisk as exc:
-            self.app.push_screen(
-                MergeChoiceScreen(escape(f"{exc}.\nMerge their points with yours (nothing is lost; "
-                                  "conflicting points are kept as NAME_theirs), reload theirs "
-                                  "and drop your changes, or overwrite theirs?")),
-                self._after_save_choice)
-            return
-        except ScaraError as exc:
-            self.say(str(exc), "error")
-            return
-        self.load_problem = None
-        self.refresh_points()
-        self.say(f"Saved {len(self.points.book)} points to {self.points.name}.")
-
-    def _after_save_choice(self, choice: str | None) -> None:
-        if choice == "merge":
-            result = self._merge()
-            if result is not None:
-                self._save()
-                self.say(f"Merged and saved: {result.summary()}", "warning" if result.conflicts else "information")
-        elif choice == "reload":
-            self._reload()
-        elif choice == "overwrite":
-            self._save(force=True)
-        else:
-            self.say("Not saved.", "warning")
-
-    def _merge(self) -> MergeResult | None:
-        assert self.points is not None
-        try:
-            result = self.points.merge()
-        except ScaraError as exc:
-            self.say(f"Cannot merge: {exc}", "error")
-            return None
-        self.refresh_points()
-        return result
-
-    def action_reload(self) -> None:
-        if self.points is not None and self.points.book.modified:
-            self.app.push_screen(ConfirmScreen(escape(f"Reload {self.points.name} and drop your unsaved changes?"),
-                                               yes="Reload", no="Keep mine"),
-                                 lambda yes: self._reload() if yes else None)
-            return
-        self._reload()
-
-    def _reload(self) -> None:
-        self._open_points()
-        self.refresh_points()
-        if self.load_problem is None:
-            self.say(f"Reloaded {len(self.points.book) if self.points else 0} points.")
-
     def on_screen_resume(self) -> None:
         if self.points is None:
             return
@@ -462,37 +395,6 @@ class TeachScreen(ScaraScreen):
             self._under_dialog = False
             return
         self.check_disk()
-
-    def check_disk(self) -> None:
-        """Notice a points file changed by someone else: reload it, or offer to merge."""
-        assert self.points is not None
-        try:
-            changed = self.points.changed_on_disk()
-        except ScaraError as exc:
-            self.say(str(exc), "error")
-            return
-        if not changed:
-            return
-        if not self.points.book.modified:
-            self._reload()
-            self.say(f"{self.points.name} changed on disk; reloaded it.", "warning")
-            return
-
-        def chosen(choice: str | None) -> None:
-            if choice == "merge":
-                result = self._merge()
-                if result is not None:
-                    self.say(f"Merged (not saved yet): {result.summary()}",
-                             "warning" if result.conflicts else "information")
-            elif choice == "reload":
-                self._reload()
-            else:
-                self.say(f"{self.points.name} changed on disk; saving will ask again.", "warning")  # type: ignore[union-attr]
-
-        self.app.push_screen(
-            MergeChoiceScreen(escape(f"{self.points.name} changed on disk while you have unsaved points.\n"
-                              "Merge the file's points with yours, or reload and drop yours?"),
-                              overwrite=False), chosen)
 
     def on_screen_suspend(self) -> None:
         self._under_dialog = isinstance(self.app.screen, ModalScreen)

@@ -114,7 +114,7 @@ class EvaluationPlot(PlotextPlot):
             return super().render()
         columns = max(self.size.width - _FRAME_COLUMNS, 4)
         rows = max(self.size.height - _FRAME_ROWS, 2)
-        plain = self.ascii_mode or bool(getattr(self.app, "no_color", False))
+        plain = self.ascii_mode or self.app.no_color
         thinned = data.thinned(columns * 2)
         x_range, y_range = data.x_range, data.y_range
         if data.equal_aspect and x_range is not None and y_range is not None:
