@@ -237,32 +237,44 @@ def evaluate(result: SimulationResult) -> Evaluation:
     """Compute the figures of merit of ``result`` (see :class:`Evaluation`).
 
     A diverged run (a batch row: NaN after the divergence) is evaluated over its finite samples
-    and flagged with :attr:`Evaluation.diverged_at`.
+    and flagged with :attr:`Evaluation.diverged_at`. The figures are computed one after the
+    other, each temporary series dropped before the next, so evaluating needs at most about
+    64 bytes per sample besides the result.
     """
-    error = np.abs(result.q_d - result.q)
-    rate_error = np.abs(result.qd_d - result.qd)
+    diverged_at = _divergence_time(result)
+    only_finite = _finite_rows if diverged_at is not None else (lambda values: values)
+    error = only_finite(_abs_difference(result.q_d, result.q))
+    error_max, error_rms = error.max(axis=0), _rms(error)
+    del error
+    rate_error = only_finite(_abs_difference(result.qd_d, result.qd))
+    rate_error_max, rate_error_rms = rate_error.max(axis=0), _rms(rate_error)
+    del rate_error
     deviation = path_deviation(result)
     roll = np.abs(wrap_angle(result.x_d[:, 3] - result.x[:, 3]))
-    limit = result.robot.effort_max
-    commanded, applied = np.abs(result.commanded_effort), np.abs(result.tau)
-    diverged_at = _divergence_time(result)
     if diverged_at is not None:
-        error, rate_error, commanded, applied = (_finite_rows(a) for a in (error, rate_error, commanded, applied))
         keep = np.isfinite(deviation) & np.isfinite(roll)
         deviation, roll = deviation[keep], roll[keep]
-    peak = np.max(commanded, axis=0)
-    peak_applied = np.max(applied, axis=0)
+    deviation_max, deviation_rms, roll_max = float(deviation.max()), float(_rms(deviation)), float(roll.max())
+    del deviation, roll
+    peak = np.max(only_finite(np.abs(result.commanded_effort)), axis=0)
+    peak_applied = np.max(only_finite(np.abs(result.tau)), axis=0)
+    limit = result.robot.effort_max
     with np.errstate(divide="ignore", invalid="ignore"):
         pct = np.where(limit > 0, 100.0 * peak / limit, np.inf)
     return Evaluation(
-        position_error_max=error.max(axis=0), position_error_rms=_rms(error),
-        velocity_error_max=rate_error.max(axis=0), velocity_error_rms=_rms(rate_error),
-        path_deviation_max_mm=float(deviation.max() * MM_PER_M),
-        path_deviation_rms_mm=float(_rms(deviation) * MM_PER_M),
-        roll_deviation_max=float(roll.max()), cycle_time=result.cycle_time,
+        position_error_max=error_max, position_error_rms=error_rms,
+        velocity_error_max=rate_error_max, velocity_error_rms=rate_error_rms,
+        path_deviation_max_mm=deviation_max * MM_PER_M, path_deviation_rms_mm=deviation_rms * MM_PER_M,
+        roll_deviation_max=roll_max, cycle_time=result.cycle_time,
         peak_effort=peak, effort_limit=limit, peak_effort_pct=pct, peak_applied_effort=peak_applied,
         violations=tuple(e for e in result.events if e.kind in VIOLATION_KINDS), result=result,
         diverged_at=diverged_at)
+
+
+def _abs_difference(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
+    """|a − b| in one new array."""
+    difference = np.subtract(a, b)
+    return np.abs(difference, out=difference)
 
 
 def _finite_rows(values: NDArray[np.float64]) -> NDArray[np.float64]:

@@ -16,7 +16,7 @@ from scara_tui.engine.errors import SimulationError
 from scara_tui.engine.result import SimulationResult
 from scara_tui.engine.simulate import simulate
 from scara_tui.language.diagnostics import Diagnostic, ProgramError
-from scara_tui.language.limits import OPTION_OF, Limits
+from scara_tui.language.limits import BYTES_PER_STEP, OPTION_OF, Limits
 from scara_tui.language.plan import Plan
 
 ProgressFn = Callable[[float], None]
@@ -59,10 +59,16 @@ def simulate_plan(plan: Plan, controller: ControllerConfig | None = None, *, dt:
         raise ProgramError([Diagnostic(plan.file, 0, 0, f"dt must be a positive time in seconds, got {dt!r}")])
     steps = plan.duration / dt
     if steps > limits.max_steps:
+        crossed = limits.max_steps * dt               # where the bound is reached: that line's motion
+        line = plan.line_at(crossed) or 0             # 0: the whole program
+        needed, bound = _megabytes(steps * BYTES_PER_STEP), _megabytes(limits.max_steps * BYTES_PER_STEP)
+        larger = _one_digit_up(plan.duration / limits.max_steps)
         raise ProgramError([Diagnostic(
-            plan.file, 0, 0, f"simulating {plan.duration:.1f} s at dt = {dt:g} s needs {steps:.0f} steps, more "
-                             f"than the bound of {limits.max_steps}",
-            f"use a larger --dt or raise the bound with {OPTION_OF['max_steps']}")], plan.source)
+            plan.file, line, 0, f"simulating {plan.duration:.1f} s at dt = {dt:g} s needs {steps:.0f} steps "
+                                f"({needed} of results), more than the bound of {limits.max_steps} steps ({bound}), "
+                                f"reached at t = {crossed:.1f} s",
+            f"use a larger --dt{f' (--dt {larger:g} fits)' if larger <= 0.1 else ''} or raise the bound with "
+            f"{OPTION_OF['max_steps']}")], plan.source)
     try:
         return simulate(plan.robot, plan.trajectory, controller or ControllerConfig(), dt=dt,
                         q0=plan.q_start, payload_schedule=plan.payload_schedule, progress=progress, cancel=cancel)
@@ -72,3 +78,14 @@ def simulate_plan(plan: Plan, controller: ControllerConfig | None = None, *, dt:
         line = plan.line_at(exc.time) if exc.time is not None else None
         raise ProgramError([Diagnostic(plan.file, line or 0, 0, f"the simulation failed: {exc}")],
                            plan.source) from None
+
+
+def _megabytes(size: float) -> str:
+    """``size`` bytes for people: "486 MB", "1.06 GB"."""
+    return f"{size / 1e9:.3g} GB" if size >= 1e9 else f"{size / 1e6:.3g} MB"
+
+
+def _one_digit_up(value: float) -> float:
+    """``value`` rounded up to one significant digit: 0.00219 -> 0.003."""
+    scale = 10.0 ** math.floor(math.log10(value))
+    return math.ceil(round(value / scale, 9)) * scale
