@@ -1,9 +1,15 @@
 """File management inside a workspace (no Textual here): list, new, copy, rename, delete, preview.
 
 Every path goes through :meth:`Workspace.resolve`, so nothing here reaches outside the
-workspace folder (no ``..``, no absolute paths, no symlink that leads out). New names are
-plain file names (no folders, no separators). System errors become
+workspace folder (no ``..``, no absolute paths, no symlink that leads out, no link loop). New
+names are plain file names (no folders, no separators). System errors become
 :class:`~scara_tui.workspace.folder.WorkspaceError` with the reason in plain words.
+
+Reading never waits and is always bounded: the editor's text comes through
+:func:`scara_tui.core.fileio.read_bounded` (regular files only, at most :func:`edit_limit`
+bytes: 1 MB for a program, 2 MB for points and other text, 1 MB for robot and workcell
+files), the preview reads at most :data:`PREVIEW_BYTES` of a regular file, and a FIFO, a
+device or a socket is named as such instead of being opened.
 """
 
 from __future__ import annotations
@@ -11,10 +17,15 @@ from __future__ import annotations
 import errno
 import os
 import shutil
+import stat
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 
+from scara_tui.core.errors import ScaraError
+from scara_tui.core.fileio import UnreadableFile, read_bounded
 from scara_tui.core.text import without_byte_order_mark
+from scara_tui.core.yaml_files import MAX_YAML_BYTES
+from scara_tui.language.points import MAX_POINTS_BYTES
 from scara_tui.workspace.folder import (
     POINTS_FILE,
     PROGRAM_SUFFIX,
@@ -25,8 +36,19 @@ from scara_tui.workspace.folder import (
     WorkspaceError,
 )
 
-#: Longest file shown in the preview pane (characters).
-PREVIEW_CHARS = 20_000
+#: Most bytes of a file the preview pane reads and shows (the start of a longer file).
+PREVIEW_BYTES = 20_000
+PREVIEW_CHARS = PREVIEW_BYTES   # the former name
+#: Largest program the editor opens (bytes): the bound of ``scara_tui.runs.inputs.MAX_PROGRAM_BYTES``
+#: (runs sit above this layer; tests/workspace checks that both agree).
+MAX_PROGRAM_BYTES = 1_000_000
+#: Largest other text file the editor opens (bytes), as large as a points file may be.
+MAX_TEXT_BYTES = 2_000_000
+#: The editor's bound per kind of file (bytes); other kinds get :data:`MAX_TEXT_BYTES`.
+EDIT_LIMITS = {"program": MAX_PROGRAM_BYTES, "points": MAX_POINTS_BYTES,
+               "robot": MAX_YAML_BYTES, "workcell": MAX_YAML_BYTES}
+_WHAT = {"program": "a program", "points": "a points file", "robot": "a robot file",
+         "workcell": "a workcell file"}
 
 KINDS = ("folder", "program", "points", "robot", "workcell", "result", "text", "other",
          "outside link")
@@ -54,11 +76,27 @@ _REASONS = {
 }
 
 
-def plain_reason(exc: OSError) -> str:
-    """What an OSError means, in words a user can act on."""
+def plain_reason(exc: OSError | ScaraError) -> str:
+    """What an OSError means, in words a user can act on (a ScaraError's own message as is)."""
+    if not isinstance(exc, OSError):
+        return str(exc)
     if exc.errno in _REASONS:
         return _REASONS[exc.errno]
     return (exc.strerror or str(exc)).lower()
+
+
+def edit_limit(relative: str | PurePosixPath) -> int:
+    """The largest size (bytes) :func:`read_text` accepts for this file, by its kind."""
+    return EDIT_LIMITS.get(classify(relative), MAX_TEXT_BYTES)
+
+
+def _is_link_loop(path: str | os.PathLike[str]) -> bool:
+    """True when ``path`` is a symbolic link that never reaches a file (a loop)."""
+    try:
+        os.stat(path)
+    except OSError as exc:
+        return exc.errno == errno.ELOOP
+    return False
 
 
 def _failure(action: str, name: str, exc: OSError) -> WorkspaceError:
@@ -147,7 +185,10 @@ def list_folder(workspace: Workspace, folder: str = "") -> list[Entry]:
         try:
             workspace.resolve(relative)
         except WorkspaceError:
-            entries.append(Entry(child.name, relative, "outside link", None, None))
+            if _is_link_loop(child.path):   # listed (and deletable); reading it says why not
+                entries.append(Entry(child.name, relative, classify(relative), None, None))
+            else:
+                entries.append(Entry(child.name, relative, "outside link", None, None))
             continue
         try:
             info = os.stat(child.path)
@@ -246,13 +287,17 @@ def copy_file(workspace: Workspace, relative: str, new_name: str) -> Path:
     source = workspace.resolve(relative)
     if not source.exists():
         raise WorkspaceError(f"{relative}: it does not exist (any more)")
+    if not source.is_dir() and not source.is_file():
+        raise WorkspaceError(f"cannot copy {relative}: it is not a regular file (a device, a FIFO or a socket)")
     new_name = check_name(new_name)
     if not source.is_dir() and "." not in new_name:
         new_name += source_suffix(source.name)
     _target_relative, target = _target(workspace, parent_folder(relative), new_name)
     try:
+        # Both paths passed Workspace.resolve; links inside a copied folder are copied as
+        # links, never followed, and only regular files are copied (no FIFO, no device).
         if source.is_dir():
-            shutil.copytree(source, target, symlinks=True)
+            shutil.copytree(source, target, symlinks=True, copy_function=_copy_regular)
         else:
             shutil.copy2(source, target)
     except OSError as exc:
@@ -260,6 +305,13 @@ def copy_file(workspace: Workspace, relative: str, new_name: str) -> Path:
     except shutil.Error as exc:  # copytree collects per-file errors
         raise WorkspaceError(f"cannot copy {relative}: {exc.args[0][0][2] if exc.args and exc.args[0] else exc}") from None
     return target
+
+
+def _copy_regular(source: str, target: str) -> str:
+    """copytree's copy of one file: regular files only (a FIFO would wait, a device never end)."""
+    if not stat.S_ISREG(os.stat(source).st_mode):
+        raise OSError(errno.EINVAL, "it is not a regular file (a device, a FIFO or a socket)", source)
+    return shutil.copy2(source, target)
 
 
 def rename_file(workspace: Workspace, relative: str, new_name: str) -> Path:
@@ -276,12 +328,21 @@ def rename_file(workspace: Workspace, relative: str, new_name: str) -> Path:
 
 
 def delete_file(workspace: Workspace, relative: str) -> None:
-    """Delete a file, or a folder with everything in it (links inside are removed, not followed)."""
+    """Delete a file, or a folder with everything in it (links inside are removed, not followed).
+
+    A symbolic link loop (in a folder of the workspace) is deleted as the link it is.
+    """
     if not relative or relative in (".", "/"):
         raise WorkspaceError("the workspace folder itself cannot be deleted")
-    path = _inside(workspace, relative)
-    if path.resolve() == workspace.folder:
-        raise WorkspaceError("the workspace folder itself cannot be deleted")
+    try:
+        path = _inside(workspace, relative)
+    except WorkspaceError:
+        path = workspace.resolve(parent_folder(relative) or ".") / PurePosixPath(relative).name
+        if not (path.is_symlink() and _is_link_loop(path)):
+            raise
+    else:
+        if path.resolve() == workspace.folder:
+            raise WorkspaceError("the workspace folder itself cannot be deleted")
     try:
         if path.is_dir() and not path.is_symlink():
             shutil.rmtree(path)
@@ -324,15 +385,18 @@ def read_text(workspace: Workspace, relative: str) -> str:
     Raises
     ------
     WorkspaceError
-        For folders, binary files, unreadable or missing files.
+        For folders, binary files, unreadable or missing files, FIFOs and devices, files
+        larger than :func:`edit_limit`, names leading outside the workspace or into a loop.
     """
     path = workspace.resolve(relative)
     if path.is_dir():
         raise WorkspaceError(f"{relative}: is a folder, not a file")
+    kind = classify(relative)
     try:
-        data = path.read_bytes()
-    except OSError as exc:
-        raise _failure("read", relative, exc) from None
+        data = read_bounded(path, edit_limit(relative), _WHAT.get(kind, "a text file the editor opens"))
+    except UnreadableFile as exc:
+        reason = "it does not exist (any more)" if exc.message == "file not found" else exc.message
+        raise WorkspaceError(f"cannot read {relative}: {reason}") from None
     if b"\x00" in data[:8192]:
         raise WorkspaceError(f"{relative}: is a binary file, not text")
     try:
@@ -342,7 +406,15 @@ def read_text(workspace: Workspace, relative: str) -> str:
 
 
 def preview(workspace: Workspace, relative: str) -> str:
-    """A text preview of a file or folder for the SHOW pane (never raises for file content)."""
+    """A text preview of a file or folder for the SHOW pane: at most :data:`PREVIEW_BYTES` of
+    a regular file; a FIFO, device or socket is never opened.
+
+    Raises
+    ------
+    WorkspaceError
+        Only for the name (leading outside the workspace, into a link loop); never for the
+        file's content, which is described instead.
+    """
     path = workspace.resolve(relative)
     if path.is_dir():
         entries = list_folder(workspace, relative)
@@ -350,13 +422,40 @@ def preview(workspace: Workspace, relative: str) -> str:
             return f"{relative}/ is empty"
         return "\n".join(f"{e.name}{'/' if e.is_folder else ''}  {format_size(e.size)}" for e in entries)
     try:
-        with open(path, "rb") as handle:
-            data = handle.read(PREVIEW_CHARS + 1)
-    except OSError as exc:
-        return f"cannot read {relative}: {plain_reason(exc)}"
+        data, size = _read_start(path, PREVIEW_BYTES + 1)
+    except UnreadableFile as exc:
+        return f"cannot read {relative}: {exc.message}"
     if b"\x00" in data[:8192]:
-        return f"{relative}: binary file, {format_size(path.stat().st_size)}"
-    text = data[:PREVIEW_CHARS].decode("utf-8", errors="replace")
-    if len(data) > PREVIEW_CHARS:
+        return f"{relative}: binary file, {format_size(size)}"
+    text = data[:PREVIEW_BYTES].decode("utf-8", errors="replace")
+    if len(data) > PREVIEW_BYTES:
         text += "\n… (preview truncated)"
     return text
+
+
+def _read_start(path: Path, max_bytes: int) -> tuple[bytes, int]:
+    """The first ``max_bytes`` bytes of the regular file ``path`` (already resolved) and its size.
+
+    Like :func:`read_bounded` it refuses anything but a regular file before opening it and
+    opens without blocking, but a larger file gives its start instead of a refusal.
+    (TODO(core): this belongs in ``core/fileio.py`` as ``read_prefix``; see
+    tests/architecture/test_file_access.py.)
+    """
+    try:
+        if not stat.S_ISREG(os.stat(path).st_mode):
+            raise _not_regular(path)
+        descriptor = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOFOLLOW", 0))
+        with os.fdopen(descriptor, "rb") as handle:
+            status = os.fstat(handle.fileno())
+            if not stat.S_ISREG(status.st_mode):
+                raise _not_regular(path)
+            return handle.read(max_bytes), status.st_size
+    except FileNotFoundError:
+        raise UnreadableFile("it does not exist (any more)") from None
+    except OSError as exc:
+        raise UnreadableFile(plain_reason(exc)) from None
+
+
+def _not_regular(path: Path) -> UnreadableFile:
+    kind = "a folder" if path.is_dir() else "a device, a FIFO or a socket"
+    return UnreadableFile(f"is not a regular file ({kind})")

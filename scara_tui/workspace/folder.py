@@ -1,18 +1,21 @@
 """A workspace: one folder holding programs, points, robot and workcell files, and results.
 
 Every screen and the headless commands see the same robot and workcell through this class.
-It never reaches outside its folder: :meth:`Workspace.resolve` refuses ``..``, absolute paths
-and symlinks that lead out.
+It never reaches outside its folder: :meth:`Workspace.resolve` (through
+:func:`scara_tui.core.paths.resolve_inside`, the one function deciding that) refuses ``..``,
+absolute paths, NUL characters, overlong names, symlink loops and symlinks that lead out; every
+file the workspace reads or hands out for writing (points, keymap, robot, workcell, results,
+demo, programs) passes it first.
 """
 
 from __future__ import annotations
 
-import shutil
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
-from scara_tui.core.fileio import remove_stale_temporaries
+from scara_tui.core.fileio import UnreadableFile, atomic_write_text, read_bounded, remove_stale_temporaries
+from scara_tui.core.paths import PathOutside, resolve_inside
 from scara_tui.core.yaml_files import load_yaml_file
 from scara_tui.engine import Robot, RobotFileError, ScaraError, load_robot
 
@@ -25,8 +28,26 @@ PROGRAM_SUFFIX = ".prg"
 DEMO_PROGRAM = "demo.prg"
 
 
+#: Largest file of the bundled demo copied in (bytes); its programs and points are a few kB.
+MAX_DEMO_FILE_BYTES = 1_000_000
+
+
 class WorkspaceError(ScaraError):
     """A path or file operation the workspace refuses or the system failed, in plain words."""
+
+
+def outside_error(exc: PathOutside) -> WorkspaceError:
+    """The app's message for a name :func:`resolve_inside` refused (the folder is the workspace)."""
+    return WorkspaceError(str(exc).replace("the folder", "the workspace"))
+
+
+def resolve_in(folder: str | Path, relative: str | Path) -> Path:
+    """:func:`resolve_inside` with the app's :class:`WorkspaceError` (for code holding a folder,
+    not a :class:`Workspace`, e.g. the recovery store)."""
+    try:
+        return resolve_inside(folder, relative)
+    except PathOutside as exc:
+        raise outside_error(exc) from None
 
 
 @dataclass
@@ -54,8 +75,11 @@ class Workspace:
                 raise WorkspaceError(f"cannot create workspace folder {self.folder}: {exc.strerror}") from None
         if not self.folder.is_dir():
             raise WorkspaceError(f"{self.folder} is not a folder")
-        for folder in (self.folder, self.folder / RESULTS_FOLDER):
-            remove_stale_temporaries(folder)  # saves a killed process left half-done
+        remove_stale_temporaries(self.folder)  # saves a killed process left half-done
+        try:
+            remove_stale_temporaries(self.resolve(RESULTS_FOLDER))
+        except WorkspaceError:
+            pass                                # results/ leads outside: never touched
         self.robot_path = robot_file_in(self.folder, self.robot_path)
         self.robot = load_robot(self.robot_path)
 
@@ -70,12 +94,45 @@ class Workspace:
 
     @property
     def workcell_path(self) -> Path | None:
-        """The workspace's workcell file, or None for the bundled default workcell."""
+        """The workspace's workcell file, or None for the bundled default workcell (also when
+        ``workcell.yaml`` leads outside the workspace: :meth:`workcell_file` says why)."""
+        try:
+            return self.workcell_file()
+        except WorkspaceError:
+            return None
+
+    def workcell_file(self) -> Path | None:
+        """The workspace's workcell file (as named), or None when there is none.
+
+        Raises
+        ------
+        WorkspaceError
+            When ``workcell.yaml`` leads outside the workspace (a link) or into a link loop.
+        """
         path = self.folder / WORKCELL_FILE
-        return path if path.is_file() else None
+        if not (path.exists() or path.is_symlink()):
+            return None
+        return path if self.resolve(WORKCELL_FILE).is_file() else None
 
     @property
     def results_folder(self) -> Path:
+        """Where results go, unchecked (see :meth:`export_folder` before writing there)."""
+        return self.folder / RESULTS_FOLDER
+
+    def export_folder(self) -> Path:
+        """The results folder (``results/``) to write exports into, checked.
+
+        Returns
+        -------
+        Path
+            ``<workspace>/results`` (it may not exist yet; the export creates it).
+
+        Raises
+        ------
+        WorkspaceError
+            When ``results`` leads outside the workspace (a link) or into a link loop.
+        """
+        self.resolve(RESULTS_FOLDER)
         return self.folder / RESULTS_FOLDER
 
     def keymap(self) -> dict[str, str]:
@@ -84,11 +141,15 @@ class Workspace:
         Raises
         ------
         RobotFileError
-            Naming the file and the key when the file is not a mapping of text to text.
+            Naming the file and the key when the file is not a mapping of text to text, or is
+            not a regular file (a FIFO, a device) of at most 1 MB.
+        WorkspaceError
+            When ``keymap.yaml`` leads outside the workspace.
         """
         path = self.folder / KEYMAP_FILE
-        if not path.is_file():
+        if not (path.exists() or path.is_symlink()):
             return {}
+        self.resolve(KEYMAP_FILE)
         data = load_yaml_file(path) or {}
         if not isinstance(data, dict):
             raise RobotFileError(str(path), "", "expected a mapping of binding ids to keys")
@@ -100,8 +161,16 @@ class Workspace:
         return keymap
 
     def programs(self) -> list[Path]:
-        """Program files (``*.prg``) in the folder, sorted by name."""
-        return sorted(p for p in self.folder.glob(f"*{PROGRAM_SUFFIX}") if p.is_file())
+        """Program files (``*.prg``) in the folder, sorted by name: regular files (or links to
+        them) inside the workspace; links leading out, link loops, FIFOs and devices left out."""
+        found = []
+        for path in self.folder.glob(f"*{PROGRAM_SUFFIX}"):
+            try:
+                if self.resolve(path.name).is_file():
+                    found.append(path)
+            except (WorkspaceError, OSError):
+                continue
+        return sorted(found)
 
     def is_empty(self) -> bool:
         """True when the folder has no programs yet (the app then offers the demo)."""
@@ -109,43 +178,48 @@ class Workspace:
 
     def default_program(self) -> Path | None:
         """``demo.prg`` if present, else the first program, else None."""
-        demo = self.folder / DEMO_PROGRAM
-        if demo.is_file():
-            return demo
         programs = self.programs()
+        demo = self.folder / DEMO_PROGRAM
+        if demo in programs:
+            return demo
         return programs[0] if programs else None
 
     def resolve(self, relative: str | Path) -> Path:
         """A path inside the workspace; refuses anything that would lead outside it.
 
+        Returns
+        -------
+        Path
+            The resolved path (every link followed); the file need not exist.
+
         Raises
         ------
         WorkspaceError
-            For absolute paths, ``..`` components, or symlinks pointing out of the folder.
+            For absolute paths, ``..`` components, NUL characters, overlong names, symlink
+            loops and symlinks pointing out of the folder: what
+            :func:`scara_tui.core.paths.resolve_inside` refuses, in its words.
         """
-        rel = Path(relative)
-        if rel.is_absolute():
-            raise WorkspaceError(f"{relative}: absolute paths are not allowed, name a file inside the workspace")
-        if any(part == ".." for part in rel.parts):
-            raise WorkspaceError(f"{relative}: '..' is not allowed, the workspace cannot reach outside its folder")
-        candidate = (self.folder / rel).resolve()
-        if candidate != self.folder and self.folder not in candidate.parents:
-            raise WorkspaceError(f"{relative}: leads outside the workspace (through a link)")
-        return candidate
+        return resolve_in(self.folder, relative)
 
     # ------------------------------------------------------------------- demo
     def install_demo(self) -> list[Path]:
-        """Copy the bundled demo workspace in, never overwriting a file; returns what was copied."""
+        """Copy the bundled demo workspace in, never overwriting a file nor writing through a
+        link (a name taken by a file or a link, even a dangling one, is skipped); returns what
+        was copied."""
         copied = []
         source = demo_folder()
         for item in sorted(source.iterdir()):
             if not item.is_file() or item.name.startswith((".", "_")):
                 continue
             target = self.folder / item.name
-            if target.exists():
+            if target.exists() or target.is_symlink():
                 continue
+            self.resolve(item.name)
             try:
-                shutil.copyfile(item, target)
+                text = read_bounded(item, MAX_DEMO_FILE_BYTES, "a demo file").decode("utf-8")
+                atomic_write_text(target, text)
+            except UnreadableFile as exc:
+                raise WorkspaceError(f"cannot copy the demo file {item.name}: {exc.message}") from None
             except OSError as exc:
                 raise WorkspaceError(f"cannot copy the demo into {self.folder}: {exc.strerror}") from None
             copied.append(target)
@@ -153,11 +227,20 @@ class Workspace:
 
 
 def robot_file_in(folder: Path, explicit: Path | None = None) -> Path | None:
-    """The robot file a folder's programs use: ``explicit`` when given, else the folder's
-    ``robot.yaml`` when it exists, else None (the bundled robot)."""
+    """The robot file a folder's programs use: ``explicit`` when given (the user named it, it
+    may be anywhere), else the folder's ``robot.yaml`` when it exists, else None (the bundled
+    robot).
+
+    Raises
+    ------
+    WorkspaceError
+        When the folder's ``robot.yaml`` leads outside the folder (a link) or into a link loop.
+    """
     if explicit is not None:
         return explicit
     candidate = Path(folder) / ROBOT_FILE
+    if candidate.is_symlink() or candidate.exists():
+        resolve_in(folder, ROBOT_FILE)
     return candidate if candidate.exists() else None
 
 

@@ -6,6 +6,12 @@ workspace's ``.scara-recovery/`` folder. Opening the file again offers the recov
 back; a clean save removes the recovery file. Recovery files are written atomically, so a
 kill during an autosave leaves the previous autosave intact.
 
+Recovery files stay inside the workspace: the folder and each file pass
+:func:`scara_tui.core.paths.resolve_inside` before being read, written or removed (a
+``.scara-recovery`` link leading outside gets no autosave and is never read), and they are
+read through :func:`scara_tui.core.fileio.read_bounded` (regular files of at most
+:data:`MAX_RECOVERY_BYTES`; a FIFO or a device is skipped, never waited on).
+
 No Textual here: the editor screen drives :class:`Autosaver` from a timer.
 """
 
@@ -21,13 +27,18 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 
-from scara_tui.core.fileio import atomic_write_text
+from scara_tui.core.errors import ScaraError
+from scara_tui.core.fileio import UnreadableFile, atomic_write_text, read_bounded
+from scara_tui.workspace.folder import WorkspaceError, resolve_in
 
 RECOVERY_FOLDER = ".scara-recovery"
 SUFFIX = ".recovery"
 SCHEMA = "scara-tui/recovery/1"
 #: Seconds between autosaves while a buffer is dirty.
 AUTOSAVE_SECONDS = 2.0
+#: Largest recovery file written or read (bytes): four times the largest file the editor
+#: opens (2 MB), room for JSON's escapes; a larger buffer is not autosaved (the error says so).
+MAX_RECOVERY_BYTES = 8_000_000
 
 
 def text_digest(text: str) -> str:
@@ -97,8 +108,29 @@ class RecoveryStore:
         return PurePosixPath(Path(path).resolve().relative_to(self.workspace_folder.resolve())).as_posix()
 
     def path_for(self, relative: str) -> Path:
-        """The recovery file of a workspace file."""
+        """The recovery file of a workspace file (unchecked; see :meth:`checked_path`)."""
         return self.folder / f"{_encode(relative)}{SUFFIX}"
+
+    def checked_path(self, relative: str) -> Path:
+        """:meth:`path_for`, after checking the folder and the file stay inside the workspace.
+
+        Raises
+        ------
+        WorkspaceError
+            When ``.scara-recovery`` or the recovery file leads outside the workspace (a link),
+            into a link loop, or the name is too long.
+        """
+        resolve_in(self.workspace_folder, RECOVERY_FOLDER)
+        path = self.path_for(relative)
+        resolve_in(self.workspace_folder, f"{RECOVERY_FOLDER}/{path.name}")
+        return path
+
+    def _inside(self) -> bool:
+        try:
+            resolve_in(self.workspace_folder, RECOVERY_FOLDER)
+        except WorkspaceError:
+            return False
+        return True
 
     def save(self, relative: str, text: str, base_digest: str | None) -> Path:
         """Write the buffer's recovery file atomically.
@@ -107,40 +139,62 @@ class RecoveryStore:
         ------
         OSError
             When the folder cannot be created or written (disk full, permissions).
+        WorkspaceError
+            When the recovery folder or file leads outside the workspace, or the record would
+            be larger than :data:`MAX_RECOVERY_BYTES`.
         """
-        self.folder.mkdir(exist_ok=True)
+        target = self.checked_path(relative)
         record = {"schema": SCHEMA, "file": relative, "saved_at": time.time(),
                   "base_sha256": base_digest, "text": text}
-        target = self.path_for(relative)
-        atomic_write_text(target, json.dumps(record, ensure_ascii=False))
+        document = json.dumps(record, ensure_ascii=False)
+        size = len(document.encode("utf-8", "surrogatepass"))
+        if size > MAX_RECOVERY_BYTES:
+            raise WorkspaceError(f"{relative}: the unsaved text is too large to autosave "
+                                 f"({size} bytes; recovery files may be at most {MAX_RECOVERY_BYTES} bytes)")
+        self.folder.mkdir(exist_ok=True)
+        atomic_write_text(target, document)
         return target
 
     def load(self, relative: str) -> Recovery | None:
-        """The recovery of a file, or None (also for an unreadable recovery file)."""
-        return self._read(self.path_for(relative))
+        """The recovery of a file, or None (also for an unreadable recovery file, or one
+        leading outside the workspace)."""
+        try:
+            path = self.checked_path(relative)
+        except WorkspaceError:
+            return None
+        return self._read(path)
 
     def discard(self, relative: str) -> None:
-        """Remove a file's recovery (no error when there is none)."""
+        """Remove a file's recovery (no error when there is none; a recovery folder leading
+        outside the workspace is left alone)."""
+        if not self._inside():
+            return
         try:
-            self.path_for(relative).unlink()
+            self.path_for(relative).unlink()   # a link is removed itself, never followed
         except FileNotFoundError:
             pass
+        except OSError:
+            return
         try:
             self.folder.rmdir()          # only when empty
         except OSError:
             pass
 
     def pending(self) -> list[Recovery]:
-        """Every readable recovery in the workspace, oldest first."""
-        if not self.folder.is_dir():
+        """Every readable recovery in the workspace, oldest first (none when the recovery
+        folder leads outside the workspace)."""
+        if not self._inside() or not self.folder.is_dir():
             return []
         found = [r for p in sorted(self.folder.glob(f"*{SUFFIX}")) if (r := self._read(p))]
         return sorted(found, key=lambda r: r.saved_at)
 
     def _read(self, path: Path) -> Recovery | None:
         try:
-            record = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, ValueError):
+            resolve_in(self.workspace_folder, f"{RECOVERY_FOLDER}/{path.name}")
+            data = read_bounded(path, MAX_RECOVERY_BYTES, "a recovery file")
+            record = json.loads(data.decode("utf-8"))
+            mtime = os.stat(path).st_mtime
+        except (WorkspaceError, UnreadableFile, OSError, ValueError):
             return None
         if not isinstance(record, dict) or record.get("schema") != SCHEMA \
                 or not isinstance(record.get("text"), str):
@@ -151,7 +205,7 @@ class RecoveryStore:
         saved_at = record.get("saved_at")
         base = record.get("base_sha256")
         return Recovery(relative, record["text"],
-                        float(saved_at) if isinstance(saved_at, (int, float)) else path.stat().st_mtime,
+                        float(saved_at) if isinstance(saved_at, (int, float)) else mtime,
                         base if isinstance(base, str) else None, path)
 
 
@@ -180,7 +234,8 @@ class Autosaver:
         self._dirty = dirty
         self._base_digest = base_digest
         self._last_written: tuple[str, str] | None = None   # (relative, digest of text)
-        self.last_error: OSError | None = None
+        #: Why the last autosave failed (an OSError, or a ScaraError naming the refusal).
+        self.last_error: OSError | ScaraError | None = None
 
     def maybe_save(self) -> bool:
         """Autosave if dirty and changed since the last autosave; True when written."""
@@ -193,7 +248,7 @@ class Autosaver:
             return False
         try:
             self.store.save(relative, text, self._base_digest())
-        except OSError as exc:
+        except (OSError, ScaraError) as exc:
             self.last_error = exc
             return False
         self.last_error = None
