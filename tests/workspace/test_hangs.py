@@ -161,3 +161,43 @@ def test_a_symlink_loop_is_listed_and_refused_in_plain_words(workspace):
             read_text(workspace, name)
         with pytest.raises(WorkspaceError, match=f"{name}.*loop"):
             preview(workspace, name)
+
+
+def test_a_symlink_loop_can_be_deleted_as_the_link_it_is(workspace):
+    from scara_tui.workspace.files import delete_file
+
+    os.symlink("loop.prg", workspace.folder / "loop.prg")
+    delete_file(workspace, "loop.prg")
+    assert not os.path.lexists(workspace.folder / "loop.prg")
+
+
+def test_a_fifo_is_not_copied_neither_alone_nor_in_a_folder(workspace, fifo_at):
+    from scara_tui.workspace.files import copy_file
+
+    (workspace.folder / "cell").mkdir()
+    (workspace.folder / "cell" / "a.prg").write_text("HOME\n")
+    feeder = fifo_at(workspace.folder / "cell" / "pipe.prg")
+    with pytest.raises(WorkspaceError, match="cannot copy cell/pipe.prg: it is not a regular file"):
+        copy_file(workspace, "cell/pipe.prg", "copy.prg")
+    with pytest.raises(WorkspaceError, match="cannot copy cell"):
+        copy_file(workspace, "cell", "cell2")
+    assert feeder.opened == 0, "the FIFO was opened for reading"
+
+
+def test_the_editor_bounds_follow_the_kind_of_file(workspace):
+    from scara_tui.runs.inputs import MAX_PROGRAM_BYTES
+    from scara_tui.workspace import files
+
+    assert files.MAX_PROGRAM_BYTES == MAX_PROGRAM_BYTES
+    assert files.edit_limit("a.prg") == 1_000_000 and files.edit_limit("points.yaml") == 2_000_000
+    (workspace.folder / "big.prg").write_text("' x\n" * 300_000)          # 1.2 MB
+    (workspace.folder / "big.txt").write_text("' x\n" * 300_000)
+    with pytest.raises(WorkspaceError, match="big.prg.*a program may be at most 1000000 bytes"):
+        read_text(workspace, "big.prg")
+    assert len(read_text(workspace, "big.txt")) == 1_200_000
+
+
+def test_an_autosave_failure_reads_in_plain_words():
+    from scara_tui.workspace.files import plain_reason
+
+    assert plain_reason(WorkspaceError('"x" leads outside the workspace')) == '"x" leads outside the workspace'
