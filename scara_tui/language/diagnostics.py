@@ -17,11 +17,12 @@ shows these too.
 from __future__ import annotations
 
 import difflib
+import re
+from bisect import bisect_right
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from scara_tui.core.errors import ScaraError
-from scara_tui.core.text import split_lines
 
 #: Longest slice of a source line shown under a diagnostic (characters).
 _MAX_SHOWN = 100
@@ -67,21 +68,82 @@ class Diagnostic:
                 "severity": self.severity, "message": self.message, "hint": self.hint}
 
 
-def source_line(source: str | None, line: int) -> str | None:
+#: Where lines end: CR LF, CR or LF only, as :func:`scara_tui.core.text.split_lines` splits.
+_LINE_BREAK = re.compile(r"\r\n|\r|\n")
+
+
+def line_starts(text: str) -> list[int]:
+    """The offset of the start of every line of ``text``: 0, then the offset after each line
+    break (CR LF, CR or LF). A final line break starts an empty last entry."""
+    return [0, *(m.end() for m in _LINE_BREAK.finditer(text))]
+
+
+class SourceLines:
+    """A text's lines found once: line ``n`` and the (line, column) of an offset in O(log n).
+
+    The lines are those of :func:`scara_tui.core.text.split_lines` (the editor's), so a
+    diagnostic's line is the line an editor shows; ``len()`` is their number.
+    """
+
+    def __init__(self, text: str) -> None:
+        self.text = text
+        self.starts = line_starts(text)
+        # A final line break (or an empty text) does not start another line.
+        self.count = len(self.starts) - 1 if self.starts[-1] == len(text) else len(self.starts)
+
+    def __len__(self) -> int:
+        return self.count
+
+    def line(self, number: int) -> str | None:
+        """Line ``number`` (1-based) without its line ending, or None past either end."""
+        if not 1 <= number <= self.count:
+            return None
+        start = self.starts[number - 1]
+        if number == len(self.starts):  # the last line, with no line break after it
+            return self.text[start:]
+        end = self.starts[number]       # the next line's start, after this line's break
+        end -= 2 if end - 2 >= start and self.text.startswith("\r\n", end - 2) else 1
+        return self.text[start:end]
+
+    def position(self, offset: int) -> tuple[int, int]:
+        """The 1-based (line, column) of the character at ``offset`` (columns count characters)."""
+        index = bisect_right(self.starts, offset) - 1
+        return index + 1, offset - self.starts[index] + 1
+
+
+_last_lines: SourceLines | None = None
+
+
+def source_lines(source: str) -> SourceLines:
+    """The :class:`SourceLines` of ``source``, reused while the same text is asked about (so
+    formatting one diagnostic after another does not split the text again)."""
+    global _last_lines
+    last = _last_lines
+    if last is not None and last.text is source:
+        return last
+    last = _last_lines = SourceLines(source)
+    return last
+
+
+def source_line(source: str | SourceLines | None, line: int) -> str | None:
     """Line ``line`` (1-based) of ``source`` without its line ending, or None."""
     if source is None or line < 1:
         return None
-    lines = split_lines(source)
-    return lines[line - 1] if line <= len(lines) else None
+    return (source if isinstance(source, SourceLines) else source_lines(source)).line(line)
 
 
-def format_diagnostic(diag: Diagnostic, source: str | None = None) -> str:
-    """The diagnostic as text: location, message, the source line with a caret, the hint."""
+def format_diagnostic(diag: Diagnostic, source: str | SourceLines | None = None) -> str:
+    """The diagnostic as text: location, message, the source line with a caret, the hint.
+
+    ``source`` is the program's text (or its :class:`SourceLines`); only a window of at most
+    100 characters of a long line is shown and escaped.
+    """
     head = f"{diag.location()}: {diag.severity}: {diag.message}"
     parts = [head]
     text = source_line(source, diag.line)
     if text is not None:
-        shown, caret_col = _window(_printable(text), diag.column)
+        shown, caret_col = _window(text, diag.column)
+        shown = _printable(shown)
         gutter = f"{diag.line:>5} | "
         parts.append(gutter + shown)
         if caret_col > 0:
@@ -93,9 +155,10 @@ def format_diagnostic(diag: Diagnostic, source: str | None = None) -> str:
     return "\n".join(parts)
 
 
-def format_diagnostics(diags: Iterable[Diagnostic], source: str | None = None) -> str:
-    """Several diagnostics, separated by blank lines."""
-    return "\n\n".join(format_diagnostic(d, source) for d in diags)
+def format_diagnostics(diags: Iterable[Diagnostic], source: str | SourceLines | None = None) -> str:
+    """Several diagnostics, separated by blank lines (the source split into lines once)."""
+    lines = SourceLines(source) if isinstance(source, str) else source
+    return "\n\n".join(format_diagnostic(d, lines) for d in diags)
 
 
 def _printable(text: str) -> str:

@@ -31,6 +31,10 @@ _OPERATORS = set("+-*/^(),=:")
 _COMMENT = ("'", ";")
 
 
+#: The rest of a run of characters the lexer refuses: up to the next character that could
+#: start a token (see :func:`_starts_token`).
+_BAD_TAIL = re.compile(r"[^ \t\f'\;+\-*/^(),=:\"A-Za-z0-9_.]*")
+
 _MASTER = re.compile(r"""
     (?P<space>[ \t\f]+)
   | (?P<comment>['\;].*)
@@ -53,33 +57,79 @@ def tokenize(text: str, file: str = "<program>") -> tuple[list[Token], list[Diag
     diagnostics : list of Diagnostic
         One per unreadable character run or literal.
     """
-    tokens: list[Token] = []
-    diags: list[Diagnostic] = []
-    lines = split_lines(text)
-    for line_no, line in enumerate(lines, start=1):
-        _tokenize_line(line, line_no, file, tokens, diags)
-        tokens.append(Token(Kind.NEWLINE, "", line_no, len(line) + 1))
-    last = len(lines) + 1 if lines else 1
-    tokens.append(Token(Kind.EOF, "", last, 1))
+    tokens, diags, _more = tokenize_bounded(text, file, None)
     return tokens, diags
 
 
-def _tokenize_line(line: str, line_no: int, file: str, tokens: list[Token],
-                   diags: list[Diagnostic]) -> None:
+def tokenize_bounded(text: str, file: str = "<program>", limit: int | None = None
+                     ) -> tuple[list[Token], list[Diagnostic], int]:
+    """:func:`tokenize`, building at most ``limit`` diagnostics (all when None).
+
+    Past the limit the errors are only counted, and a line that already has an ERROR token
+    gets no more (the parser skips such a line at its first), so a megabyte of refused
+    characters costs a count, not half a million messages nobody is shown.
+
+    Returns
+    -------
+    tokens, diagnostics
+        As :func:`tokenize`'s (the diagnostics being the first ``limit``).
+    more : int
+        How many further errors were found but not built.
+    """
+    tokens: list[Token] = []
+    errors = _Errors(file, limit)
+    lines = split_lines(text)
+    for line_no, line in enumerate(lines, start=1):
+        _tokenize_line(line, line_no, tokens, errors)
+        tokens.append(Token(Kind.NEWLINE, "", line_no, len(line) + 1))
+    last = len(lines) + 1 if lines else 1
+    tokens.append(Token(Kind.EOF, "", last, 1))
+    return tokens, errors.diags, errors.more
+
+
+class _Errors:
+    """The lexer's diagnostics: built up to ``limit``, counted past it."""
+
+    def __init__(self, file: str, limit: int | None) -> None:
+        self.file = file
+        self.limit = limit
+        self.diags: list[Diagnostic] = []
+        self.more = 0
+
+    @property
+    def full(self) -> bool:
+        return self.limit is not None and len(self.diags) >= self.limit
+
+    def add(self, tokens: list[Token], text: str, line_no: int, col: int, message: str,
+            hint: str | None, line_has_error: bool) -> None:
+        """Report ``text`` at ``col`` and add its ERROR token (past the limit: count it, and add
+        the token only when it is the line's first)."""
+        if self.full:
+            self.more += 1
+            if line_has_error:
+                return
+        else:
+            self.diags.append(Diagnostic(self.file, line_no, col, message, hint, length=len(text)))
+        tokens.append(Token(Kind.ERROR, text, line_no, col))
+
+
+def _tokenize_line(line: str, line_no: int, tokens: list[Token], errors: _Errors) -> None:
     i = 0
     n = len(line)
     match = _MASTER.match
     append = tokens.append
+    line_has_error = False
     while i < n:
         m = match(line, i)
         if m is None:
-            j = i + 1
-            while j < n and not _starts_token(line[j]):
-                j += 1
+            j = _BAD_TAIL.match(line, i + 1).end()  # type: ignore[union-attr] - it matches ""
             bad = line[i:j]
-            diags.append(Diagnostic(file, line_no, i + 1, _bad_character_message(bad),
-                                    _bad_character_hint(bad), length=j - i))
-            append(Token(Kind.ERROR, bad, line_no, i + 1))
+            if errors.full:   # the messages are not built: only counted
+                errors.add(tokens, bad, line_no, i + 1, "", None, line_has_error)
+            else:
+                errors.add(tokens, bad, line_no, i + 1, _bad_character_message(bad),
+                           _bad_character_hint(bad), line_has_error)
+            line_has_error = True
             i = j
             continue
         kind = m.lastgroup
@@ -95,15 +145,20 @@ def _tokenize_line(line: str, line_no: int, file: str, tokens: list[Token],
         elif kind == "op":
             append(Token(Kind.OP, text, line_no, col))
         elif kind in ("number", "tail"):
-            _number(text, m.group("tail"), line_no, col, file, tokens, diags)
+            problem = _number_problem(text, m.group("tail"))
+            if problem is None:
+                append(Token(Kind.NUMBER, text, line_no, col, float(text)))
+            else:
+                errors.add(tokens, text, line_no, col, *problem, line_has_error)
+                line_has_error = True
         elif kind == "string":
             append(Token(Kind.STRING, text, line_no, col, text[1:-1].replace('""', '"')))
         elif kind == "hand":
             append(Token(Kind.HAND, text, line_no, col, "left" if text[1] in "Ll" else "right"))
         else:  # open_string
-            diags.append(Diagnostic(file, line_no, col, "text has no closing double quote",
-                                    'end the text with " on the same line', length=len(text)))
-            append(Token(Kind.ERROR, text, line_no, col))
+            errors.add(tokens, text, line_no, col, "text has no closing double quote",
+                       'end the text with " on the same line', line_has_error)
+            line_has_error = True
 
 
 def _starts_token(ch: str) -> bool:
@@ -139,17 +194,11 @@ def _bad_character_hint(bad: str) -> str | None:
     return hints.get(bad[0])
 
 
-def _number(text: str, tail: str, line_no: int, col: int, file: str, tokens: list[Token],
-            diags: list[Diagnostic]) -> None:
+def _number_problem(text: str, tail: str) -> tuple[str, str | None] | None:
+    """Why a number as written is refused (message, hint), or None when it is a number."""
     if tail:
-        diags.append(Diagnostic(file, line_no, col, f"malformed number '{text}'",
-                                "write numbers like 12, 1.5 or 2e3; names cannot start with a digit",
-                                length=len(text)))
-        tokens.append(Token(Kind.ERROR, text, line_no, col))
-        return
-    value = float(text)
-    if value == float("inf"):
-        diags.append(Diagnostic(file, line_no, col, f"number '{text}' is too large", length=len(text)))
-        tokens.append(Token(Kind.ERROR, text, line_no, col))
-        return
-    tokens.append(Token(Kind.NUMBER, text, line_no, col, value))
+        return (f"malformed number '{text}'",
+                "write numbers like 12, 1.5 or 2e3; names cannot start with a digit")
+    if float(text) == float("inf"):
+        return f"number '{text}' is too large", None
+    return None

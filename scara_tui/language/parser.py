@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 
 from scara_tui.language import ast
 from scara_tui.language.diagnostics import Diagnostic, Failure, ProgramError, closest
-from scara_tui.language.lexer import tokenize
+from scara_tui.language.lexer import tokenize_bounded
 from scara_tui.language.tokens import AXES, FUNCTIONS, RESERVED, STATEMENTS, Kind, Token
 
 #: Deepest nesting in one expression -- of parentheses, signs, powers, calls, hands (/L /R),
@@ -77,12 +77,14 @@ def parse(text: str, file: str = "<program>") -> ast.Program:
 
 def parse_collecting(text: str, file: str = "<program>") -> tuple[ast.Program, list[Diagnostic]]:
     """Parse and return the program (the lines that parsed) with every diagnostic."""
-    tokens, lex_diags = tokenize(text, file)
+    # The lexer builds the first MAX_DIAGNOSTICS of its diagnostics and counts the rest: the
+    # first MAX_DIAGNOSTICS of all (in order) are among them and the parser's.
+    tokens, lex_diags, lex_more = tokenize_bounded(text, file, MAX_DIAGNOSTICS)
     parser = _Parser(tokens, file, lex_diags)
     statements = parser.program()
     diags = sorted(parser.diags, key=lambda d: (d.line, d.column))
-    if len(diags) > MAX_DIAGNOSTICS:
-        extra = len(diags) - MAX_DIAGNOSTICS
+    if len(diags) + lex_more > MAX_DIAGNOSTICS:
+        extra = len(diags) + lex_more - MAX_DIAGNOSTICS
         last = diags[MAX_DIAGNOSTICS - 1]
         diags = diags[:MAX_DIAGNOSTICS] + [Diagnostic(
             file, last.line, 0, f"{extra} more error(s) not shown",
