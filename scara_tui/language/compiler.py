@@ -37,16 +37,13 @@ from scara_tui.language.expressions import (
 from scara_tui.language.hints import planning_hint, unreachable_hint
 from scara_tui.language.limits import OPTION_OF, Limits
 from scara_tui.language.plan import DisplayMarker, LogEntry, MotionTarget, PayloadChange, Plan
-from scara_tui.language.points import Point, format_number, load_points
+from scara_tui.language.points import MAX_COORDINATE_MM, MAX_ROLL_DEG, Point, format_number, load_points  # noqa: F401
 from scara_tui.language.state import ProgramState
 
 #: Sanity bounds of SPEEDS / ACCELS (the planners check the joints' own limits).
 MAX_SPEEDS_MM_S = 5000.0
 MAX_ACCELS_MM_S2 = 100_000.0
 MAX_PAYLOAD_KG = 1000.0
-#: Coordinates beyond these are refused before any kinematics (mm, degrees).
-MAX_COORDINATE_MM = 100_000.0
-MAX_ROLL_DEG = 100_000.0
 #: The ProgramState field each setting statement sets.
 _SETTING_FIELDS = {"SPEED": "speed_pct", "ACCEL": "accel_pct", "SPEEDS": "speeds_mm_s",
                    "ACCELS": "accels_mm_s2", "LIMZ": "limz_mm"}
@@ -171,7 +168,7 @@ class Compilation:
 
     def pt(self, expr: ast.Expr, what: str) -> Point:
         value: Point = self.evaluating(lambda: point(expr, self, what))  # type: ignore[assignment]
-        if max(abs(value.x), abs(value.y), abs(value.z)) > MAX_COORDINATE_MM or abs(value.roll) > MAX_ROLL_DEG:
+        if not value.is_within_bounds():
             raise self.fail(expr, f"{what} {value.describe()} is far outside any robot's workspace",
                             f"coordinates are in mm (at most {format_number(MAX_COORDINATE_MM)}) and degrees")
         return value

@@ -15,13 +15,18 @@ One point per line, in the order they were taught, numbers rounded to 0.001, so 
 exactly the points that changed. ``hand`` may be omitted (the arm keeps its current hand);
 ``note`` is an optional free text. Point names follow the language's name rules (a letter
 then letters, digits or ``_``), are unique regardless of case and cannot be keywords.
+Coordinates are bounded as the language bounds every point: x, y and z within
+±:data:`MAX_COORDINATE_MM` mm, the roll within ±:data:`MAX_ROLL_DEG` degrees.
 """
 
 from __future__ import annotations
 
+import hashlib
 import math
 import os
 import re
+import threading
+from collections import OrderedDict
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from typing import Literal
@@ -31,8 +36,8 @@ import yaml
 from numpy.typing import ArrayLike, NDArray
 
 from scara_tui.core.errors import RobotFileError
-from scara_tui.core.fileio import atomic_write_text
-from scara_tui.core.yaml_files import Fields, load_yaml_file, load_yaml_text
+from scara_tui.core.fileio import UnreadableFile, atomic_write_text, read_bounded
+from scara_tui.core.yaml_files import Fields, load_yaml_text
 from scara_tui.language.tokens import RESERVED
 
 Hand = Literal["right", "left"]
@@ -40,6 +45,10 @@ FORMAT = "scara-points/1"
 DEFAULT_POINTS_FILE = "points.yaml"
 #: Largest points file read (bytes): some 30 000 points, far more than anyone teaches.
 MAX_POINTS_BYTES = 2_000_000
+#: Coordinates beyond these are refused (mm, degrees): in a points file, and by the language
+#: for any point a program computes, before any kinematics.
+MAX_COORDINATE_MM = 100_000.0
+MAX_ROLL_DEG = 100_000.0
 
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 _HEADER = "# scara-tui points: x, y, z in mm, roll in degrees, hand right|left\n"
@@ -88,6 +97,12 @@ class Point:
 
     def is_finite(self) -> bool:
         return all(math.isfinite(v) for v in self.coordinates())
+
+    def is_within_bounds(self) -> bool:
+        """Within :data:`MAX_COORDINATE_MM` (x, y, z) and :data:`MAX_ROLL_DEG` (roll), the
+        bounds of a points file and of the language."""
+        return (max(abs(self.x), abs(self.y), abs(self.z)) <= MAX_COORDINATE_MM
+                and abs(self.roll) <= MAX_ROLL_DEG)
 
     def describe(self) -> str:
         """The point in the language's own syntax, e.g. ``XY(350, 0, 200, 0) /R``."""
@@ -148,8 +163,11 @@ def points_from_mapping(data: object, path: str) -> dict[str, Point]:
         entry.reject_unknown({"x", "y", "z", "roll", "hand", "note"})
         hand = None if entry.data.get("hand") is None else entry.text("hand", choices=("right", "left"))
         note = entry.text("note", default="")
-        result[name] = Point(entry.number("x"), entry.number("y"), entry.number("z"),
-                             entry.number("roll", default=0.0), hand, note)  # type: ignore[arg-type]
+        result[name] = Point(entry.number("x", minimum=-MAX_COORDINATE_MM, maximum=MAX_COORDINATE_MM),
+                             entry.number("y", minimum=-MAX_COORDINATE_MM, maximum=MAX_COORDINATE_MM),
+                             entry.number("z", minimum=-MAX_COORDINATE_MM, maximum=MAX_COORDINATE_MM),
+                             entry.number("roll", default=0.0, minimum=-MAX_ROLL_DEG, maximum=MAX_ROLL_DEG),
+                             hand, note)  # type: ignore[arg-type]
     return result
 
 
@@ -160,8 +178,60 @@ def load_points_text(text: str, path: str = "<points>") -> dict[str, Point]:
 
 def load_points(path: str | os.PathLike[str]) -> dict[str, Point]:
     """Read a points file; a missing or malformed file, one that is not a regular file (a
-    device, a FIFO) or one larger than :data:`MAX_POINTS_BYTES` is a :class:`RobotFileError`."""
-    return points_from_mapping(load_yaml_file(path, MAX_POINTS_BYTES, "a points file"), str(path))
+    device, a FIFO) or one larger than :data:`MAX_POINTS_BYTES` is a :class:`RobotFileError`.
+
+    The file is read every time, but text read before (the same bytes under the same name)
+    is not parsed again: a program's points file is parsed once however many times a check,
+    a run and the interpreter ask for it. The caller gets its own dictionary.
+    """
+    name = str(path)
+    try:
+        data = read_bounded(path, MAX_POINTS_BYTES, "a points file")
+    except UnreadableFile as exc:
+        raise RobotFileError(name, "", exc.message) from None
+    return _PARSED.get(name, data)
+
+
+class _ParsedPoints:
+    """The last few points files parsed, by name and content (a digest of the bytes): the same
+    bytes give the same points, or the same error, so the result is kept, never guessed
+    from the file's size or time."""
+
+    def __init__(self, size: int) -> None:
+        self.size = size
+        self._lock = threading.Lock()
+        self._entries: OrderedDict[tuple[str, bytes], dict[str, Point] | RobotFileError] = OrderedDict()
+
+    def get(self, name: str, data: bytes) -> dict[str, Point]:
+        key = (name, hashlib.blake2b(data, digest_size=32).digest())
+        with self._lock:
+            found = self._entries.get(key)
+            if found is not None:
+                self._entries.move_to_end(key)
+        if found is None:
+            found = self._parse(name, data)
+            with self._lock:
+                self._entries[key] = found
+                while len(self._entries) > self.size:
+                    self._entries.popitem(last=False)
+        if isinstance(found, RobotFileError):
+            raise RobotFileError(found.path, found.key, found.message)
+        return dict(found)
+
+    @staticmethod
+    def _parse(name: str, data: bytes) -> dict[str, Point] | RobotFileError:
+        try:
+            try:
+                text = data.decode("utf-8")
+            except UnicodeDecodeError:
+                raise RobotFileError(name, "", "not a UTF-8 text file") from None
+            return points_from_mapping(load_yaml_text(text, name), name)
+        except RobotFileError as exc:
+            return exc
+
+
+#: Four files: a workspace's points.yaml and the files its programs switch to with POINTS.
+_PARSED = _ParsedPoints(4)
 
 
 def points_to_text(points: Mapping[str, Point]) -> str:
@@ -170,7 +240,8 @@ def points_to_text(points: Mapping[str, Point]) -> str:
     Raises
     ------
     ValueError
-        For an invalid or duplicate name or a non-finite coordinate (a bug in the caller).
+        For an invalid or duplicate name, or a non-finite coordinate or one beyond the
+        bounds (:meth:`Point.is_within_bounds`) -- a bug in the caller.
     """
     lines = [_HEADER, f"format: {FORMAT}\n"]
     if not points:
@@ -187,6 +258,9 @@ def points_to_text(points: Mapping[str, Point]) -> str:
         seen.add(name.upper())
         if not point.is_finite():
             raise ValueError(f"point {name}: coordinates must be finite")
+        if not point.is_within_bounds():
+            raise ValueError(f"point {name}: coordinates must be within ±{format_number(MAX_COORDINATE_MM)} mm "
+                             f"and the roll within ±{format_number(MAX_ROLL_DEG)}°")
         fields = [f"x: {_yaml_number(point.x)}", f"y: {_yaml_number(point.y)}",
                   f"z: {_yaml_number(point.z)}", f"roll: {_yaml_number(point.roll)}"]
         if point.hand is not None:
@@ -223,7 +297,8 @@ def _yaml_string(text: str) -> str:
 
 
 __all__ = [
-    "DEFAULT_POINTS_FILE", "FORMAT", "Hand", "Point", "RobotFileError", "format_number",
+    "DEFAULT_POINTS_FILE", "FORMAT", "Hand", "MAX_COORDINATE_MM", "MAX_POINTS_BYTES", "MAX_ROLL_DEG",
+    "Point", "RobotFileError", "format_number",
     "load_points", "load_points_text", "point_name_problem", "points_from_mapping",
     "points_to_text", "save_points",
 ]

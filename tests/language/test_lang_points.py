@@ -61,10 +61,17 @@ def test_changing_one_point_changes_one_line():
 
 
 def test_numbers_are_fixed_point_so_yaml_reads_them_back_as_numbers():
-    text = points_to_text({"big": Point(1e16, 1e-7, -0.0, 12.3456, None)})
+    text = points_to_text({"big": Point(99_999.9999, 1e-7, -0.0, -1e5, None)})
     entry = text.split("big:")[1]
     assert "e" not in entry.lower()
-    assert load_points_text(text)["big"].x == 1e16
+    assert load_points_text(text)["big"].coordinates() == (100_000.0, 0.0, 0.0, -100_000.0)
+
+
+def test_the_writer_refuses_what_the_reader_would_refuse():
+    with pytest.raises(ValueError, match="100000"):
+        points_to_text({"far": Point(1e16, 0.0, 0.0)})
+    with pytest.raises(ValueError, match="100000"):
+        points_to_text({"spun": Point(0.0, 0.0, 0.0, -1e6)})
 
 
 def test_pose_si_conversion_once():
@@ -133,3 +140,112 @@ def test_a_fifo_in_place_of_the_default_points_file_is_reported_not_ignored(tmp_
     with pytest.raises(ProgramError) as info:
         interpreter.execute_program("GO P1\n", "t.prg")
     assert "is not a regular file" in str(info.value)
+
+
+# ------------------------------------------------------------------ bounds
+@pytest.mark.parametrize(("field", "value", "words"), [
+    ("x", "100001.0", "at most 100000"), ("y", "-100000.5", "at least -100000"),
+    ("z", "1.0e+300", "at most 100000"), ("roll", "-1.0e+6", "at least -100000"),
+])
+def test_coordinates_beyond_the_languages_bounds_are_located_errors_with_the_bound(field, value, words):
+    from scara_tui.language.points import MAX_COORDINATE_MM, MAX_ROLL_DEG
+    from scara_tui.runs.check import check_text
+
+    assert MAX_COORDINATE_MM == 100_000.0 and MAX_ROLL_DEG == 100_000.0
+    fields = {"x": "1.0", "y": "2.0", "z": "3.0", "roll": "0.0", field: value}
+    text = "points:\n  P0: {x: 1.0, y: 2.0, z: 3.0}\n  P1: {" + ", ".join(f"{k}: {v}" for k, v in fields.items()) + "}\n"
+    with pytest.raises(RobotFileError) as info:
+        load_points_text(text, "cell.yaml")
+    assert info.value.key == f"points.P1.{field}" and words in info.value.message
+    (d,) = check_text(text, "points.yaml")
+    assert d.line == 3 and d.column == text.splitlines()[2].index(f"{field}:") + 1
+
+
+def test_coordinates_at_the_bounds_are_accepted():
+    text = "points:\n  P1: {x: 100000.0, y: -100000.0, z: 0.0, roll: -100000.0}\n"
+    assert load_points_text(text)["P1"].coordinates() == (100_000.0, -100_000.0, 0.0, -100_000.0)
+
+
+def test_the_language_refuses_computed_points_at_the_same_bound():
+    from scara_tui.language import compiler, points
+
+    assert compiler.MAX_COORDINATE_MM is points.MAX_COORDINATE_MM
+    assert compiler.MAX_ROLL_DEG is points.MAX_ROLL_DEG
+
+
+# ------------------------------------------------------------- parse once
+def _count_points_parses(monkeypatch):
+    """Count the YAML parses of points files (texts in the points format)."""
+    import yaml
+
+    parsed = []
+    real = yaml.load
+
+    def counting(stream, Loader):  # noqa: N803 - yaml.load's own name
+        if isinstance(stream, str) and "scara-points/1" in stream:
+            parsed.append(len(stream))
+        return real(stream, Loader=Loader)
+
+    monkeypatch.setattr(yaml, "load", counting)
+    return parsed
+
+
+def _workspace(tmp_path, count=2000):
+    save_points(tmp_path / "points.yaml", {f"P{i}": Point(300.0 + i % 50, i % 40, 200.0, 0.0)
+                                           for i in range(count)})
+    program = tmp_path / "prog.prg"
+    program.write_text("GO P1\nPOINTS \"points.yaml\"\nGO P7\n")
+    return program
+
+
+def test_scara_tui_check_parses_the_points_file_once(tmp_path, monkeypatch, capsys):
+    from scara_tui.cli.main import main
+
+    program = _workspace(tmp_path)
+    parsed = _count_points_parses(monkeypatch)
+    assert main(["check", str(program)]) == 0, capsys.readouterr()
+    assert len(parsed) == 1
+
+
+def test_an_interpreter_parses_an_unchanged_points_file_once_for_every_program(tmp_path, monkeypatch):
+    from scara_tui.engine import load_robot
+    from scara_tui.language.interpreter import Interpreter
+
+    program = _workspace(tmp_path)
+    parsed = _count_points_parses(monkeypatch)
+    interpreter = Interpreter(load_robot(), folder=tmp_path)
+    for _ in range(3):
+        interpreter.check_program(program.read_text(), "prog.prg")
+        interpreter.execute_program(program.read_text(), "prog.prg")
+    assert len(parsed) == 1
+
+
+def test_a_changed_points_file_is_read_again_even_with_the_same_size_and_time(tmp_path, monkeypatch):
+    path = tmp_path / "points.yaml"
+    save_points(path, {"P1": Point(300.0, 0.0, 200.0, 0.0)})
+    before = os.stat(path)
+    assert load_points(path)["P1"].x == 300.0
+    path.write_text(path.read_text().replace("300.0", "301.0"))
+    os.utime(path, ns=(before.st_atime_ns, before.st_mtime_ns))
+    assert os.stat(path).st_size == before.st_size
+    assert load_points(path)["P1"].x == 301.0
+
+
+def test_the_points_of_a_cached_file_are_the_callers_own(tmp_path):
+    path = tmp_path / "points.yaml"
+    save_points(path, {"P1": Point(300.0, 0.0, 200.0, 0.0)})
+    first = load_points(path)
+    first["P2"] = Point(1, 2, 3)
+    del first["P1"]
+    assert list(load_points(path)) == ["P1"]
+
+
+def test_a_malformed_points_file_is_parsed_once_and_always_refused_naming_itself(tmp_path, monkeypatch):
+    path = tmp_path / "points.yaml"
+    path.write_text("format: scara-points/1\npoints:\n  P1: {x: 1.0, y: 2.0, z: nope}\n")
+    parsed = _count_points_parses(monkeypatch)
+    for name in (path, str(path), path):
+        with pytest.raises(RobotFileError) as info:
+            load_points(name)
+        assert info.value.path == str(path) and info.value.key == "points.P1.z"
+    assert len(parsed) == 1
