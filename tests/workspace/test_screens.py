@@ -3,12 +3,20 @@
 from __future__ import annotations
 
 import os
+import shutil
 
+import pytest
 from screen_support import make_app, make_workspace, wait_for
 
+from scara_tui.engine.control import ControllerConfig
+from scara_tui.runs.runner import Runner
+from scara_tui.tui.app import ScaraApp
 from scara_tui.tui.screens.dialogs import ConfirmScreen, PromptScreen
+from scara_tui.tui.screens.evaluate import EvaluateScreen
 from scara_tui.tui.screens.files import FilesScreen
 from scara_tui.tui.screens.teach import TeachScreen
+from scara_tui.tui.session import Session
+from scara_tui.workspace.folder import Workspace, demo_folder
 
 SECRET = "format: scara-points/1\npoints: {}\n# someone else's file\n"
 
@@ -57,3 +65,28 @@ async def test_files_lists_and_previews_a_fifo_and_a_symlink_loop(tmp_path, fifo
             files.table.move_cursor(row=names.index(name))
             await wait_for(pilot, lambda: expected in str(box.render()), f"the preview of {name}")
     assert feeder.opened == 0, "the FIFO was opened for reading"
+
+
+@pytest.mark.xfail(strict=True, reason="TODO(tui): EVALUATE's export must take its folder from "
+                   "workspace.export_folder() (checked) instead of workspace.results_folder")
+async def test_evaluate_never_exports_into_a_results_folder_linked_outside(tmp_path):
+    target = tmp_path / "ws"
+    shutil.copytree(demo_folder(), target)
+    outside = tmp_path / "elsewhere"
+    outside.mkdir()
+    os.symlink(outside, target / "results")
+    workspace = Workspace(target)
+    outcome = Runner(workspace).run_program(target / "demo.prg", workspace.robot.home(), ControllerConfig())
+    session = Session(workspace)
+    session.add_run(outcome.record("demo.prg #1"))
+    app = ScaraApp(session)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.pause()
+        await pilot.press("f5")
+        await wait_for(pilot, lambda: isinstance(app.screen, EvaluateScreen), "EVALUATE")
+        screen = app.screen
+        await pilot.press("x")
+        await wait_for(pilot, lambda: screen.exported or any(
+            "outside the workspace" in n.message for n in app._notifications),  # noqa: SLF001
+            "the export or its refusal")
+    assert list(outside.iterdir()) == []
