@@ -33,7 +33,29 @@ _COMMENT = ("'", ";")
 
 #: The rest of a run of characters the lexer refuses: up to the next character that could
 #: start a token (see :func:`_starts_token`).
-_BAD_TAIL = re.compile(r"[^ \t\f'\;+\-*/^(),=:\"A-Za-z0-9_.]*")
+_STARTS = r" \t\f'\;+\-*/^(),=:\"A-Za-z0-9_."
+_BAD_TAIL = re.compile(f"[^{_STARTS}]*")
+#: A whole refused run: a character no token starts with (or a '.' that starts no number),
+#: then its tail.
+_BAD_RUN = re.compile(rf"(?:[^{_STARTS}]|\.(?![0-9]))[^{_STARTS}]*")
+#: Refused characters and spaces, but '.' (which may start a number).
+_REFUSED_OR_SPACE = re.compile(r"[^'\;+\-*/^(),=:\"A-Za-z0-9_.]+")
+
+
+def _refused_stretch(line: str, i: int) -> int:
+    """The end of the refused runs and spaces from ``i`` (where a run starts) on: the offset
+    of the next token, one character class at a time rather than one run at a time."""
+    n = len(line)
+    j = i
+    while j < n:
+        m = _REFUSED_OR_SPACE.match(line, j)
+        if m is not None:
+            j = m.end()
+        elif line[j] == "." and not (j + 1 < n and line[j + 1] in "0123456789"):
+            j += 1   # a '.' that starts no number is refused too
+        else:
+            break
+    return j
 
 _MASTER = re.compile(r"""
     (?P<space>[ \t\f]+)
@@ -122,6 +144,11 @@ def _tokenize_line(line: str, line_no: int, tokens: list[Token], errors: _Errors
     while i < n:
         m = match(line, i)
         if m is None:
+            if errors.full and line_has_error:  # only counted: the runs up to the next token at once
+                j = _refused_stretch(line, i)
+                errors.more += len(_BAD_RUN.findall(line, i, j))
+                i = j
+                continue
             j = _BAD_TAIL.match(line, i + 1).end()  # type: ignore[union-attr] - it matches ""
             bad = line[i:j]
             if errors.full:   # the messages are not built: only counted

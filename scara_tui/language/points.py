@@ -202,6 +202,11 @@ class _ParsedPoints:
         self._lock = threading.Lock()
         self._entries: OrderedDict[tuple[str, bytes], dict[str, Point] | RobotFileError] = OrderedDict()
 
+    def clear(self) -> None:
+        """Forget every file (benchmarks measure a first read with it)."""
+        with self._lock:
+            self._entries.clear()
+
     def get(self, name: str, data: bytes) -> dict[str, Point]:
         key = (name, hashlib.blake2b(data, digest_size=32).digest())
         with self._lock:

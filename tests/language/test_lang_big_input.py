@@ -104,7 +104,7 @@ def _unbounded_reference(text):
 
 @settings(max_examples=150, deadline=None)
 @given(st.lists(st.sampled_from(["#", "# ", "@@", "1x", "1e999", '"open', "GOO", "HOME", "FOR I = 1 TO 2",
-                                 "NEXT", "\n", "\n", " ", "A = (", "'c", "\x00", "é", "MOVE P1 #"]),
+                                 "NEXT", "\n", "\n", " ", "A = (", "'c", "\x00", "é", "MOVE P1 #", ".", ". .5", "#.#", "\t", "\u2028"]),
                 max_size=400))
 def test_the_bounded_lexer_shows_the_same_first_diagnostics_and_the_same_count(pieces):
     text = "".join(pieces)
