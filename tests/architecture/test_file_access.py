@@ -12,14 +12,15 @@ neither in ``core/fileio.py`` nor in :data:`ALLOWED` below, printing it as ``fil
 :data:`ALLOWED` names what must stay, each with its reason, and the ``TODO(owner)`` entries:
 call sites in other engineers' files still to be moved onto the one reader/writer, each with
 its replacement (visible here so they are not forgotten; remove an entry once it is fixed --
-:func:`test_every_allowance_is_still_needed` says when).
+:func:`test_every_allowance_is_still_needed` warns then). The TODO sites are printed by
+:func:`test_files_are_opened_only_by_the_one_reader_and_writer` (``pytest -rA`` or ``-s``).
 """
 
 from __future__ import annotations
 
 import ast
+import warnings
 from dataclasses import dataclass
-from pathlib import Path
 
 import pytest
 from import_graph import ROOT
@@ -169,8 +170,14 @@ def test_files_are_opened_only_by_the_one_reader_and_writer():
 
 
 def test_every_allowance_is_still_needed():
+    """A reasoned allowance matching no call fails; a TODO entry whose call is gone (its owner
+    moved it onto the reader/writer) only warns, so the owner's own step stays green."""
     used = {(s.module, s.call) for s in SITES}
-    stale = [f"  {module}: {call}" for module, call in ALLOWED if (module, call) not in used]
+    unused = [(module, call) for module, call in ALLOWED if (module, call) not in used]
+    done = [f"{module}: {call}" for module, call in unused if ALLOWED[(module, call)].startswith("TODO(")]
+    if done:
+        warnings.warn("TODO allowances fixed, remove them from ALLOWED: " + "; ".join(done), stacklevel=1)
+    stale = [f"  {module}: {call}" for module, call in unused if not ALLOWED[(module, call)].startswith("TODO(")]
     assert not stale, "allowances that match no call any more (fixed? remove them):\n" + "\n".join(stale)
 
 

@@ -63,7 +63,7 @@ async def test_files_lists_and_previews_a_fifo_and_a_symlink_loop(tmp_path, fifo
         box = files.query_one("#files-preview")
         for name, expected in (("pipe.prg", "not a regular file"), ("loop.prg", "loop")):
             files.table.move_cursor(row=names.index(name))
-            await wait_for(pilot, lambda: expected in str(box.render()), f"the preview of {name}")
+            await wait_for(pilot, lambda shown=expected: shown in str(box.render()), f"the preview of {name}")
     assert feeder.opened == 0, "the FIFO was opened for reading"
 
 
@@ -87,6 +87,6 @@ async def test_evaluate_never_exports_into_a_results_folder_linked_outside(tmp_p
         screen = app.screen
         await pilot.press("x")
         await wait_for(pilot, lambda: screen.exported or any(
-            "outside the workspace" in n.message for n in app._notifications),  # noqa: SLF001
+            "outside the workspace" in n.message for n in app._notifications),
             "the export or its refusal")
     assert list(outside.iterdir()) == []
