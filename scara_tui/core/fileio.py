@@ -81,6 +81,33 @@ def read_bounded(path: str | os.PathLike[str], max_bytes: int, what: str = "the 
     return data
 
 
+def read_prefix(path: str | os.PathLike[str], max_bytes: int) -> tuple[bytes, int]:
+    """The first ``max_bytes`` bytes of the regular file ``path`` and its size (for a preview).
+
+    Like :func:`read_bounded` it refuses anything but a regular file before opening it (and
+    again on the open descriptor) and opens without blocking or following a last link, but a
+    larger file gives its start instead of a refusal.
+
+    Raises
+    ------
+    UnreadableFile
+        Missing, a folder, not a regular file, not permitted or failing to read.
+    """
+    try:
+        _require_regular(os.stat(path).st_mode)
+        descriptor = os.open(path, _OPEN_FLAGS | getattr(os, "O_NOFOLLOW", 0))
+        with os.fdopen(descriptor, "rb") as handle:
+            status = os.fstat(handle.fileno())
+            _require_regular(status.st_mode)
+            return handle.read(max_bytes), status.st_size
+    except FileNotFoundError:
+        raise UnreadableFile("it does not exist (any more)") from None
+    except PermissionError:
+        raise UnreadableFile("permission denied") from None
+    except OSError as exc:
+        raise UnreadableFile(f"cannot be read: {exc.strerror or exc}") from None
+
+
 def _require_regular(mode: int) -> None:
     if stat.S_ISDIR(mode):
         raise UnreadableFile("is a folder, not a file")

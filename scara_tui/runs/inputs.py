@@ -9,10 +9,12 @@ errors located at the file's line and column. The robot is found by the workspac
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
 from scara_tui.core.fileio import UnreadableFile, read_bounded
+from scara_tui.core.paths import resolve_inside
 from scara_tui.core.text import position_after, without_byte_order_mark
 from scara_tui.engine import Robot, load_robot
 from scara_tui.graphics.workcell import Workcell, load_workcell
@@ -120,14 +122,16 @@ def load_program(program: str, robot_file: str | None, points_file: str | None,
     else:
         interp = Interpreter(robot, folder=folder, limits=limits)
         default = folder / DEFAULT_POINTS_FILE
-        if default.exists():
+        if os.path.lexists(default):
+            default = resolve_inside(folder, DEFAULT_POINTS_FILE)  # never a link leading out
             # A malformed default points file is an error of this run, not a silent "no points".
             load_points(default)
             points_source = _beside(path, DEFAULT_POINTS_FILE)
         else:
             points_source = "none"
     cell_file = folder / WORKCELL_FILE
-    if cell_file.exists():
+    if os.path.lexists(cell_file):
+        cell_file = resolve_inside(folder, WORKCELL_FILE)
         # A broken workcell file is an error of this run even where nothing draws it.
         workcell, workcell_source = load_workcell(cell_file), _beside(path, WORKCELL_FILE)
     else:

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 
 from scara_tui.core.errors import ScaraError
-from scara_tui.core.fileio import UnreadableFile, read_bounded
+from scara_tui.core.fileio import UnreadableFile, read_bounded, read_prefix
 from scara_tui.core.text import without_byte_order_mark
 from scara_tui.core.yaml_files import MAX_YAML_BYTES
 from scara_tui.language.points import MAX_POINTS_BYTES
@@ -422,7 +422,7 @@ def preview(workspace: Workspace, relative: str) -> str:
             return f"{relative}/ is empty"
         return "\n".join(f"{e.name}{'/' if e.is_folder else ''}  {format_size(e.size)}" for e in entries)
     try:
-        data, size = _read_start(path, PREVIEW_BYTES + 1)
+        data, size = read_prefix(path, PREVIEW_BYTES + 1)
     except UnreadableFile as exc:
         return f"cannot read {relative}: {exc.message}"
     if b"\x00" in data[:8192]:
@@ -433,29 +433,3 @@ def preview(workspace: Workspace, relative: str) -> str:
     return text
 
 
-def _read_start(path: Path, max_bytes: int) -> tuple[bytes, int]:
-    """The first ``max_bytes`` bytes of the regular file ``path`` (already resolved) and its size.
-
-    Like :func:`read_bounded` it refuses anything but a regular file before opening it and
-    opens without blocking, but a larger file gives its start instead of a refusal.
-    (TODO(core): this belongs in ``core/fileio.py`` as ``read_prefix``; see
-    tests/architecture/test_file_access.py.)
-    """
-    try:
-        if not stat.S_ISREG(os.stat(path).st_mode):
-            raise _not_regular(path)
-        descriptor = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOFOLLOW", 0))
-        with os.fdopen(descriptor, "rb") as handle:
-            status = os.fstat(handle.fileno())
-            if not stat.S_ISREG(status.st_mode):
-                raise _not_regular(path)
-            return handle.read(max_bytes), status.st_size
-    except FileNotFoundError:
-        raise UnreadableFile("it does not exist (any more)") from None
-    except OSError as exc:
-        raise UnreadableFile(plain_reason(exc)) from None
-
-
-def _not_regular(path: Path) -> UnreadableFile:
-    kind = "a folder" if path.is_dir() else "a device, a FIFO or a socket"
-    return UnreadableFile(f"is not a regular file ({kind})")

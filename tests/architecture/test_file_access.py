@@ -54,14 +54,6 @@ ALLOWED: dict[tuple[str, str], str] = {
         "(symlinks=True), never followed; files go through _copy_regular (regular files only)",
     ("scara_tui/workspace/files.py", "os.rename"):
         "rename_file in place: both names passed Workspace.resolve; a rename moves no data",
-    # ---- to move onto the one reader (core's owner) --------------------------------------
-    ("scara_tui/workspace/files.py", "os.open"):
-        "TODO(core): preview's _read_start, a bounded prefix read of a regular file (stat and fstat "
-        "S_ISREG, O_NONBLOCK|O_NOFOLLOW, at most PREVIEW_BYTES). Replacement: "
-        "core.fileio.read_prefix(path, max_bytes) -> (bytes, size), regular files only like "
-        "read_bounded but returning the start of a larger file; then files.py calls it",
-    ("scara_tui/workspace/files.py", "os.fdopen"):
-        "TODO(core): the same _read_start (see os.open above)",
     # ---- to move onto the one reader (other owners) --------------------------------------
     ("scara_tui/runs/saved.py", "Path(json_path).read_text"):
         "TODO(runs): load_run's JSON. Replacement: workspace.resolve(json_path relative to "

@@ -125,3 +125,15 @@ def test_a_broken_workcell_beside_the_program_is_an_error_of_the_run(capsys, fol
     code = main([command, str(folder / "demo.prg")])
     err = capsys.readouterr().err
     assert code == exitcodes.PROGRAM_ERROR and "workcell.yaml: objects[0].shape: missing" in err
+
+
+@pytest.mark.parametrize("name", ["points.yaml", "workcell.yaml"])
+def test_files_beside_the_program_linked_outside_its_folder_are_refused(capsys, folder, tmp_path, name):
+    outside = tmp_path / f"outside-{name}"
+    shutil.copy(folder / "points.yaml" if name == "points.yaml" else Path(demo_folder()).parent / "default.workcell.yaml",
+                outside)
+    (folder / name).unlink(missing_ok=True)
+    os.symlink(outside, folder / name)
+    code = main(["check", str(folder / "demo.prg")])
+    err = capsys.readouterr().err
+    assert code == exitcodes.PROGRAM_ERROR and name in err and "outside" in err
