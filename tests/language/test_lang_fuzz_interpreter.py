@@ -3,10 +3,12 @@ ProgramError (never another exception), and a failure leaves the interpreter unc
 
 from __future__ import annotations
 
+import os
 import tempfile
 from pathlib import Path
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -16,6 +18,7 @@ from scara_tui.language.diagnostics import ProgramError
 from scara_tui.language.interpreter import Interpreter
 from scara_tui.language.limits import Limits
 from scara_tui.language.points import Point, load_points_text, save_points
+from scara_tui.language.tokens import FUNCTIONS, STATEMENTS
 
 ROBOT = load_robot()
 SMALL = Limits(max_statements=3000, max_moves=40, max_motion_time=60.0)
@@ -153,3 +156,122 @@ def test_points_loader_only_raises_located_file_errors(text):
         load_points_text(text, "fuzz.yaml")
     except RobotFileError as exc:
         assert str(exc).startswith("fuzz.yaml")
+
+
+# ------------------------------------------------------------------------------------------
+# Mutation fuzzing of real programs: the example programs, the parser fuzzer's seed and the
+# language reference's examples, mutated line by line and character by character (deleted,
+# duplicated, swapped lines; keywords, huge numbers, deep nesting, control characters, NUL,
+# U+2028, CR; hostile POINTS names), through the whole check_program and execute_program.
+
+_ROOT = Path(__file__).resolve().parents[2]
+
+
+def _seed_programs() -> list[str]:
+    import ast
+    import re
+
+    parser_fuzz = ast.parse((_ROOT / "tests" / "language" / "test_lang_fuzz_parser.py").read_text(encoding="utf-8"))
+    (seed_program,) = [ast.literal_eval(node.value) for node in parser_fuzz.body if isinstance(node, ast.Assign)
+                       and any(getattr(t, "id", None) == "SEED_PROGRAM" for t in node.targets)]
+    seeds = [path.read_text(encoding="utf-8") for path in sorted((_ROOT / "programs").glob("*.prg"))]
+    doc = (_ROOT / "docs" / "language.md").read_text(encoding="utf-8")
+    seeds += re.findall(r"```prg\n(.*?)```", doc, flags=re.DOTALL)
+    return [*seeds, seed_program, _PRELUDE + "GO P1\nMOVE P2, P1 + Z(20)\nJUMP PALLET(1, 3)\n"]
+
+
+_SEEDS = _seed_programs()
+_HOSTILE_FOLDER = Path(tempfile.mkdtemp(prefix="scara-mutate-"))
+(_HOSTILE_FOLDER / "points.yaml").write_text((_ROOT / "programs" / "points.yaml").read_text(encoding="utf-8"))
+save_points(_HOSTILE_FOLDER / "cell2.yaml", {"Q1": Point(400, 0, 150, 0, "right")})
+(_HOSTILE_FOLDER / "sub").mkdir()
+(_HOSTILE_FOLDER / "bad.yaml").write_text("points:\n  P1: {x: 1.0e+300, y: 0.0, z: 0.0}\n")
+os.symlink(_HOSTILE_FOLDER / "loop", _HOSTILE_FOLDER / "loop")
+os.symlink("/etc/passwd", _HOSTILE_FOLDER / "out.yaml")
+if hasattr(os, "mkfifo"):
+    os.mkfifo(_HOSTILE_FOLDER / "fifo.yaml")
+
+_KEYWORDS = [*STATEMENTS, *FUNCTIONS, "HERE", "TO", "STEP", "MOD", "ON", "OFF", "LIMZ"]
+_TOKENS = _KEYWORDS + list("+-*/^(),=:'\";") + ["/L", "/R", "P1", "PICK", "I", "NOPE", "HERE :Z(1)", '""']
+_HUGE = ["1e308", "1e309", "-1e308", "9" * 400, "1e-320", "0.0000001", "-0", "4294967296", "1e15", "360000"]
+_CONTROL = ["\x00", "\x1b[2J", "\u2028", "\u2029", "\r", "\r\n", "\x0b", "\x0c", "\x85", "\ufeff", "\t", "\x7f",
+            "\u202e", "\ud800", "é", "\U0001f600"]
+_POINTS_NAMES = ["cell2.yaml", "points.yaml", "a\x00b", "loop", "out.yaml", "../x.yaml", "/etc/passwd",
+                 "a" * 300, "sub", "fifo.yaml", "bad.yaml", "", "sub/../points.yaml", "./cell2.yaml"]
+
+
+def _nest(draw, inner: str) -> str:
+    depth = draw(st.sampled_from([1, 5, 59, 60, 61, 200, 2000]))
+    shape = draw(st.sampled_from(["(", "-", "ABS(", "XY(", "/L", ":Z(1)", "1^", "+", "CX(XY("]))
+    if shape == "(":
+        return "(" * depth + inner + ")" * depth
+    if shape == "ABS(":
+        return "ABS(" * depth + inner + ")" * depth
+    if shape == "XY(":
+        return "XY(" * depth + inner + ", 0, 0, 0)" * depth
+    if shape == "CX(XY(":
+        return "CX(XY(" * depth + inner + ", 0, 0, 0))" * depth
+    if shape in ("/L", ":Z(1)"):
+        return inner + f" {shape}" * depth
+    return shape * depth + inner
+
+
+@st.composite
+def _mutated_program(draw):
+    lines = draw(st.sampled_from(_SEEDS)).split("\n")
+    for _ in range(draw(st.integers(1, 8))):
+        action = draw(st.sampled_from(["delete", "duplicate", "swap", "token", "keyword", "huge", "nest",
+                                       "control", "points", "truncate", "long"]))
+        i = draw(st.integers(0, max(0, len(lines) - 1)))
+        line = lines[i] if lines else ""
+        col = draw(st.integers(0, len(line)))
+        if action == "delete" and lines:
+            del lines[i]
+        elif action == "duplicate" and lines:
+            lines[i:i + 1] = [line] * draw(st.integers(2, 4))
+        elif action == "swap" and len(lines) > 1:
+            j = draw(st.integers(0, len(lines) - 1))
+            lines[i], lines[j] = lines[j], lines[i]
+        elif action in ("token", "keyword", "huge", "control"):
+            pool = {"token": _TOKENS, "keyword": _KEYWORDS, "huge": _HUGE, "control": _CONTROL}[action]
+            piece = draw(st.sampled_from(pool))
+            sep = draw(st.sampled_from(["", " "]))
+            lines[i:i + 1] = [line[:col] + sep + piece + sep + line[col:]]
+        elif action == "nest":
+            lines[i:i + 1] = [line[:col] + _nest(draw, draw(st.sampled_from(["1", "HERE", "P1", "I"]))) + line[col:]]
+        elif action == "points":
+            lines.insert(i, f'POINTS "{draw(st.sampled_from(_POINTS_NAMES))}"')
+        elif action == "truncate":
+            lines[i:] = [line[:col]]
+        elif action == "long":
+            lines.insert(i, "A = 1" + " + 1" * draw(st.sampled_from([10, 255, 300])) + " ' " + "x" * 5000)
+    return draw(st.sampled_from(["\n", "\r\n", "\r"])).join(lines)
+
+
+def _check_and_execute(text: str) -> None:
+    """check_program and execute_program of ``text`` agree, and fail only with ProgramError."""
+    outcomes = []
+    for run in ("check_program", "execute_program"):
+        interp = Interpreter(ROBOT, limits=SMALL, folder=_HOSTILE_FOLDER)
+        try:
+            plan = getattr(interp, run)(text, "mutant.prg")
+        except ProgramError as exc:  # any other exception fails the test
+            assert exc.diagnostics and str(exc)
+            for d in exc.diagnostics:
+                assert d.file == "mutant.prg" and d.message and d.line >= 0 and d.column >= 0
+            outcomes.append(("error", exc.first.line, exc.first.message))
+        else:
+            assert plan.duration >= 0.0 and np.all(np.isfinite(plan.q_end))
+            outcomes.append(("plan", plan.statements, plan.motions))
+    assert outcomes[0] == outcomes[1]
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(_mutated_program())
+def test_mutated_real_programs_only_ever_give_a_plan_or_a_program_error(text):
+    _check_and_execute(text)
+
+
+@pytest.mark.parametrize("index", range(len(_SEEDS)))
+def test_the_unmutated_seeds_compile_in_the_hostile_folder(index):
+    _check_and_execute(_SEEDS[index])
