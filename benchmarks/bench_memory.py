@@ -15,6 +15,8 @@ Each figure is printed beside its reference:
   (refused by ``max_steps``), a program at the default bound (1 590 s at dt = 1 ms), each with
   and without ``--csv``, beside a process that only imports numpy. ``--full`` also runs the
   DELAY 3500 program at the old bound (``--max-steps 4000000``), the case the issue measured.
+  The CSV written at the bound is then read back as EVALUATE loads a saved run, beside the
+  reader before it (the whole text, then Python lists of floats).
 
 Before the fix (commit 5282efc, this 2-core machine) the DELAY 3500 program ran within the
 default bounds: peak RSS 1.81 GB without ``--csv``, 5.56 GB with it (a 1.25 GB CSV built in
@@ -170,6 +172,13 @@ def _child_peak(args: list[str], cwd: Path) -> tuple[int, float, int, str]:
     return os.waitstatus_to_exitcode(status), time.perf_counter() - started, usage.ru_maxrss * 1024, error
 
 
+#: Reading a saved run's CSV back (runs/saved.py), and the reader before it, as child processes.
+LOAD_NEW = "from pathlib import Path; from scara_tui.runs.saved import _columns; _columns(Path('out.csv'))"
+LOAD_OLD = ("import csv, io; import numpy as np; text = open('out.csv', encoding='utf-8').read(); "
+            "reader = csv.reader(io.StringIO(text)); next(reader); "
+            "np.array([[float(v) for v in row] for row in reader if row], dtype=float)")
+
+
 def peak_rss(folder: Path, full: bool) -> None:
     from scara_tui.language.limits import DEFAULT_MAX_STEPS, RESULT_MEMORY_BUDGET
 
@@ -185,16 +194,22 @@ def peak_rss(folder: Path, full: bool) -> None:
         for csv in ([], ["--csv", "out.csv"]):
             label = f"run -q {program} {' '.join(extra + csv)}".strip()
             cases.append((label, scara + ["run", "-q", program] + extra + csv))
+    loaded = False
     print(f"peak RSS of scara-tui run (budget for a run's results {RESULT_MEMORY_BUDGET / 1e6:.0f} MB, "
           f"default max_steps {DEFAULT_MAX_STEPS})")
     for label, args in cases:
         code, wall, peak, error = _child_peak(args, folder)
         csv = folder / "out.csv"
         written = f", CSV {csv.stat().st_size / 1e6:.0f} MB" if csv.exists() else ""
-        csv.unlink(missing_ok=True)
         print(f"  {label:<58} exit {code}  {peak / 1e6:8.1f} MB  {wall:6.1f} s{written}")
         if code:
             print("    " + error.strip().splitlines()[0][:200])
+        if csv.exists() and not loaded:
+            loaded = True
+            for what, snippet in (("load_run's CSV reader (np.loadtxt)", LOAD_NEW), ("old reader (text + lists)", LOAD_OLD)):
+                code, wall, peak, error = _child_peak([sys.executable, "-c", snippet], folder)
+                print(f"    reading it back, {what:<40} exit {code}  {peak / 1e6:8.1f} MB  {wall:6.1f} s")
+        csv.unlink(missing_ok=True)
 
 
 def main() -> None:
