@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import csv
 import json
+import os
+import stat
 import warnings
 from dataclasses import replace
 from pathlib import Path
@@ -26,7 +28,7 @@ from typing import Any
 import numpy as np
 
 from scara_tui.core.errors import ScaraError
-from scara_tui.core.fileio import atomic_write_text
+from scara_tui.core.fileio import UnreadableFile, atomic_write_text, read_bounded
 from scara_tui.core.json_text import json_text
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.engine.evaluate import CSV_COLUMNS
@@ -36,6 +38,11 @@ from scara_tui.engine.result import Event, SimulationResult
 from scara_tui.language.diagnostics import Diagnostic
 from scara_tui.runs.evaluation_view import export_stem
 from scara_tui.runs.record import RunRecord, RunStart
+
+#: Largest saved run or report JSON read back (bytes): evaluation, events, record and a report's
+#: plan and PRINT log (up to 100 000 lines), never the time series (that is the CSV).
+MAX_RUN_JSON_BYTES = 64_000_000
+
 
 def free_stem(folder: Path, stem: str, suffixes: tuple[str, ...]) -> str:
     """``stem``, or ``stem-2``, ``stem-3``... so that no ``stem<suffix>`` file exists yet."""
@@ -182,6 +189,8 @@ def _columns(path: Path) -> dict[str, np.ndarray]:
     """The CSV time series at ``path``, column by column (named by its header), read without
     holding the text: numpy parses the rows straight into one table."""
     name = path.name
+    if not stat.S_ISREG(os.stat(path).st_mode):                # a FIFO would block, a device never end
+        raise ScaraError(f"{name}: the run's time series is not a regular file")
     with open(path, encoding="utf-8", newline="") as handle:
         header = next(csv.reader([handle.readline()]), None)
         if not header:
@@ -235,8 +244,8 @@ def load_run(json_path: Path, workspace: Any) -> RunRecord | None:
         When it is one but its CSV is missing or malformed.
     """
     try:
-        data = json.loads(Path(json_path).read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, ValueError):
+        data = json.loads(read_bounded(json_path, MAX_RUN_JSON_BYTES, "a saved run").decode("utf-8"))
+    except (UnreadableFile, UnicodeDecodeError, ValueError):
         return None
     document = _evaluation_document(data)
     if document is None:

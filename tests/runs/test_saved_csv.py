@@ -3,6 +3,7 @@ series come back within the CSV's printed precision, and files of the older layo
 
 from __future__ import annotations
 
+import os
 import shutil
 from pathlib import Path
 
@@ -103,3 +104,21 @@ def test_a_malformed_csv_is_refused_with_its_reason(copy, body, message):
     csv_path.write_text(body, encoding="utf-8")
     with pytest.raises(ScaraError, match=message):
         load_run(json_path, workspace)
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="no FIFOs here")
+def test_a_fifo_in_place_of_the_csv_is_refused_without_blocking(copy):
+    workspace, _record, csv_path, json_path = copy
+    csv_path.unlink()
+    os.mkfifo(csv_path)
+    with pytest.raises(ScaraError, match="not a regular file"):
+        load_run(json_path, workspace)
+
+
+def test_a_json_that_is_not_a_saved_run_or_cannot_be_read_is_none(copy):
+    workspace, _record, _csv, json_path = copy
+    json_path.write_bytes(b"\xff\xfe not text")
+    assert load_run(json_path, workspace) is None
+    json_path.unlink()
+    os.mkfifo(json_path)                                    # read_bounded refuses it, never waits
+    assert load_run(json_path, workspace) is None
