@@ -23,9 +23,10 @@ max_steps          1 600 000  simulation steps (motion time / dt), checked by ``
 SimulationResult: reference q, q̇, q̈, simulated q, q̇, applied and commanded effort, desired and
 actual pose; its evaluation keeps only figures), and a run's results may take
 :data:`RESULT_MEMORY_BUDGET` (500 MB): 500 MB / 304 B = 1 644 736 steps, rounded down to
-1 600 000 (486 MB; 1600 s of motion at dt = 1 ms, 16 000 s at dt = 10 ms). While it runs, a
-simulation and its evaluation need at most about 64 bytes per step more (about 590 MB at the
-bound); writing its CSV adds under 1 MB. ``benchmarks/bench_memory.py`` measures these figures.
+1 600 000 (486 MB): 1 600 s of motion at dt = 1 ms, the whole ``max_motion_time`` from
+dt = 2.25 ms. While it runs, a simulation and its evaluation need at most about 64 bytes per
+step more (590 MB of arrays at the bound; ``scara-tui run`` then peaks at about 0.75 GB RSS);
+writing its CSV adds under 1 MB. ``benchmarks/bench_memory.py`` measures these figures.
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ from dataclasses import dataclass
 #: Memory (bytes) a run's results may take by default: its SimulationResult and evaluation.
 RESULT_MEMORY_BUDGET = 500_000_000
 #: Bytes a run keeps per simulated step: 8 (t) + 8 (segment) + 9 series x 4 joints x 8 bytes
-#: (measured: benchmarks/bench_memory.py; tests/engine/test_memory_budget.py keeps it true).
+#: (measured: benchmarks/bench_memory.py; tests/runs/test_memory_budget.py keeps it true).
 BYTES_PER_STEP = 304
 #: The default ``max_steps``: the steps whose results fit the budget, rounded down to 100 000.
 DEFAULT_MAX_STEPS = RESULT_MEMORY_BUDGET // BYTES_PER_STEP // 100_000 * 100_000
