@@ -93,8 +93,8 @@ def resolve_inside(folder: str | os.PathLike[str], name: str | os.PathLike[str])
     except (OSError, ValueError) as exc:
         if getattr(exc, "errno", None) == errno.ELOOP:
             raise PathOutside(f'"{shown}" leads into a loop of symbolic links') from None
-        reason = getattr(exc, "strerror", None) or "it cannot be resolved"
-        raise PathOutside(f'"{shown}" cannot be resolved: {reason}') from None
+        reason = getattr(exc, "strerror", None)
+        raise PathOutside(f'"{shown}" cannot be resolved' + (f": {reason}" if reason else "")) from None
     if resolved != base and base not in resolved.parents:
         raise PathOutside(f'"{shown}" leads outside the folder (through a symbolic link)')
     return resolved

@@ -159,3 +159,11 @@ def test_no_relative_name_resolves_outside_or_raises_anything_else(folder, parts
     finally:
         for where in made:
             where.unlink()
+
+
+def test_a_folder_that_cannot_be_resolved_is_a_path_outside_too(tmp_path):
+    os.symlink(tmp_path / "here", tmp_path / "here")
+    with pytest.raises(PathOutside, match="points.yaml"):
+        resolve_inside(tmp_path / "here", "points.yaml")
+    with pytest.raises(PathOutside, match="cannot be resolved"):
+        resolve_inside(str(tmp_path) + "\0", "points.yaml")
