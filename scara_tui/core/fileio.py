@@ -18,8 +18,10 @@ import os
 import re
 import stat
 import tempfile
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
+from typing import TextIO
 
 try:
     import fcntl
@@ -79,6 +81,36 @@ def read_bounded(path: str | os.PathLike[str], max_bytes: int, what: str = "the 
     if len(data) > max_bytes:
         raise _too_large(f"more than {max_bytes} bytes", what, max_bytes)
     return data
+
+
+@contextmanager
+def open_bounded_text(path: str | os.PathLike[str], max_bytes: int, what: str = "the file") -> Iterator[TextIO]:
+    """The regular file ``path`` (at most ``max_bytes``) open for reading as UTF-8 text, for
+    files too large to hold at once (a run's CSV time series): the same refusals as
+    :func:`read_bounded` (checked before opening and on the open descriptor), then read as
+    a stream.
+
+    Raises
+    ------
+    UnreadableFile
+        As :func:`read_bounded`.
+    """
+    try:
+        _require_regular(os.stat(path).st_mode)
+        descriptor = os.open(path, _OPEN_FLAGS)
+    except FileNotFoundError:
+        raise UnreadableFile("file not found") from None
+    except PermissionError:
+        raise UnreadableFile("permission denied") from None
+    except OSError as exc:
+        raise UnreadableFile(f"cannot be read: {exc.strerror or exc}") from None
+    with os.fdopen(descriptor, "r", encoding="utf-8", newline="") as handle:
+        status = os.fstat(descriptor)
+        _require_regular(status.st_mode)
+        if status.st_size > max_bytes:
+            raise _too_large(f"{status.st_size} bytes", what, max_bytes)
+        os.set_blocking(descriptor, True)
+        yield handle
 
 
 def read_prefix(path: str | os.PathLike[str], max_bytes: int) -> tuple[bytes, int]:
@@ -146,52 +178,7 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
         When the target (or its folder) cannot be written; e.g. IsADirectoryError for a folder,
         ENXIO for a FIFO without a reader.
     """
-    try:
-        # follows every link, also the kernel's own (/dev/stdout -> /proc/self/fd/1 -> pipe:[…])
-        status = os.stat(path)
-    except FileNotFoundError:
-        status = None
-    if status is not None and not stat.S_ISREG(status.st_mode):
-        _write_device(path, text)
-        return
-    target = Path(os.path.realpath(path))
-    folder = target.parent
-    remove_stale_temporaries(folder, target.name)
-    for attempt in range(2):
-        tmp_name = _write_temporary(folder, target.name, text,
-                                    status.st_mode & 0o7777 if status is not None else _new_file_mode())
-        try:
-            os.replace(tmp_name, target)
-            break
-        except FileNotFoundError:
-            if attempt or not folder.is_dir():  # our temporary vanished: written again once
-                raise
-        except BaseException:
-            _unlink(tmp_name)
-            raise
-    _sync_folder(folder)
-
-
-def _write_device(path: str | os.PathLike[str], text: str) -> None:
-    descriptor = os.open(path, os.O_WRONLY | getattr(os, "O_NONBLOCK", 0))
-    os.set_blocking(descriptor, True)
-    with os.fdopen(descriptor, "w", encoding="utf-8", newline="") as handle:
-        handle.write(text)
-
-
-def _write_temporary(folder: Path, name: str, text: str, mode: int) -> str:
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{name[:_TEMPORARY_NAME_CHARS]}.", suffix=".tmp", dir=folder)
-    try:
-        _lock(fd)
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as handle:
-            handle.write(text)
-            handle.flush()
-            os.fsync(handle.fileno())
-            os.chmod(tmp_name, mode)
-    except BaseException:
-        _unlink(tmp_name)
-        raise
-    return tmp_name
+    atomic_write_chunks(path, lambda: (text,))
 
 
 def atomic_write_chunks(path: str | os.PathLike[str], chunks: Callable[[], Iterable[str]]) -> None:

@@ -18,22 +18,19 @@ from __future__ import annotations
 
 import csv
 import json
-import os
-import stat
 import warnings
 from dataclasses import replace
 from pathlib import Path
-from typing import Any
+from typing import Any, TextIO
 
 import numpy as np
 
 from scara_tui.core.errors import ScaraError
-from scara_tui.core.fileio import UnreadableFile, atomic_write_text, read_bounded
+from scara_tui.core.fileio import UnreadableFile, atomic_write_text, open_bounded_text, read_bounded
 from scara_tui.core.json_text import json_text
 from scara_tui.engine.control import ControllerConfig
-from scara_tui.engine.evaluate import CSV_COLUMNS
+from scara_tui.engine.evaluate import CSV_COLUMNS, evaluate
 from scara_tui.engine.evaluate import SCHEMA as EVALUATION_SCHEMA
-from scara_tui.engine.evaluate import evaluate
 from scara_tui.engine.result import Event, SimulationResult
 from scara_tui.language.diagnostics import Diagnostic
 from scara_tui.runs.evaluation_view import export_stem
@@ -42,6 +39,8 @@ from scara_tui.runs.record import RunRecord, RunStart
 #: Largest saved run or report JSON read back (bytes): evaluation, events, record and a report's
 #: plan and PRINT log (up to 100 000 lines), never the time series (that is the CSV).
 MAX_RUN_JSON_BYTES = 64_000_000
+#: Largest run CSV read back (bytes): a run at the default step bound writes about 570 MB.
+MAX_RUN_CSV_BYTES = 4_000_000_000
 
 
 def free_stem(folder: Path, stem: str, suffixes: tuple[str, ...]) -> str:
@@ -188,19 +187,23 @@ def _events(items: Any) -> tuple[Event, ...]:
 def _columns(path: Path) -> dict[str, np.ndarray]:
     """The CSV time series at ``path``, column by column (named by its header), read without
     holding the text: numpy parses the rows straight into one table."""
-    name = path.name
-    if not stat.S_ISREG(os.stat(path).st_mode):                # a FIFO would block, a device never end
-        raise ScaraError(f"{name}: the run's time series is not a regular file")
-    with open(path, encoding="utf-8", newline="") as handle:
-        header = next(csv.reader([handle.readline()]), None)
-        if not header:
-            raise ScaraError(f"{name}: the CSV file is empty")
-        try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")              # numpy warns about a file without rows
-                table = np.loadtxt(handle, delimiter=",", dtype=float, ndmin=2, comments=None)
-        except ValueError:                                   # also text that is not UTF-8
-            raise ScaraError(f"{name}: the CSV file holds something that is not a number") from None
+    try:
+        with open_bounded_text(path, MAX_RUN_CSV_BYTES, "a run's time series") as handle:
+            return _parse_columns(handle, path.name)
+    except UnreadableFile as exc:
+        raise ScaraError(f"{path.name}: {exc.message}") from None
+
+
+def _parse_columns(handle: TextIO, name: str) -> dict[str, np.ndarray]:
+    header = next(csv.reader([handle.readline()]), None)
+    if not header:
+        raise ScaraError(f"{name}: the CSV file is empty")
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")              # numpy warns about a file without rows
+            table = np.loadtxt(handle, delimiter=",", dtype=float, ndmin=2, comments=None)
+    except ValueError:                                   # also text that is not UTF-8
+        raise ScaraError(f"{name}: the CSV file holds something that is not a number") from None
     if table.shape[1] != len(header) or table.shape[0] < 2:
         raise ScaraError(f"{name}: the CSV file has no time series")
     return {column: table[:, i] for i, column in enumerate(header)}

@@ -55,15 +55,6 @@ ALLOWED: dict[tuple[str, str], str] = {
     ("scara_tui/workspace/files.py", "os.rename"):
         "rename_file in place: both names passed Workspace.resolve; a rename moves no data",
     # ---- to move onto the one reader (other owners) --------------------------------------
-    ("scara_tui/runs/saved.py", "Path(json_path).read_text"):
-        "TODO(runs): load_run's JSON. Replacement: workspace.resolve(json_path relative to "
-        "workspace.folder) then data = read_bounded(path, MAX_RUN_JSON_BYTES (e.g. 16_000_000), "
-        "'a saved run'); json.loads(data.decode('utf-8')); catch UnreadableFile -> return None",
-    ("scara_tui/runs/saved.py", "open"):
-        "TODO(runs): _columns streams the run's CSV. Replacement: data = read_bounded(path, "
-        "MAX_RUN_CSV_BYTES (e.g. 256_000_000), \"a run's CSV\"); handle = "
-        "io.StringIO(data.decode('utf-8'), newline=''); then the same readline/np.loadtxt; "
-        "raise ScaraError(f'{name}: {exc.message}') on UnreadableFile",
     ("scara_tui/tui/screens/editor.py", "self.path.read_text"):
         "TODO(tui): _disk_text. Replacement: return "
         "scara_tui.workspace.files.read_text(self.session.workspace, self.relative) "
