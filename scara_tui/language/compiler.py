@@ -37,13 +37,17 @@ from scara_tui.language.expressions import (
 from scara_tui.language.hints import planning_hint, unreachable_hint
 from scara_tui.language.limits import OPTION_OF, Limits
 from scara_tui.language.plan import DisplayMarker, LogEntry, MotionTarget, PayloadChange, Plan
-from scara_tui.language.points import MAX_COORDINATE_MM, MAX_ROLL_DEG, Point, format_number, load_points  # noqa: F401
+# MAX_ROLL_DEG too: the compiler refuses points beyond the same bounds as a points file
+from scara_tui.language.points import MAX_COORDINATE_MM, MAX_ROLL_DEG, Point, format_number, load_points
 from scara_tui.language.state import ProgramState
 
 #: Sanity bounds of SPEEDS / ACCELS (the planners check the joints' own limits).
 MAX_SPEEDS_MM_S = 5000.0
 MAX_ACCELS_MM_S2 = 100_000.0
 MAX_PAYLOAD_KG = 1000.0
+#: Most points one run may load with POINTS, summed over its POINTS statements: a POINTS of a
+#: big file in a long loop would otherwise cost minutes within the statement bound.
+MAX_POINTS_LOADED = 1_000_000
 #: The ProgramState field each setting statement sets.
 _SETTING_FIELDS = {"SPEED": "speed_pct", "ACCEL": "accel_pct", "SPEEDS": "speeds_mm_s",
                    "ACCELS": "accels_mm_s2", "LIMZ": "limz_mm"}
@@ -115,6 +119,7 @@ class Compilation:
         self.statements = 0
         self.motions = 0
         self.targets: list[MotionTarget] = []
+        self.points_loaded = 0
 
     # ------------------------------------------------------------ results
     def plan(self) -> Plan:
@@ -419,6 +424,10 @@ class Compilation:
             # os.path.exists, not Path.exists: it answers False for any name the system refuses
             hint = None if os.path.exists(path) else "check the file name (it is relative to the program's folder)"
             raise self.fail(st, f"POINTS: {exc}", hint, length=6) from None
+        self.points_loaded += len(loaded)
+        if self.points_loaded > MAX_POINTS_LOADED:
+            raise self.fail(st, f"the program loads more than {MAX_POINTS_LOADED} points with POINTS "
+                                f"(a POINTS in a loop?)", "load the points file once, before the loop", length=6)
         self.state.replace_file_points(loaded, st.path)
 
     def do_PalletDef(self, st: ast.PalletDef) -> None:

@@ -167,3 +167,16 @@ def test_a_folder_that_cannot_be_resolved_is_a_path_outside_too(tmp_path):
         resolve_inside(tmp_path / "here", "points.yaml")
     with pytest.raises(PathOutside, match="cannot be resolved"):
         resolve_inside(str(tmp_path) + "\0", "points.yaml")
+
+
+def test_points_in_a_runaway_loop_is_refused_by_the_points_it_loads(tmp_path, monkeypatch):
+    from scara_tui.language import compiler
+
+    monkeypatch.setattr(compiler, "MAX_POINTS_LOADED", 50)
+    save_points(tmp_path / "cell.yaml", {f"P{i}": Point(300, i, 200, 0) for i in range(10)})
+    interpreter = Interpreter(ROBOT, folder=tmp_path)
+    interpreter.check_program('FOR I = 1 TO 5\n  POINTS "cell.yaml"\nNEXT I\n', "t.prg")
+    with pytest.raises(ProgramError) as caught:
+        interpreter.check_program('FOR I = 1 TO 6\n  POINTS "cell.yaml"\nNEXT I\n', "t.prg")
+    d = caught.value.first
+    assert (d.line, d.column) == (2, 3) and "more than 50 points" in d.message and "before the loop" in d.hint
