@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 from scara_tui.language import ast
 from scara_tui.language.diagnostics import Diagnostic, Failure, ProgramError, closest
 from scara_tui.language.lexer import tokenize_bounded
-from scara_tui.language.tokens import AXES, FUNCTIONS, RESERVED, STATEMENTS, Kind, Token
+from scara_tui.language.tokens import AXES, FUNCTION_SIGNATURES, FUNCTIONS, RESERVED, STATEMENTS, Kind, Token
 
 #: Deepest nesting in one expression -- of parentheses, signs, powers, calls, hands (/L /R),
 #: coordinate replacements (:Z(...)) and point arithmetic alike -- and of FOR loops.
@@ -41,13 +41,6 @@ MAX_LOOP_DEPTH = 16
 MAX_EXPRESSION_OPERANDS = 256
 #: Stop collecting after this many syntax errors (binary files would give thousands).
 MAX_DIAGNOSTICS = 50
-
-_FUNCTION_SIGNATURES = {
-    "XY": "XY(x, y, z, u) in mm and degrees", "X": "X(dx) in mm", "Y": "Y(dy) in mm",
-    "Z": "Z(dz) in mm", "U": "U(du) in degrees", "DIST": "DIST(p1, p2)",
-    "PALLET": "PALLET(n, index) or PALLET(n, column, row)", "ATAN2": "ATAN2(y, x)",
-    "MIN": "MIN(a, b, ...)", "MAX": "MAX(a, b, ...)",
-}
 
 
 @dataclass
@@ -497,7 +490,7 @@ class _Parser:
         low, high = FUNCTIONS[name]
         if not low <= len(args) <= high:
             wanted = str(low) if low == high else f"{low} to {high}"
-            signature = _FUNCTION_SIGNATURES.get(name, f"{name}(value)")
+            signature = FUNCTION_SIGNATURES.get(name, f"{name}(value)")
             raise self.fail(tok, f"{name} takes {wanted} argument(s), got {len(args)}",
                             f"write {signature}", length=len(tok.text))
         return self._built(tok, ast.Call(tok.line, tok.column, name, tuple(args)))

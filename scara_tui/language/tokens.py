@@ -63,5 +63,13 @@ FUNCTIONS: dict[str, tuple[int, int]] = {
     "MIN": (2, 16), "MAX": (2, 16),
 }
 
+#: How a message writes the functions whose arguments are not one number.
+FUNCTION_SIGNATURES = {
+    "XY": "XY(x, y, z, u) in mm and degrees", "X": "X(dx) in mm", "Y": "Y(dy) in mm",
+    "Z": "Z(dz) in mm", "U": "U(du) in degrees", "DIST": "DIST(p1, p2)",
+    "PALLET": "PALLET(n, index) or PALLET(n, column, row)", "ATAN2": "ATAN2(y, x)",
+    "MIN": "MIN(a, b, ...)", "MAX": "MAX(a, b, ...)",
+}
+
 #: The coordinate axes of point offsets: X(..), Y(..), Z(..) in mm, U(..) roll in degrees.
 AXES = ("X", "Y", "Z", "U")

@@ -181,7 +181,7 @@ def _count_points_parses(monkeypatch):
     parsed = []
     real = yaml.load
 
-    def counting(stream, Loader):  # noqa: N803 - yaml.load's own name
+    def counting(stream, Loader):
         if isinstance(stream, str) and "scara-points/1" in stream:
             parsed.append(len(stream))
         return real(stream, Loader=Loader)
