@@ -27,13 +27,11 @@ from scara_tui.core.text import split_lines
 from scara_tui.language.diagnostics import Diagnostic
 from scara_tui.language.tokens import Kind, Token
 
-_OPERATORS = set("+-*/^(),=:")
-_COMMENT = ("'", ";")
-
-
-#: The rest of a run of characters the lexer refuses: up to the next character that could
-#: start a token (see :func:`_starts_token`).
+#: The characters a token may start with: space, tab and form feed, the comment characters
+#: ' and ;, the operators + - * / ^ ( ) , = :, the double quote, ASCII letters and digits,
+#: '_' and '.'. A refused run goes on up to the next of these.
 _STARTS = r" \t\f'\;+\-*/^(),=:\"A-Za-z0-9_."
+#: The rest of a refused run.
 _BAD_TAIL = re.compile(f"[^{_STARTS}]*")
 #: A whole refused run: a character no token starts with (or a '.' that starts no number),
 #: then its tail.
@@ -186,11 +184,6 @@ def _tokenize_line(line: str, line_no: int, tokens: list[Token], errors: _Errors
             errors.add(tokens, text, line_no, col, "text has no closing double quote",
                        'end the text with " on the same line', line_has_error)
             line_has_error = True
-
-
-def _starts_token(ch: str) -> bool:
-    return (ch in " \t\f" or ch in _COMMENT or ch in _OPERATORS or ch == '"'
-            or (ch.isascii() and (ch.isalnum() or ch in "_.")))
 
 
 def _bad_character_message(bad: str) -> str:

@@ -169,3 +169,14 @@ def test_lines_are_numbered_as_an_editor_numbers_them(lines, breaks):
     for d in diags:
         shown = format_diagnostic(d, text).splitlines()[1]
         assert shown.startswith(f"{d.line:>5} | ")
+
+
+def test_a_refused_run_ends_at_exactly_the_characters_a_token_starts_with():
+    from scara_tui.language.lexer import _BAD_TAIL
+
+    def starts_token(ch):   # the rule as the lexer's docstring states it
+        return ch in " \t\f'\";+-*/^(),=:_." or (ch.isascii() and ch.isalnum())
+
+    for code in [*range(0x0, 0x3000), 0xFEFF, 0x1F600, 0xDC80, 0xD800]:
+        ch = chr(code)
+        assert (_BAD_TAIL.match(ch).end() == 0) == starts_token(ch), repr(ch)
