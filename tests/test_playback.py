@@ -178,3 +178,43 @@ def test_single_sample_run_never_plays():
     assert not pb.playing
     pb.step(3)
     assert pb.index == 0 and pb.time == 0.0
+
+
+class HandClock:
+    """A clock the test moves: the animation advances exactly as far as it says."""
+
+    def __init__(self) -> None:
+        self.now = 100.0
+
+    def __call__(self) -> float:
+        return self.now
+
+
+@settings(max_examples=60, deadline=None)
+@given(advances=st.lists(st.floats(0.0, 0.05, allow_nan=False), min_size=1, max_size=60),
+       speed=st.sampled_from([0.1, 0.5, 1.0, 2.0, 10.0]))
+def test_a_hand_driven_clock_moves_the_animation_by_what_it_advanced(advances, speed):
+    clock = HandClock()
+    pb = Playback(np.arange(5001) * 1e-3, clock=clock)
+    pb.set_speed(speed)
+    pb.play()
+    expected = 0.0
+    for step in advances:
+        clock.now += step
+        pb.tick()
+        expected = min(expected + step * pb.speed, pb.end)
+        assert pb.time == pytest.approx(expected, abs=1e-3)
+
+
+def test_a_marker_at_the_start_is_reported_once_when_ticks_do_not_move():
+    clock = HandClock()
+    pb = Playback(np.arange(1001) * 1e-3, markers=[Marker(0.0, "display", "start")], clock=clock)
+    pb.play()
+    passed = []
+    for _ in range(5):                       # the clock has not moved on: nothing passes
+        passed.extend(pb.tick())
+    clock.now += 0.1
+    passed.extend(pb.tick())
+    for _ in range(5):
+        passed.extend(pb.tick())
+    assert [m.text for m in passed] == ["start"]
