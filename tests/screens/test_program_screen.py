@@ -107,7 +107,7 @@ async def test_running_a_program_stores_the_run_shows_progress_and_highlights_li
         assert run.program == tmp_path / "demo.prg"
         assert run.result.t[-1] == pytest.approx(screen.playback.end)
         assert run.evaluation.cycle_time > 0
-        assert run.extra["segment_lines"][0] == 4
+        assert run.segment_lines[0] == 4
         log = screen.query_one(LogPane)
         assert any("start" in t for t in log.texts("print"))
         assert any("done" in t for t in log.texts("print"))
@@ -215,15 +215,15 @@ async def test_runs_say_where_they_start_and_R_runs_from_home_like_the_headless_
         started = [t for t in log.texts("info") if t.startswith("run demo.prg")]
         assert "from the current pose X 300.0 Y 200.0 Z 150.0 U 45.0 (right hand)" in started[-1]
         here = app.session.runs[-1]
-        np.testing.assert_allclose(here.extra["start_q"], q_here)
-        np.testing.assert_allclose(here.extra["start_pose_mm_deg"], [300.0, 200.0, 150.0, 45.0], atol=1e-6)
+        np.testing.assert_allclose(here.start.q, q_here)
+        np.testing.assert_allclose(here.start.pose_mm_deg, [300.0, 200.0, 150.0, 45.0], atol=1e-6)
         await pause_playback(pilot, screen)
         await pilot.press("R")
         await app.workers.wait_for_complete()
         await pilot.pause()
         assert "from HOME" in [t for t in log.texts("info") if t.startswith("run demo.prg")][-1]
         home_run = app.session.runs[-1]
-        assert home_run.extra["start_is_home"] and not here.extra["start_is_home"]
+        assert home_run.start.is_home and not here.start.is_home
         headless = program_run.Runner(Workspace(tmp_path)).run_program(
             tmp_path / "demo.prg", robot.home(), screen.controller)
         np.testing.assert_array_equal(home_run.result.q, headless.result.q)
