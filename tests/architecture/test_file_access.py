@@ -54,15 +54,6 @@ ALLOWED: dict[tuple[str, str], str] = {
         "(symlinks=True), never followed; files go through _copy_regular (regular files only)",
     ("scara_tui/workspace/files.py", "os.rename"):
         "rename_file in place: both names passed Workspace.resolve; a rename moves no data",
-    # ---- to move onto the one reader (other owners) --------------------------------------
-    ("scara_tui/tui/screens/editor.py", "self.path.read_text"):
-        "TODO(tui): _disk_text. Replacement: return "
-        "scara_tui.workspace.files.read_text(self.session.workspace, self.relative) "
-        "(bounded per kind, resolve-checked), catching ScaraError -> None",
-    ("scara_tui/tui/screens/program.py", "path.read_text"):
-        "TODO(tui): _load_listing. Replacement: text = "
-        "scara_tui.runs.inputs.read_program(path, path.name) (read_bounded, MAX_PROGRAM_BYTES, "
-        "no FIFO), catching ScaraError and logging str(exc) instead of (OSError, UnicodeDecodeError)",
 }
 
 _FILE_METHODS = {"open", "read_text", "read_bytes", "write_text", "write_bytes"}

@@ -5,7 +5,6 @@ from __future__ import annotations
 import os
 import shutil
 
-import pytest
 from screen_support import make_app, make_workspace, wait_for
 
 from scara_tui.engine.control import ControllerConfig
@@ -67,8 +66,6 @@ async def test_files_lists_and_previews_a_fifo_and_a_symlink_loop(tmp_path, fifo
     assert feeder.opened == 0, "the FIFO was opened for reading"
 
 
-@pytest.mark.xfail(strict=True, reason="TODO(tui): EVALUATE's export must take its folder from "
-                   "workspace.export_folder() (checked) instead of workspace.results_folder")
 async def test_evaluate_never_exports_into_a_results_folder_linked_outside(tmp_path):
     target = tmp_path / "ws"
     shutil.copytree(demo_folder(), target)

@@ -223,11 +223,11 @@ class EditorScreen(FindControls, RecoveryControls, ScaraScreen):
         self._write(text)
 
     def _disk_text(self) -> str | None:
-        if self.path is None or not self.path.exists():
+        if self.path is None or self.relative is None or not self.path.exists():
             return None
         try:
-            return self.path.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError):
+            return read_text(self.session.workspace, self.relative)   # bounded, inside the workspace
+        except ScaraError:
             return None
 
     def _write(self, text: str) -> bool:
@@ -336,7 +336,6 @@ class EditorScreen(FindControls, RecoveryControls, ScaraScreen):
         self.text_area.set_marks([Mark(d.line, d.column, d.length, d.severity) for d in diagnostics])
         self._show_problems(diagnostics)
         errors = sum(d.severity == "error" for d in diagnostics)
-        warnings = len(diagnostics) - errors
         if not diagnostics:
             if not then_run:
                 self.notify(f"{self.relative}: no problems found.")

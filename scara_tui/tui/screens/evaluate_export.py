@@ -11,6 +11,7 @@ import asyncio
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from scara_tui.core.errors import ScaraError
 from scara_tui.core.fileio import atomic_write_text
 from scara_tui.runs.saved import export_run, free_stem
 from scara_tui.workspace.files import plain_reason
@@ -49,7 +50,11 @@ class ExportControls(_Base):
             self.notify("No run to export.", severity="warning")
             return
         record = self.session.runs[self.run_index]
-        folder = self.session.workspace.results_folder
+        try:
+            folder = self.session.workspace.export_folder()   # never a results/ linked outside
+        except ScaraError as exc:
+            self.notify(f"cannot export: {exc}", severity="error", timeout=10)
+            return
         compared = self.session.runs[self.compare_index] if self.compare is not None else None
         try:
             csv_path, json_path = export_run(record, folder)

@@ -42,6 +42,7 @@ from scara_tui.engine.control import ControllerConfig
 from scara_tui.language.diagnostics import ProgramError
 from scara_tui.runs import runner as program_run
 from scara_tui.runs.describe import describe_controller
+from scara_tui.runs.inputs import read_program
 from scara_tui.runs.playback import FRAME_RATE, Playback
 from scara_tui.tui.messages import (
     CommandFinished,
@@ -187,11 +188,11 @@ class ProgramScreen(CommandLineControls, PlaybackControls, ScaraScreen):
             listing.border_title = "no program (o: open)"
             return
         try:
-            text = path.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
+            text = read_program(path, path.name)       # as a run reads it: bounded, BOM-free
+        except ScaraError as exc:
             listing.set_source("")
             listing.border_title = path.name
-            self._log("error", f"cannot read {path.name}: {getattr(exc, 'strerror', None) or exc}")
+            self._log("error", f"cannot read {path.name}: {exc}")
             return
         listing.set_source(text)
         listing.border_title = path.name
