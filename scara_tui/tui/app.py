@@ -30,7 +30,7 @@ from scara_tui.tui.screens.program import ProgramScreen
 from scara_tui.tui.screens.teach import TeachScreen
 from scara_tui.tui.screens.view import ViewScreen
 from scara_tui.tui.session import Session
-from scara_tui.tui.textual_private import mode_screens
+from scara_tui.tui.textual_private import keep_text_from_driving_the_terminal, mode_screens
 from scara_tui.workspace.folder import Workspace
 
 #: mode -> its base screen.
@@ -69,6 +69,7 @@ class ScaraApp(App):
     program: reactive[Path | None] = reactive(None, init=False, always_update=True)
 
     def __init__(self, session: Session, **kwargs) -> None:
+        keep_text_from_driving_the_terminal()
         super().__init__(**kwargs)
         self.session = session
         self.set_reactive(ScaraApp.ascii_mode, session.ascii_mode)

@@ -12,12 +12,15 @@ fails, naming the private API, when an upgrade removes or changes one of them).
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator
 from typing import TYPE_CHECKING, Any
 
+from rich.segment import Segment
 from textual import events
 from textual.content import Content
 from textual.screen import ModalScreen, Screen, ScreenResultType
+from textual.strip import Strip
 from textual.widgets import Checkbox, Input, TextArea
 from textual.widgets.text_area import Document, DocumentNavigator, WrappedDocument
 
@@ -174,3 +177,33 @@ __all__ = [
     "mode_screens",
     "run_key_bindings",
 ]
+
+
+# ----------------------------------------------------------------------- terminal output
+#: Characters a terminal acts on instead of showing (C0 and C1 controls, DEL) and the
+#: bidirectional overrides that reorder what it shows; all are zero cells wide.
+_TERMINAL_CONTROLS = re.compile("[\x00-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069]")
+_plain_strip_render = Strip.render
+
+
+def _render_without_controls(strip: Strip, console: Any) -> str:
+    if any(_TERMINAL_CONTROLS.search(segment.text) for segment in strip):
+        strip = Strip([Segment(_TERMINAL_CONTROLS.sub("", segment.text), segment.style, segment.control)
+                       for segment in strip], strip.cell_length)
+    return _plain_strip_render(strip, console)
+
+
+def keep_text_from_driving_the_terminal() -> None:
+    """Leave control characters out of every line Textual writes to the terminal.
+
+    Text from files (a program line in EDIT, a file name in FILES, a PRINT in PROGRAM's log,
+    an error message) may hold ESC sequences that would retitle the window, clear the screen
+    or move the cursor: Textual passes a segment's text to the terminal as it is. They are zero
+    cells wide, so leaving them out keeps every line's layout; the rest of a sequence shows
+    as text. Textual's own styling is added after this, by ``Strip.render_style``.
+
+    Relies on every line reaching the terminal through ``Strip.render(console)`` (the
+    compositor's updates call it for each strip), which this wraps once, for the process.
+    """
+    if Strip.render is not _render_without_controls:
+        Strip.render = _render_without_controls  # type: ignore[method-assign]

@@ -78,6 +78,10 @@ class Tmux:
         """Type literal text."""
         self._run("send-keys", "-t", self.name, "-l", text)
 
+    def title(self) -> str:
+        """The pane's title (what an escape sequence from the program could set)."""
+        return self._run("display-message", "-p", "-t", self.name, "#{pane_title}").stdout.strip()
+
     def screen(self) -> str:
         """The pane's text now."""
         return self._run("capture-pane", "-p", "-t", self.name).stdout

@@ -88,3 +88,24 @@ def test_killed_mid_edit_the_work_comes_back_on_restart(workspace, tmp_path):
             assert term.exit_code() == 0
         finally:
             term.kill()
+
+
+def test_escape_sequences_in_files_do_not_drive_the_terminal(workspace):
+    hostile = "\x1b]2;PWNED\x07\x1b]0;PWNED\x1b\\\x1b[2J"
+    (workspace / "demo.prg").write_text(f"' {hostile}comment\nGO P1\nPRINT \"{hostile}done\"\nHOME\n",
+                                        encoding="utf-8")
+    (workspace / f"x{hostile[:6]}.prg").write_text("HOME\n", encoding="utf-8")
+    term = Tmux(app_command(workspace))
+    try:
+        menu(term)
+        before = term.title()
+        term.keys("F7")                                  # EDIT shows the line
+        term.wait_for("comment", what="the program in EDIT")
+        term.keys("F6")                                  # FILES lists the name
+        term.wait_for("demo.prg", what="FILES")
+        term.keys("F4", "r")                             # PROGRAM runs it and logs the PRINT
+        term.wait_for("done", what="the PRINT in PROGRAM's log")
+        assert "PWNED" not in term.title() and term.title() == before
+        assert "MAIN MENU" not in term.screen() and "done" in term.screen()   # nothing cleared it
+    finally:
+        term.kill()
