@@ -17,7 +17,9 @@ HOSTILE = "a\x1b]2;PWNED\x07b\x1b[2Jc\x9b31md\u202ee"
 
 
 def test_textual_still_writes_every_line_through_strip_render():
-    parameters = list(inspect.signature(Strip.render).parameters)
+    from scara_tui.tui import textual_private
+
+    parameters = list(inspect.signature(textual_private._plain_strip_render).parameters)
     assert parameters == ["self", "console"], (
         "Textual changed Strip.render(console), which keep_text_from_driving_the_terminal wraps: "
         f"now {parameters}")
