@@ -7,7 +7,7 @@ import errno
 import json
 
 import pytest
-from screen_support import DEMO_PROGRAM, make_app, make_workspace, screen_text
+from screen_support import DEMO_PROGRAM, make_app, make_workspace, screen_text, wait_for
 
 from scara_tui.tui.screens.dialogs import ConfirmScreen
 from scara_tui.tui.screens.editor import EditorScreen
@@ -379,11 +379,8 @@ async def test_run_saves_and_runs_on_the_program_screen(workspace):
         await settle(pilot)
         assert (workspace / "demo.prg").read_text().endswith("DELAY 0.1\n")
         assert app.current_mode == "program"
-        for _ in range(200):
-            if app.session.runs:
-                break
-            await pilot.pause(0.1)
-        assert app.session.runs and app.session.runs[-1].program == workspace / "demo.prg"
+        await wait_for(pilot, lambda: bool(app.session.runs), "the run to be stored")
+        assert app.session.runs[-1].program == workspace / "demo.prg"
 
 
 async def test_leaving_edit_with_unsaved_changes_asks(workspace):

@@ -234,10 +234,7 @@ async def test_export_writes_csv_json_and_svg_plots(workspace):
     async with app.run_test(size=(80, 24)) as pilot:
         screen = await open_evaluate(pilot)
         await pilot.press("x")
-        for _ in range(50):
-            if len(screen.exported) == 4:
-                break
-            await pilot.pause(0.1)
+        assert await wait_until(pilot, lambda: len(screen.exported) == 4)
         names = sorted(p.name for p in screen.exported)
         assert names == ["demo_1-joints.svg", "demo_1-world.svg", "demo_1.csv", "demo_1.json"]
         folder = workspace.results_folder

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from screen_support import make_app, make_workspace, screen_text
+from screen_support import make_app, make_workspace, screen_text, wait_for
 
 from scara_tui.tui.screens.dialogs import ConfirmScreen, PromptScreen
 from scara_tui.tui.screens.editor import EditorScreen
@@ -210,11 +210,8 @@ async def test_run_starts_the_program_on_the_program_screen(workspace):
         await pilot.pause()
         assert app.current_mode == "program"
         assert app.session.program == workspace / "demo.prg"
-        for _ in range(200):
-            if app.session.runs:
-                break
-            await pilot.pause(0.1)
-        assert app.session.runs and app.session.runs[-1].program == workspace / "demo.prg"
+        await wait_for(pilot, lambda: bool(app.session.runs), "the run to be stored")
+        assert app.session.runs[-1].program == workspace / "demo.prg"
 
 
 async def test_files_with_recovered_work_are_marked(workspace):

@@ -130,11 +130,13 @@ async def test_running_a_program_stores_the_run_shows_progress_and_highlights_li
 
 async def test_play_pause_step_speed_and_scrub(tmp_path):
     app = make_app(tmp_path)
+    clock = ManualClock()                           # the animation moves only when told
     async with app.run_test(size=(80, 24)) as pilot:
         screen = await open_program(pilot)
         await run_and_wait(pilot, screen)
         await pause_playback(pilot, screen)
         pb = screen.playback
+        screen.clock = pb.clock = clock
         listing = screen.query_one(ProgramListing)
         plan = screen.outcome.plan
         await pilot.press("home")
@@ -152,11 +154,13 @@ async def test_play_pause_step_speed_and_scrub(tmp_path):
         await pilot.press("space")
         assert pb.playing and pb.time < 0.5 * pb.end
         started_at = pb.time
-        await pilot.pause(0.3)
+        clock.advance(0.3)
+        await wait_for(pilot, lambda: pb.time > started_at, "the animation to move on")
         await pilot.press("space")
         assert not pb.playing and started_at < pb.time < pb.end
         paused_at = pb.time
-        await pilot.pause(0.2)
+        clock.advance(0.2)
+        await pilot.pause()
         assert pb.time == paused_at
         # speed: [ slower, ] faster, within 0.1x .. 10x
         before = pb.speed
@@ -356,10 +360,7 @@ async def test_a_long_run_shows_progress_and_escape_cancels_it(tmp_path, monkeyp
         assert screen.running and screen.has_class("-running")
         progress = screen.query_one("#program-progress")
         assert progress.display and not screen.query_one(Timeline).display
-        for _ in range(200):
-            await pilot.pause(0.05)
-            if progress.progress > 0.1:
-                break
+        await wait_for(pilot, lambda: progress.progress > 0.1, "the progress bar to move")
         assert screen.running and 0.1 < progress.progress < 1.0
         await pilot.press("escape")
         await app.workers.wait_for_complete()

@@ -211,20 +211,21 @@ async def test_go_to_a_point_is_animated(workspace):
         taught = session.q.copy()
         await pilot.press("5", "q", "w", "e")
         away = session.q.copy()
-        screen.move_duration = 2.0
+        screen.move_duration = 3600.0                 # long enough to be seen moving on any machine
         await pilot.press("g")
-        await pilot.pause(0.1)
+        await wait_for(pilot, lambda: not np.allclose(session.q, away), "the first frame of the move")
         assert screen.moving
         between = session.q.copy()
         assert not np.allclose(between, away) and not np.allclose(between, taught)
+        screen.move_duration = 0.2                    # then let it arrive
         await wait_still(pilot, screen)
         np.testing.assert_allclose(session.q, taught, atol=1e-5)
         screen.move_duration = 0.5
         assert "At P1" in message(screen)
         # Enter on the list goes too; Esc stops a move
-        screen.move_duration = 10.0
+        screen.move_duration = 3600.0
         await pilot.press("a", "enter")
-        await pilot.pause(0.1)
+        await wait_for(pilot, lambda: screen.moving, "the move to start")
         assert screen.moving
         await pilot.press("escape")
         assert not screen.moving and "Stopped" in message(screen)
