@@ -60,24 +60,13 @@ def read_bounded(path: str | os.PathLike[str], max_bytes: int, what: str = "the 
         Missing, a folder, not a regular file (device, FIFO, socket), too large, not
         permitted or failing to read.
     """
+    descriptor = _open_regular(path)
     try:
-        status = os.stat(path)
-        _require_regular(status.st_mode)
-        descriptor = os.open(path, _OPEN_FLAGS)
         with os.fdopen(descriptor, "rb") as handle:
-            status = os.fstat(handle.fileno())
-            _require_regular(status.st_mode)
-            if status.st_size > max_bytes:
-                raise _too_large(f"{status.st_size} bytes", what, max_bytes)
+            _check_open(descriptor, max_bytes, what)
             data = handle.read(max_bytes + 1)
-    except FileNotFoundError:
-        raise UnreadableFile("file not found") from None
-    except IsADirectoryError:
-        raise UnreadableFile("is a folder, not a file") from None
-    except PermissionError:
-        raise UnreadableFile("permission denied") from None
     except OSError as exc:
-        raise UnreadableFile(f"cannot be read: {exc.strerror or exc}") from None
+        raise _unreadable(exc) from None
     if len(data) > max_bytes:
         raise _too_large(f"more than {max_bytes} bytes", what, max_bytes)
     return data
@@ -95,20 +84,9 @@ def open_bounded_text(path: str | os.PathLike[str], max_bytes: int, what: str = 
     UnreadableFile
         As :func:`read_bounded`.
     """
-    try:
-        _require_regular(os.stat(path).st_mode)
-        descriptor = os.open(path, _OPEN_FLAGS)
-    except FileNotFoundError:
-        raise UnreadableFile("file not found") from None
-    except PermissionError:
-        raise UnreadableFile("permission denied") from None
-    except OSError as exc:
-        raise UnreadableFile(f"cannot be read: {exc.strerror or exc}") from None
+    descriptor = _open_regular(path)
     with os.fdopen(descriptor, "r", encoding="utf-8", newline="") as handle:
-        status = os.fstat(descriptor)
-        _require_regular(status.st_mode)
-        if status.st_size > max_bytes:
-            raise _too_large(f"{status.st_size} bytes", what, max_bytes)
+        _check_open(descriptor, max_bytes, what)
         os.set_blocking(descriptor, True)
         yield handle
 
@@ -125,19 +103,43 @@ def read_prefix(path: str | os.PathLike[str], max_bytes: int) -> tuple[bytes, in
     UnreadableFile
         Missing, a folder, not a regular file, not permitted or failing to read.
     """
+    descriptor = _open_regular(path, getattr(os, "O_NOFOLLOW", 0))
+    try:
+        with os.fdopen(descriptor, "rb") as handle:
+            size = _check_open(descriptor, None, "")
+            return handle.read(max_bytes), size
+    except OSError as exc:
+        raise _unreadable(exc) from None
+
+
+def _open_regular(path: str | os.PathLike[str], extra_flags: int = 0) -> int:
+    """A descriptor of the regular file ``path``, opened without blocking; anything else is
+    refused before it is opened (a FIFO would wait for a writer, a device never end)."""
     try:
         _require_regular(os.stat(path).st_mode)
-        descriptor = os.open(path, _OPEN_FLAGS | getattr(os, "O_NOFOLLOW", 0))
-        with os.fdopen(descriptor, "rb") as handle:
-            status = os.fstat(handle.fileno())
-            _require_regular(status.st_mode)
-            return handle.read(max_bytes), status.st_size
-    except FileNotFoundError:
-        raise UnreadableFile("it does not exist (any more)") from None
-    except PermissionError:
-        raise UnreadableFile("permission denied") from None
+        return os.open(path, _OPEN_FLAGS | extra_flags)
     except OSError as exc:
-        raise UnreadableFile(f"cannot be read: {exc.strerror or exc}") from None
+        raise _unreadable(exc) from None
+
+
+def _check_open(descriptor: int, max_bytes: int | None, what: str) -> int:
+    """The size of the open file; refuses it if it is not (any more) a regular file or is
+    larger than ``max_bytes``."""
+    status = os.fstat(descriptor)
+    _require_regular(status.st_mode)
+    if max_bytes is not None and status.st_size > max_bytes:
+        raise _too_large(f"{status.st_size} bytes", what, max_bytes)
+    return status.st_size
+
+
+def _unreadable(exc: OSError) -> UnreadableFile:
+    if isinstance(exc, FileNotFoundError):
+        return UnreadableFile("file not found")
+    if isinstance(exc, IsADirectoryError):
+        return UnreadableFile("is a folder, not a file")
+    if isinstance(exc, PermissionError):
+        return UnreadableFile("permission denied")
+    return UnreadableFile(f"cannot be read: {exc.strerror or exc}")
 
 
 def _require_regular(mode: int) -> None:
