@@ -37,8 +37,13 @@ from scara_tui.language.expressions import (
 from scara_tui.language.hints import planning_hint, unreachable_hint
 from scara_tui.language.limits import OPTION_OF, Limits
 from scara_tui.language.plan import DisplayMarker, LogEntry, MotionTarget, PayloadChange, Plan
-# MAX_ROLL_DEG too: the compiler refuses points beyond the same bounds as a points file
-from scara_tui.language.points import MAX_COORDINATE_MM, MAX_ROLL_DEG, Point, format_number, load_points
+from scara_tui.language.points import (  # noqa: F401 - MAX_ROLL_DEG: the bounds a points file has
+    MAX_COORDINATE_MM,
+    MAX_ROLL_DEG,
+    Point,
+    format_number,
+    load_points,
+)
 from scara_tui.language.state import ProgramState
 
 #: Sanity bounds of SPEEDS / ACCELS (the planners check the joints' own limits).
@@ -151,8 +156,7 @@ class Compilation:
 
     def point_at(self, q: NDArray[np.float64]) -> Point:
         """Where joints ``q`` put the tool, with their hand (the roll unwrapped: θ1 + θ2 − θ4)."""
-        pose = self.robot.fk(q)
-        pose[3] = q[0] + q[1] - q[3]
+        pose = self.robot.fk_path(q)
         return Point.from_pose_si(pose, self.robot.hand_of(q))  # type: ignore[arg-type]
 
     # Environment protocol of expressions.evaluate

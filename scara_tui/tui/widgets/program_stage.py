@@ -15,16 +15,10 @@ from textual.app import ComposeResult
 from textual.containers import Container
 
 from scara_tui.core.errors import ScaraError
-from scara_tui.core.units import pose_to_human
+from scara_tui.core.units import pose_to_human, position_text
 from scara_tui.engine.robot import Robot
 from scara_tui.graphics import load_workcell
 from scara_tui.tui.widgets.view3d import WireframeView
-
-
-def describe_pose(pose: ArrayLike) -> str:
-    """``X 350.0 Y 0.0 Z 200.0 U 0.0`` (mm, degrees) of an SI pose."""
-    x, y, z, u = pose_to_human(pose)
-    return f"X {x:.1f} Y {y:.1f} Z {z:.1f} U {u:.1f}"
 
 
 class ProgramStage(Container):
@@ -109,7 +103,7 @@ class ProgramStage(Container):
     def _draw(self) -> None:
         if not self.is_mounted:
             return
-        self.border_subtitle = describe_pose(self.robot.fk(self.q))
+        self.border_subtitle = position_text(pose_to_human(self.robot.fk(self.q)))
         view = self.view
         view.set_ascii(self.ascii_mode)
         view.set_configuration(self.q)
