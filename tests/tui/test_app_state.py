@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from screen_support import wait_for
+
 from scara_tui.tui.app import SCREEN_CLASSES, ScaraApp
 from scara_tui.tui.messages import RunProgram
 from scara_tui.tui.screens.base import ScaraScreen
@@ -12,21 +14,11 @@ from scara_tui.tui.session import Session
 from scara_tui.tui.widgets.listing import ProgramListing
 from scara_tui.workspace.folder import Workspace
 
-MAX_PUMPS = 1500
-
 
 def make_app(folder: Path) -> ScaraApp:
     (folder / "demo.prg").write_text("HOME\n", encoding="utf-8")
     (folder / "other.prg").write_text("GO XY(300, 100, 150, 0)\nHOME\n", encoding="utf-8")
     return ScaraApp(Session(Workspace(folder)))
-
-
-async def wait_for(pilot, predicate, what: str) -> None:
-    for _ in range(MAX_PUMPS):
-        if predicate():
-            return
-        await pilot.pause()
-    raise AssertionError(f"waited {MAX_PUMPS} pumps of the app for {what}")
 
 
 def test_every_mode_screen_is_a_scara_screen():

@@ -7,6 +7,7 @@ import dataclasses
 import threading
 from pathlib import Path
 
+from screen_support import wait_for
 from textual.app import App, ComposeResult
 from textual.dom import DOMNode
 from textual.widget import Widget
@@ -19,22 +20,12 @@ from scara_tui.tui.messages import RunCancelled, RunFinished, RunProgram, RunPro
 from scara_tui.tui.session import Session
 from scara_tui.workspace.folder import Workspace
 
-MAX_PUMPS = 1500
-
 
 def make_app(folder: Path) -> ScaraApp:
     (folder / "demo.prg").write_text("SPEED 60\nGO P1\nMOVE P2\nHOME\n", encoding="utf-8")
     save_points(folder / "points.yaml", {"P1": Point(350.0, 0.0, 150.0, 0.0, "right"),
                                          "P2": Point(300.0, 200.0, 150.0, 45.0, "right")})
     return ScaraApp(Session(Workspace(folder)))
-
-
-async def wait_for(pilot, predicate, what: str) -> None:
-    for _ in range(MAX_PUMPS):
-        if predicate():
-            return
-        await pilot.pause()
-    raise AssertionError(f"waited {MAX_PUMPS} pumps of the app for {what}")
 
 
 def test_every_message_is_a_dataclass_named_for_its_handler():

@@ -8,6 +8,7 @@ import threading
 from pathlib import Path
 
 import numpy as np
+from screen_support import wait_for
 
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.language.points import Point, save_points
@@ -19,7 +20,6 @@ from scara_tui.workspace.folder import Workspace
 
 POINTS = {"P1": Point(350.0, 0.0, 150.0, 0.0, "right"), "P2": Point(300.0, 200.0, 150.0, 45.0, "right")}
 #: Bounded pumps of the app while waiting on a state (never on the clock).
-MAX_PUMPS = 1500
 
 
 def make_workspace(folder: Path) -> Workspace:
@@ -143,11 +143,8 @@ async def test_tab_completes_point_names_while_a_run_simulates(tmp_path, monkeyp
             screen = app.screen
             assert type(screen).__name__ == "ProgramScreen"
             await pilot.press("r")
-            for _ in range(MAX_PUMPS):
-                if simulating.is_set():
-                    break
-                await pilot.pause()
-            assert simulating.is_set() and screen.running
+            await wait_for(pilot, simulating.is_set, "the run to simulate")
+            assert screen.running
             await pilot.press("colon", *"GO P", "tab")
             command_line = screen.query_one(CommandLine)
             assert command_line.value == "GO P"               # two points: a hint, no choice
@@ -157,11 +154,8 @@ async def test_tab_completes_point_names_while_a_run_simulates(tmp_path, monkeyp
             assert command_line.value == "GO P1"
             release.set()
             await app.workers.wait_for_complete()
-            for _ in range(MAX_PUMPS):
-                if not screen.running:
-                    break
-                await pilot.pause()
-            assert not screen.running and len(app.session.runs) == 1
+            await wait_for(pilot, lambda: not screen.running, "the run to finish")
+            assert len(app.session.runs) == 1
             assert np.allclose(app.session.q, app.session.robot.home())
     finally:
         release.set()
