@@ -8,6 +8,8 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
+from timing import best_of
+
 from scara_tui.engine import load_robot
 from scara_tui.language.interpreter import Interpreter
 from scara_tui.language.parser import parse
@@ -16,13 +18,6 @@ from scara_tui.runs.simulation import simulate_plan
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def best_of(fn, repeat=5):
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def main() -> None:

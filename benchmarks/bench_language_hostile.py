@@ -16,11 +16,10 @@ from __future__ import annotations
 import contextlib
 import io
 import tempfile
-import time
-from collections.abc import Callable
 from pathlib import Path
 
 import yaml
+from timing import best_of
 
 from scara_tui.cli.main import main as cli_main
 from scara_tui.engine import load_robot
@@ -32,13 +31,6 @@ from scara_tui.language.points import Point, save_points
 LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
-def best_of(fn: Callable[[], object], repeat: int = 3) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def big_points_folder() -> Path:

@@ -15,6 +15,7 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
+import timing
 
 COLD_SNIPPET = """
 import time
@@ -61,12 +62,7 @@ def first_call_times() -> None:
 
 def best_of(fun, repeat: int) -> float:
     """Best CPU time of ``repeat`` calls (s): the machine is shared, wall time is noisy."""
-    times = []
-    for _ in range(repeat):
-        start = time.process_time()
-        fun()
-        times.append(time.process_time() - start)
-    return min(times)
+    return timing.best_of(fun, repeat, clock=time.process_time)
 
 
 def wall_of(fun, repeat: int) -> float:
