@@ -23,7 +23,8 @@ import drawille
 import numpy as np
 
 from scara_tui.engine import load_robot
-from scara_tui.graphics import Camera, Renderer, default_scene, load_workcell, project_geometry
+from scara_tui.engine.workcell import load_workcell
+from scara_tui.graphics import Camera, Renderer, default_scene, project_geometry
 
 
 def best_time(fn, repeat: int, number: int) -> float:  # type: ignore[no-untyped-def]

@@ -65,7 +65,8 @@ def render_text(args: argparse.Namespace) -> str:
     """The frame the arguments ask for, as text (with ANSI colour when wanted)."""
 
     from scara_tui.engine import load_robot
-    from scara_tui.graphics import Camera, Overlays, Renderer, Scene, fit_camera, load_workcell, preset
+    from scara_tui.engine.workcell import load_workcell
+    from scara_tui.graphics import Camera, Overlays, Renderer, Scene, fit_camera, preset
     from scara_tui.graphics.camera import D_RANGE, RHO_RANGE
     from scara_tui.graphics.layers import SGR
 

@@ -7,7 +7,8 @@ ASCII cells (:mod:`.raster`), each cell tagged with a layer (:mod:`.layers`) for
 Quick use::
 
     from scara_tui.engine import load_robot
-    from scara_tui.graphics import Camera, Scene, load_workcell, render_frame
+    from scara_tui.engine.workcell import load_workcell
+    from scara_tui.graphics import Camera, Scene, render_frame
     robot = load_robot()
     scene = Scene(robot, load_workcell())
     print(render_frame(scene, Camera(), 80, 24).text())
@@ -21,11 +22,11 @@ from scara_tui.graphics.raster import Frame
 from scara_tui.graphics.render import Renderer, project_geometry, render_frame
 from scara_tui.graphics.scene import ROBOT_PARTS, Overlays, RobotDrawing, Scene, default_scene
 from scara_tui.graphics.shapes import Geometry
-from scara_tui.graphics.workcell import Workcell, WorkcellObject, load_workcell
+from scara_tui.graphics.workcell import object_geometry
 
 __all__ = [
     "Camera", "CameraError", "Frame", "Geometry", "Layer", "Overlays", "PRESETS", "ROBOT_PARTS",
-    "Renderer", "RobotDrawing", "Scene", "Viewport", "Workcell", "WorkcellObject", "default_scene",
+    "Renderer", "RobotDrawing", "Scene", "Viewport", "default_scene", "object_geometry",
     "fit_camera", "load_workcell", "preset", "project_geometry", "render_frame", "seed_matrix", "view_matrix",
     "workspace_bounds",
 ]

@@ -15,10 +15,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from scara_tui.engine.robot import Robot
+from scara_tui.engine.workcell import Workcell
 from scara_tui.graphics.camera import D_RANGE, RHO_RANGE, Camera
 from scara_tui.graphics.projection import Viewport
 from scara_tui.graphics.proportions import RobotProportions
-from scara_tui.graphics.workcell import Workcell
 
 #: Fraction of the viewport's limiting side the workspace fills.
 DEFAULT_FILL = 0.88

@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from scara_tui.engine.robot import Robot
+from scara_tui.engine.workcell import Workcell
 from scara_tui.graphics import shapes
 from scara_tui.graphics.camera import Camera
 from scara_tui.graphics.framing import workspace_bounds
@@ -25,7 +26,7 @@ from scara_tui.graphics.layers import Layer
 from scara_tui.graphics.projection import Viewport
 from scara_tui.graphics.proportions import RobotProportions
 from scara_tui.graphics.shapes import Geometry
-from scara_tui.graphics.workcell import Workcell
+from scara_tui.graphics.workcell import object_geometry
 
 ROBOT_PARTS = ("base", "link1", "link2", "quill", "tool")
 
@@ -250,7 +251,7 @@ class Scene:
             Geometry.from_edges([(0, 0, 0), (0, 0, axis)], [[0, 1]], Layer.AXIS_Z),
         ])
         self._extent = extent
-        self._workcell_parts = {o.name: o.geometry() for o in workcell.objects} if workcell else {}
+        self._workcell_parts = {o.name: object_geometry(o) for o in workcell.objects} if workcell else {}
         self._traces = Geometry.empty()
         self._vias: tuple[tuple[str, tuple[float, float, float]], ...] = ()
         self._highlight: frozenset[str] = frozenset()

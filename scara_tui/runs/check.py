@@ -74,7 +74,7 @@ def _yaml_loader(kind: str) -> Callable[[str, str], object] | None:
         return lambda text, name: robot_from_mapping(load_yaml_text(text, name), name)
     if kind == "workcell":
         try:
-            from scara_tui.graphics.workcell import workcell_from_mapping
+            from scara_tui.engine.workcell import workcell_from_mapping
         except ImportError:  # pragma: no cover - the graphics package is optional here
             return None
         return lambda text, name: workcell_from_mapping(load_yaml_text(text, name), name)

@@ -17,7 +17,7 @@ from scara_tui.core.fileio import UnreadableFile, read_bounded
 from scara_tui.core.paths import resolve_inside
 from scara_tui.core.text import position_after, without_byte_order_mark
 from scara_tui.engine import Robot, load_robot
-from scara_tui.graphics.workcell import Workcell, load_workcell
+from scara_tui.engine.workcell import Workcell, load_workcell
 from scara_tui.language.diagnostics import Diagnostic, ProgramError
 from scara_tui.language.interpreter import Interpreter
 from scara_tui.language.limits import Limits

@@ -34,7 +34,7 @@ ALLOWED: dict[tuple[str, str], str] = {
     ("scara_tui/engine/robot_file.py",
      "resources.files('scara_tui.data').joinpath(DEFAULT_ROBOT_NAME).read_text"):
         "the bundled robot through importlib.resources: the package's own data, never a user's path",
-    ("scara_tui/graphics/workcell.py",
+    ("scara_tui/engine/workcell.py",
      "resources.files('scara_tui.data').joinpath(DEFAULT_WORKCELL_NAME).read_text"):
         "the bundled workcell through importlib.resources: the package's own data, never a user's path",
     ("scara_tui/cli/main.py", "os.open"):

@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from scara_tui.core.errors import ScaraError
 from scara_tui.core.yaml_files import MAX_YAML_DEPTH, load_yaml_text
 from scara_tui.engine.robot_file import PLAUSIBLE, load_robot
-from scara_tui.graphics.workcell import load_workcell
+from scara_tui.engine.workcell import load_workcell
 from scara_tui.language.points import load_points
 from scara_tui.workspace.folder import Workspace, demo_folder
 

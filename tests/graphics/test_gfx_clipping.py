@@ -176,7 +176,8 @@ def test_project_geometry_agrees_with_the_reference_pipeline():
 ])
 @pytest.mark.parametrize("mode", ["braille", "ascii"])
 def test_extreme_cameras_draw_what_they_can_without_failing(cam, mode, robot):
-    from scara_tui.graphics import default_scene, load_workcell
+    from scara_tui.engine.workcell import load_workcell
+    from scara_tui.graphics import default_scene
     scene = default_scene(robot, load_workcell(), trace_points=500)
     frame = Renderer().render_scene(scene, cam, 40, 12, mode)
     assert frame.codes.shape == (12, 40)

@@ -9,7 +9,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from scara_tui.graphics import Camera, Layer, Renderer, Scene, Viewport, fit_camera, load_workcell, preset
+from scara_tui.engine.workcell import load_workcell
+from scara_tui.graphics import Camera, Layer, Renderer, Scene, Viewport, fit_camera, preset
 from scara_tui.graphics.framing import DEFAULT_FILL, robot_height, workspace_bounds
 from scara_tui.graphics.projection import eye_to_screen, to_eye
 

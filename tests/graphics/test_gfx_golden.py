@@ -16,7 +16,8 @@ import numpy as np
 import pytest
 
 from scara_tui.cli import render as render_command
-from scara_tui.graphics import Camera, Geometry, Layer, Renderer, default_scene, load_workcell, preset
+from scara_tui.engine.workcell import load_workcell
+from scara_tui.graphics import Camera, Geometry, Layer, Renderer, default_scene, preset
 from scara_tui.graphics.shapes import circle
 
 GOLDEN = Path(__file__).parent / "golden"

@@ -9,6 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from scara_tui.engine.workcell import load_workcell
 from scara_tui.graphics import (
     Camera,
     Geometry,
@@ -19,7 +20,6 @@ from scara_tui.graphics import (
     Scene,
     Viewport,
     default_scene,
-    load_workcell,
     preset,
     project_geometry,
 )

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from scara_tui.core.errors import RobotFileError
-from scara_tui.graphics import Layer, load_workcell
-from scara_tui.graphics.workcell import workcell_from_mapping
+from scara_tui.engine.workcell import load_workcell, workcell_from_mapping
+from scara_tui.graphics import Layer, object_geometry
 
 
 def test_default_workcell_has_a_table_a_feeder_and_a_pallet_the_tool_can_work_on(robot):
@@ -36,14 +36,14 @@ def test_default_workcell_has_a_table_a_feeder_and_a_pallet_the_tool_can_work_on
 def test_object_geometry_matches_its_description():
     cell = load_workcell()
     pallet = cell.object("pallet")
-    g = pallet.geometry()
+    g = object_geometry(pallet)
     assert set(g.layers.tolist()) == {Layer.WORKCELL}
     lo, hi = pallet.aabb()
     np.testing.assert_allclose(g.vertices.min(axis=0), lo, atol=1e-12)
     np.testing.assert_allclose(g.vertices.max(axis=0), hi, atol=1e-12)
     assert len(g.edges) == 12 + 4            # the box and its 3 x 3 pocket lines
     feeder = cell.object("feeder")
-    r = np.hypot(*(feeder.geometry().vertices[:, :2] - feeder.position[:2]).T)
+    r = np.hypot(*(object_geometry(feeder).vertices[:, :2] - feeder.position[:2]).T)
     np.testing.assert_allclose(r, feeder.radius)
     with pytest.raises(KeyError):
         cell.object("conveyor")
@@ -54,7 +54,7 @@ def test_yaw_turns_a_box_about_its_bottom_centre():
                          "yaw_deg": 90}]}
     obj = workcell_from_mapping(data, "cell.yaml").objects[0]
     assert obj.yaw == pytest.approx(math.pi / 2)
-    v = obj.geometry().vertices
+    v = object_geometry(obj).vertices
     np.testing.assert_allclose(v.min(axis=0), [0.05, -0.1, 0.0], atol=1e-12)
     np.testing.assert_allclose(v.max(axis=0), [0.15, 0.1, 0.05], atol=1e-12)
     lo, hi = obj.aabb()

@@ -110,7 +110,7 @@ def test_a_report_without_its_series_says_how_to_get_one(workspace, capsys):
 
 @pytest.mark.parametrize("name", ["points.yaml", "robot.yaml", "workcell.yaml", "keymap.yaml"])
 def test_every_file_a_workspace_reads_may_start_with_a_byte_order_mark(workspace, name):
-    from scara_tui.graphics import load_workcell
+    from scara_tui.engine.workcell import load_workcell
     from scara_tui.language.points import load_points
 
     bundled = {"robot.yaml": Path(demo_folder()).parent / "fara.robot.yaml",

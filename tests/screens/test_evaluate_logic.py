@@ -169,7 +169,7 @@ def test_via_points_are_segment_ends_unless_recorded():
 
 
 def test_workcell_outlines_are_closed_polygons_around_each_object():
-    from scara_tui.graphics.workcell import load_workcell
+    from scara_tui.engine.workcell import load_workcell
 
     workcell = load_workcell(None)
     view = make_view()

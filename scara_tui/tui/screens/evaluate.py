@@ -242,7 +242,7 @@ class EvaluateScreen(ComparisonControls, ExportControls, ScaraScreen):
 
     def _workcell(self):
         try:
-            from scara_tui.graphics.workcell import load_workcell
+            from scara_tui.engine.workcell import load_workcell
         except ImportError:
             return None
         try:

@@ -17,7 +17,7 @@ from textual.containers import Container
 from scara_tui.core.errors import ScaraError
 from scara_tui.core.units import pose_to_human, position_text
 from scara_tui.engine.robot import Robot
-from scara_tui.graphics import load_workcell
+from scara_tui.engine.workcell import load_workcell
 from scara_tui.tui.widgets.view3d import WireframeView
 
 

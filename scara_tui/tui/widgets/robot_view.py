@@ -13,7 +13,8 @@ from typing import Any
 import numpy as np
 
 from scara_tui.engine import ScaraError
-from scara_tui.graphics import Camera, Workcell, load_workcell
+from scara_tui.engine.workcell import Workcell, load_workcell
+from scara_tui.graphics import Camera
 from scara_tui.language.points import Point
 from scara_tui.tui.widgets.view3d import WireframeView
 

@@ -39,10 +39,10 @@ from textual.strip import Strip
 from textual.widget import Widget
 
 from scara_tui.engine.robot import Robot
-from scara_tui.graphics import Camera, CameraError, Overlays, Renderer, Scene, fit_camera, load_workcell, preset
+from scara_tui.engine.workcell import Workcell, load_workcell
+from scara_tui.graphics import Camera, CameraError, Overlays, Renderer, Scene, fit_camera, preset
 from scara_tui.graphics.layers import STYLES
 from scara_tui.graphics.raster import Frame, changed_spans
-from scara_tui.graphics.workcell import Workcell
 
 ORBIT_STEP = math.radians(5.0)
 ZOOM_STEP = 1.15
