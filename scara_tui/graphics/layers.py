@@ -85,5 +85,6 @@ DOTTED: tuple[int, ...] = (Layer.GRID,)
 DOTTED_MASK = np.zeros(256, dtype=bool)
 DOTTED_MASK[list(DOTTED)] = True
 
-#: ASCII character used for every cell of a layer whatever the lines' directions.
-ASCII_FIXED: dict[int, str] = {Layer.GRID: "."}
+#: ASCII character used for every cell of a layer whatever the lines' directions: the grid is
+#: dotted, and the highlight (the bodies in contact) is ``#`` so it shows without colour.
+ASCII_FIXED: dict[int, str] = {Layer.GRID: ".", Layer.HIGHLIGHT: "#"}

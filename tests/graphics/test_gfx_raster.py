@@ -145,8 +145,8 @@ def test_ascii_crossings_and_layer_winner():
     frame = _ascii((0.5, 5.5, 10.5, 0.5), (0.5, 0.5, 10.5, 5.5))
     assert "X" in frame.text()
     # a lower layer's direction does not spoil the winner's character
-    frame = _ascii((0.5, 2.5, 11.5, 2.5), (5.5, 0.5, 5.5, 5.5), layers=[Layer.WORKCELL, Layer.HIGHLIGHT])
-    assert frame.lines()[2][5] == "|" and frame.layers[2, 5] == Layer.HIGHLIGHT
+    frame = _ascii((0.5, 2.5, 11.5, 2.5), (5.5, 0.5, 5.5, 5.5), layers=[Layer.WORKCELL, Layer.ROBOT])
+    assert frame.lines()[2][5] == "|" and frame.layers[2, 5] == Layer.ROBOT
     assert frame.lines()[2][4] == "-" and frame.layers[2, 4] == Layer.WORKCELL
 
 
