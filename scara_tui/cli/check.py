@@ -56,7 +56,8 @@ def _check_one(program: str, args: argparse.Namespace, limits: Limits
     result: dict[str, object] = {"file": program, "ok": False, "diagnostics": [], "warnings": [],
                                  "statements": None, "motions": None, "cycle_time_s": None}
     try:
-        loaded = load_program(program, args.robot, args.points, limits)
+        loaded = load_program(program, args.robot, args.points, limits, workcell_file=args.workcell,
+                              use_workcell=not args.no_workcell)
         plan = loaded.interpreter.check_program(loaded.text, program)
     except ProgramError as exc:
         result["diagnostics"] = [d.to_dict() for d in exc.diagnostics]

@@ -1,5 +1,6 @@
-"""Options ``scara-tui run`` and ``check`` share: the input files and the runaway bounds, and
-the error for a wrong command-line value (exit code 2)."""
+"""Options ``scara-tui run`` and ``check`` share: the input files (program, robot, points,
+workcell), the runaway bounds, the clearance gate, and the error for a wrong command-line value
+(exit code 2)."""
 
 from __future__ import annotations
 
@@ -12,7 +13,9 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from scara_tui.core.errors import ScaraError
+from scara_tui.engine.workcell import MAX_CELL_MM
 from scara_tui.language.limits import Limits
+from scara_tui.runs.inputs import LoadedProgram
 
 
 class ArgumentProblem(ScaraError):
@@ -25,6 +28,12 @@ def add_input_options(parser: argparse.ArgumentParser) -> None:
                         help="robot file (default: robot.yaml beside the program, else the bundled FARA)")
     parser.add_argument("--points", metavar="FILE",
                         help="points file (default: points.yaml beside the program)")
+    cell = parser.add_mutually_exclusive_group()
+    cell.add_argument("--workcell", metavar="FILE",
+                      help="workcell file every motion is checked against (default: workcell.yaml beside the "
+                           "program, else the bundled default cell)")
+    cell.add_argument("--no-workcell", action="store_true",
+                      help="check against no cell (only the robot's own bodies)")
     limits = parser.add_argument_group("runaway bounds (a program crossing one is refused)")
     defaults = Limits()
     limits.add_argument("--max-statements", type=int, metavar="N", default=defaults.max_statements,
@@ -35,6 +44,29 @@ def add_input_options(parser: argparse.ArgumentParser) -> None:
                         help=f"seconds of planned motion (default {defaults.max_motion_time:g})")
     limits.add_argument("--max-steps", type=int, metavar="N", default=defaults.max_steps,
                         help=f"simulation steps, motion time / dt (default {defaults.max_steps})")
+
+
+def add_clearance_gate(parser: argparse.ArgumentParser) -> None:
+    """--min-clearance MM and --fail-on-warning (clearance warnings count), into ``parser``."""
+    parser.add_argument("--min-clearance", type=float, metavar="MM",
+                        help="fail (exit code 1) when the smallest clearance of any motion to the workcell "
+                             "is below MM millimetres")
+    parser.add_argument("--fail-on-warning", action="store_true",
+                        help="fail on any warning (a clearance below the cell's margin, saturation, a joint "
+                             "limit, a program warning)")
+
+
+def check_min_clearance(args: argparse.Namespace) -> None:
+    """Refuse a --min-clearance that is not a distance within [0, MAX_CELL_MM] mm."""
+    in_range("--min-clearance", args.min_clearance, 0.0, MAX_CELL_MM, "mm")
+
+
+def workcell_text(loaded: LoadedProgram) -> str:
+    """Which cell a program is checked against: ``Default pick-and-place cell (bundled default
+    cell)``, ``My cell (cell.yaml)`` or ``none (--no-workcell)``."""
+    if loaded.workcell is None:
+        return "none (--no-workcell)"
+    return f"{loaded.workcell.name} ({loaded.workcell_source})"
 
 
 def limits_from(args: argparse.Namespace) -> Limits:

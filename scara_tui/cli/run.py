@@ -24,7 +24,14 @@ import numpy as np
 
 from scara_tui import __version__
 from scara_tui.cli import exitcodes
-from scara_tui.cli.options import ArgumentProblem, add_input_options, check_output, in_range, limits_from
+from scara_tui.cli.options import (
+    ArgumentProblem,
+    add_input_options,
+    check_output,
+    in_range,
+    limits_from,
+    workcell_text,
+)
 from scara_tui.cli.output import Output, Progress, guarded
 from scara_tui.core.fileio import atomic_write_text
 from scara_tui.core.json_text import json_text
@@ -130,7 +137,7 @@ def _check_arguments(args: argparse.Namespace) -> None:
     in_range("--bandwidth", args.bandwidth, 0.0, MAX_BANDWIDTH, "rad/s", low_open=True)
     in_range("--mass-error", args.mass_error, -100.0, MAX_MODEL_ERROR_PCT, "%", low_open=True)
     in_range("--inertia-error", args.inertia_error, -100.0, MAX_MODEL_ERROR_PCT, "%", low_open=True)
-    inputs = (args.program, args.robot, args.points, Path(args.program).parent / "points.yaml",
+    inputs = (args.program, args.robot, args.points, args.workcell, Path(args.program).parent / "points.yaml",
               Path(args.program).parent / "robot.yaml", Path(args.program).parent / "workcell.yaml")
     for option in ("report", "csv"):
         check_output(f"--{option}", getattr(args, option), inputs)
@@ -142,7 +149,8 @@ def _run(args: argparse.Namespace, out: Output, err: Output) -> int:
     _check_arguments(args)
     limits = limits_from(args)
     controller = controller_from(args)
-    loaded = load_program(args.program, args.robot, args.points, limits)
+    loaded = load_program(args.program, args.robot, args.points, limits, workcell_file=args.workcell,
+                          use_workcell=not args.no_workcell)
     plan = loaded.interpreter.execute_program(loaded.text, loaded.name)
     if not args.quiet:
         _print_header(out, loaded, plan)
@@ -203,7 +211,7 @@ def _print_header(out: Output, loaded: LoadedProgram, plan: Plan) -> None:
     out.line(f"program  {loaded.name}", "bold")
     out.line(f"robot    {loaded.robot.name} ({loaded.robot_source})")
     out.line(f"points   {loaded.points_source}")
-    out.line(f"workcell {loaded.workcell.name} ({loaded.workcell_source})")
+    out.line(f"workcell {workcell_text(loaded)}")
     out.line(f"plan     {plan.statements} statements, {plan.motions} motions, "
              f"planned cycle time {plan.duration:.3f} s")
 

@@ -29,6 +29,8 @@ MAX_PROGRAM_BYTES = 1_000_000
 #: How messages name the robot and the cell when no file was found.
 BUNDLED_ROBOT = "bundled FARA"
 BUNDLED_WORKCELL = "bundled default cell"
+#: How messages name the absence of a cell (``--no-workcell``).
+NO_WORKCELL = "none"
 
 
 def read_program(path: Path, name: str) -> str:
@@ -67,8 +69,9 @@ class LoadedProgram:
     interpreter : Interpreter
     robot_source, points_source, workcell_source : str
         Where the robot, the points and the workcell came from, as the user would name them.
-    workcell : Workcell
-        The program folder's ``workcell.yaml``, else the bundled default cell.
+    workcell : Workcell or None
+        The cell the run is checked against: the one named explicitly, else the program
+        folder's ``workcell.yaml``, else the bundled default cell; None when asked for none.
     """
 
     path: Path
@@ -78,7 +81,7 @@ class LoadedProgram:
     interpreter: Interpreter
     robot_source: str
     points_source: str
-    workcell: Workcell
+    workcell: Workcell | None
     workcell_source: str
 
 
@@ -88,7 +91,7 @@ def _beside(program: Path, file_name: str) -> str:
 
 
 def load_program(program: str, robot_file: str | None, points_file: str | None,
-                 limits: Limits) -> LoadedProgram:
+                 limits: Limits, *, workcell_file: str | None = None, use_workcell: bool = True) -> LoadedProgram:
     """Read a program and set up an interpreter for it (robot, points, folder).
 
     Parameters
@@ -97,9 +100,12 @@ def load_program(program: str, robot_file: str | None, points_file: str | None,
         The program file.
     robot_file, points_file : str or None
         Explicit files; default: the program folder's ``robot.yaml`` (else the bundled robot)
-        and ``points.yaml`` (else none). Its ``workcell.yaml`` (else the bundled cell) is read
-        too.
+        and ``points.yaml`` (else none).
     limits : Limits
+    workcell_file : str or None
+        An explicit workcell file; default: :func:`find_workcell`'s rule.
+    use_workcell : bool
+        False: no cell at all (``--no-workcell``); nothing is read.
 
     Raises
     ------
@@ -115,6 +121,7 @@ def load_program(program: str, robot_file: str | None, points_file: str | None,
         robot_source = BUNDLED_ROBOT
     else:
         robot_source = robot_file if robot_file is not None else _beside(path, found.name)
+    workcell, workcell_source = find_workcell(path, workcell_file, use_workcell)
     if points_file is not None:
         points = load_points(points_file)
         interp = Interpreter(robot, folder=folder, points=points, points_source=points_file, limits=limits)
@@ -129,11 +136,28 @@ def load_program(program: str, robot_file: str | None, points_file: str | None,
             points_source = _beside(path, DEFAULT_POINTS_FILE)
         else:
             points_source = "none"
-    cell_file = folder / WORKCELL_FILE
-    if os.path.lexists(cell_file):
-        cell_file = resolve_inside(folder, WORKCELL_FILE)
-        # A broken workcell file is an error of this run even where nothing draws it.
-        workcell, workcell_source = load_workcell(cell_file), _beside(path, WORKCELL_FILE)
-    else:
-        workcell, workcell_source = load_workcell(None), BUNDLED_WORKCELL
     return LoadedProgram(path, program, text, robot, interp, robot_source, points_source, workcell, workcell_source)
+
+
+def find_workcell(program: Path, workcell_file: str | None = None, use_workcell: bool = True
+                  ) -> tuple[Workcell | None, str]:
+    """The cell a program is checked against, found as the application finds it, and where it
+    came from as the user would name it.
+
+    ``workcell_file`` when given; else ``workcell.yaml`` beside ``program`` (never a link
+    leading out of its folder); else the bundled default cell. ``use_workcell`` False: none
+    (``(None, "none")``).
+
+    Raises
+    ------
+    RobotFileError
+        A broken workcell file is an error of the run even where nothing draws it.
+    """
+    if not use_workcell:
+        return None, NO_WORKCELL
+    if workcell_file is not None:
+        return load_workcell(workcell_file), workcell_file
+    folder = program.resolve().parent
+    if os.path.lexists(folder / WORKCELL_FILE):
+        return load_workcell(resolve_inside(folder, WORKCELL_FILE)), _beside(program, WORKCELL_FILE)
+    return load_workcell(None), BUNDLED_WORKCELL
