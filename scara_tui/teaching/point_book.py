@@ -27,8 +27,12 @@ def point_from_q(robot: Robot, q: ArrayLike, note: str = "") -> Point:
     """The taught point of joints ``q``: the tool pose at the file's resolution, with its hand."""
     q = np.asarray(q, dtype=float)
     pose = robot.fk(q)
-    raw = Point.from_pose_si(pose, robot.hand_of(q), note)
-    return replace(raw, x=_round(raw.x), y=_round(raw.y), z=_round(raw.z), roll=_round(raw.roll))
+    return rounded_point(Point.from_pose_si(pose, robot.hand_of(q), note))
+
+
+def rounded_point(point: Point) -> Point:
+    """``point`` at the points file's resolution (0.001 mm and 0.001°), with no −0."""
+    return replace(point, x=_round(point.x), y=_round(point.y), z=_round(point.z), roll=_round(point.roll))
 
 
 def q_for_point(robot: Robot, point: Point, q_ref: ArrayLike) -> NDArray[np.float64]:
@@ -99,7 +103,7 @@ class PointBook:
     @property
     def modified(self) -> bool:
         """True when the points differ from what was last loaded or saved."""
-        return not _same_tables(self._points, self.baseline)
+        return not same_tables(self._points, self.baseline)
 
     def default_name(self, prefix: str = "P") -> str:
         """The first free name ``P1``, ``P2``, ... ."""
@@ -163,7 +167,8 @@ def _check_name(name: str) -> None:
         raise TeachError(f"{name!r} cannot name a point: {problem}")
 
 
-def _same_tables(a: Mapping[str, Point], b: Mapping[str, Point]) -> bool:
+def same_tables(a: Mapping[str, Point], b: Mapping[str, Point]) -> bool:
+    """True when two tables hold the same names in the same order, with the same points."""
     if list(a) != list(b):
         return False
     return all(same_point(a[k], b[k]) for k in a)

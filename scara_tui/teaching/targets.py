@@ -1,0 +1,113 @@
+"""Typed targets for the teach pendant: a pose (x, y, z, roll, hand) or four joint values.
+
+What the operator types is read here (numbers in mm and degrees, a hand ``right``/``left``)
+and turned into the joints to move to, checked as a jog is checked: every joint within its
+limits and the pose reachable (outer reach, the inner dead zone, the quill's stroke), with the
+reason when it is not. Joints are SI (rad, rad, m, rad); the typed values are mm and degrees.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from scara_tui.core.units import JOINT_NAMES, JOINT_SUFFIXES, joints_from_human, joints_to_human
+from scara_tui.engine import Robot, UnreachableError
+from scara_tui.language.points import MAX_COORDINATE_MM, MAX_ROLL_DEG, Point, format_number
+from scara_tui.teaching.jogging import Hand
+from scara_tui.teaching.point_book import TeachError, q_for_point, rounded_point
+
+#: The fields of a typed pose, with their units.
+POSE_FIELDS = (("x", "mm"), ("y", "mm"), ("z", "mm"), ("roll", "°"))
+#: The fields of typed joints, with their units.
+JOINT_FIELDS = tuple((name, suffix.strip()) for name, suffix in zip(JOINT_NAMES, JOINT_SUFFIXES))
+
+_HANDS: dict[str, Hand | None] = {"": None, "r": "right", "right": "right", "l": "left", "left": "left"}
+
+
+def read_number(name: str, text: str, bound: float = MAX_COORDINATE_MM) -> float:
+    """The number typed in field ``name``.
+
+    Raises
+    ------
+    TeachError
+        For text that is not a finite number, or one beyond ``bound`` (in magnitude); the
+        message names the field.
+    """
+    stripped = text.strip().replace("−", "-")
+    try:
+        value = float(stripped)
+    except ValueError:
+        raise TeachError(f"{name}: {text.strip()!r} is not a number" if stripped
+                         else f"{name}: type a number") from None
+    if not math.isfinite(value) or abs(value) > bound:
+        raise TeachError(f"{name}: {text.strip()} is not a number within ±{format_number(bound)}")
+    return 0.0 if value == 0 else value
+
+
+def read_hand(text: str) -> Hand | None:
+    """``right``/``r``, ``left``/``l`` (any case), or None for an empty field (keep the arm's).
+
+    Raises
+    ------
+    TeachError
+        For anything else.
+    """
+    key = text.strip().lower()
+    if key not in _HANDS:
+        raise TeachError(f"hand: {text.strip()!r} is not right (r) or left (l)")
+    return _HANDS[key]
+
+
+def read_point(texts: Sequence[str], hand_text: str, note: str = "") -> Point:
+    """The point typed as x, y, z (mm), roll (degrees) and a hand, at the file's resolution."""
+    x, y, z = (read_number(name, text) for (name, _), text in zip(POSE_FIELDS[:3], texts))
+    roll = read_number("roll", texts[3], MAX_ROLL_DEG)
+    return rounded_point(Point(x, y, z, roll, read_hand(hand_text), note))
+
+
+def pose_goal(robot: Robot, point: Point, q_ref: ArrayLike) -> NDArray[np.float64]:
+    """The joints reaching ``point`` (its hand, or the hand of ``q_ref``), shape (4,).
+
+    Raises
+    ------
+    TeachError
+        When the pose cannot be reached, with the inverse kinematics' reason (outer reach,
+        dead zone, stroke, which joint limit).
+    """
+    try:
+        return q_for_point(robot, point, q_ref)
+    except UnreachableError as exc:
+        raise TeachError(f"cannot reach {point.describe()}: {exc}") from None
+
+
+def read_joints(robot: Robot, texts: Sequence[str]) -> NDArray[np.float64]:
+    """The joints typed as θ1, θ2 (degrees), d3 (mm), θ4 (degrees), in SI, shape (4,).
+
+    Raises
+    ------
+    TeachError
+        For a field that is not a number, or a joint outside its limits (the message gives
+        the typed value and the limits in the units typed).
+    """
+    typed = [read_number(name, text) for (name, _), text in zip(JOINT_FIELDS, texts)]
+    lower, upper = joints_to_human(robot.q_lower), joints_to_human(robot.q_upper)
+    for j, value in enumerate(typed):
+        if not lower[j] - 1e-9 <= value <= upper[j] + 1e-9:
+            unit = JOINT_SUFFIXES[j]
+            raise TeachError(f"joint {j + 1} ({JOINT_NAMES[j]}) = {format_number(value)}{unit} is outside "
+                             f"its limits {format_number(lower[j])}{unit} .. {format_number(upper[j])}{unit}")
+    return np.clip(joints_from_human(np.array(typed)), robot.q_lower, robot.q_upper)
+
+
+def joint_field_texts(q: ArrayLike) -> list[str]:
+    """The joints ``q`` (SI) as the typed fields show them (0.001 mm or degree)."""
+    return [format_number(round(float(v), 3)) for v in joints_to_human(np.asarray(q, dtype=float))]
+
+
+def pose_field_texts(point: Point) -> list[str]:
+    """A point's x, y, z, roll as the typed fields show them."""
+    return [format_number(v) for v in point.coordinates()]
