@@ -19,6 +19,8 @@ from textual.reactive import reactive
 from textual.screen import Screen
 
 from scara_tui.engine import ScaraError
+from scara_tui.tui.ascii_text import terminal_needs_ascii
+from scara_tui.tui.key_order import OrderedKeysApp
 from scara_tui.tui.messages import RunProgram
 from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.screens.dialogs import ConfirmScreen
@@ -30,7 +32,8 @@ from scara_tui.tui.screens.program import ProgramScreen
 from scara_tui.tui.screens.teach import TeachScreen
 from scara_tui.tui.screens.view import ViewScreen
 from scara_tui.tui.session import Session
-from scara_tui.tui.textual_private import keep_text_from_driving_the_terminal, mode_screens
+from scara_tui.tui.state_keeper import StateKeeping
+from scara_tui.tui.textual_private import keep_text_from_driving_the_terminal, mode_screens, set_ascii_output
 from scara_tui.workspace.folder import Workspace
 
 #: mode -> its base screen.
@@ -45,8 +48,11 @@ SCREEN_CLASSES: dict[str, type[ScaraScreen]] = {
 }
 
 
-class ScaraApp(App):
+class ScaraApp(StateKeeping, OrderedKeysApp):
     """scara-tui's terminal application.
+
+    The workspace's state file (current program, runs, controller) is restored on start and
+    kept up to date (:class:`~scara_tui.tui.state_keeper.StateKeeping`).
 
     Parameters
     ----------
@@ -70,8 +76,10 @@ class ScaraApp(App):
 
     def __init__(self, session: Session, **kwargs) -> None:
         keep_text_from_driving_the_terminal()
+        set_ascii_output(session.ascii_mode)
         super().__init__(**kwargs)
         self.session = session
+        session.on_change = self.state_changed
         self.set_reactive(ScaraApp.ascii_mode, session.ascii_mode)
         self.set_reactive(ScaraApp.program, session.program)
         for mode, cls in SCREEN_CLASSES.items():
@@ -80,10 +88,13 @@ class ScaraApp(App):
     # ------------------------------------------------------------------ state
     def watch_ascii_mode(self, ascii_mode: bool) -> None:
         self.session.ascii_mode = ascii_mode
+        set_ascii_output(ascii_mode)
+        self.refresh(repaint=True, layout=True)     # every cell again, Textual's chrome included
 
     def watch_program(self, program: Path | None) -> None:
         self.session.program = program
         self.update_titles()
+        self.session.changed()
 
     def set_program(self, program: Path | None) -> None:
         """Make ``program`` the current program (the screens watching ``program`` follow)."""
@@ -99,6 +110,7 @@ class ScaraApp(App):
             if keymap:
                 self.set_keymap(keymap)
         self.switch_mode("menu")
+        self.start_state()
         if self.session.workspace.is_empty():
             self.push_screen(
                 ConfirmScreen(f"The folder {self.session.workspace.folder} holds no programs yet.\n"
@@ -206,7 +218,7 @@ def run_app(folder: str | os.PathLike[str] = ".", ascii_mode: bool = False,
     except ScaraError as exc:
         print(f"scara-tui: {exc}", file=sys.stderr)
         return 2
-    session = Session(workspace, ascii_mode=ascii_mode)
+    session = Session(workspace, ascii_mode=ascii_mode or terminal_needs_ascii())
     app = ScaraApp(session)
     app.run()
     return app.return_code or 0

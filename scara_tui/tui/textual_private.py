@@ -24,6 +24,8 @@ from textual.strip import Strip
 from textual.widgets import Checkbox, Input, TextArea
 from textual.widgets.text_area import Document, DocumentNavigator, WrappedDocument
 
+from scara_tui.tui.ascii_text import to_ascii
+
 if TYPE_CHECKING:
     from textual.app import App
     from textual.dom import DOMNode
@@ -52,6 +54,17 @@ def forward_event(target: MessagePump, event: events.Event) -> None:
     event forwarded and post it to the target (a screen routes it on to its widgets).
     """
     target._forward_event(event)  # type: ignore[attr-defined]
+
+
+def keys_typed(text: str) -> list[events.Key]:
+    """The key events Textual's terminal driver makes of ``text`` arriving from the keyboard.
+
+    Relies on ``textual._xterm_parser.XTermParser().feed(text)``, the driver's parser: one
+    ``Key`` per character (``\\r`` Enter, ``\\t`` Tab, ``+`` plus, ...), named as when typed.
+    """
+    from textual._xterm_parser import XTermParser
+
+    return [token for token in XTermParser().feed(text) if isinstance(token, events.Key)]
 
 
 class KeyHookInput(Input):
@@ -174,8 +187,10 @@ __all__ = [
     "TESTED_TEXTUAL",
     "bind_on_instance",
     "forward_event",
+    "keys_typed",
     "mode_screens",
     "run_key_bindings",
+    "set_ascii_output",
 ]
 
 
@@ -186,11 +201,32 @@ _TERMINAL_CONTROLS = re.compile("[\x00-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069]"
 _plain_strip_render = Strip.render
 
 
+#: Set by :func:`set_ascii_output`: every line is made printable ASCII as it is written.
+_ascii_output = False
+
+
 def _render_without_controls(strip: Strip, console: Any) -> str:
-    if any(_TERMINAL_CONTROLS.search(segment.text) for segment in strip):
+    if _ascii_output:
+        if not all(segment.text.isascii() and segment.text.isprintable() for segment in strip):
+            strip = Strip([Segment(to_ascii(_TERMINAL_CONTROLS.sub("", segment.text)), segment.style,
+                                   segment.control) for segment in strip], strip.cell_length)
+    elif any(_TERMINAL_CONTROLS.search(segment.text) for segment in strip):
         strip = Strip([Segment(_TERMINAL_CONTROLS.sub("", segment.text), segment.style, segment.control)
                        for segment in strip], strip.cell_length)
     return _plain_strip_render(strip, console)
+
+
+def set_ascii_output(enabled: bool) -> None:
+    """Write every line as printable ASCII (:func:`scara_tui.tui.ascii_text.to_ascii`, each
+    character replaced by a look-alike as wide in cells) or as it is (the default).
+
+    Covers what Textual draws itself (borders, scrollbars, the footer, toasts, the header
+    icon) as well as the application's text. Relies on the same wrapper of
+    ``Strip.render(console)`` as :func:`keep_text_from_driving_the_terminal`, which it installs.
+    """
+    global _ascii_output
+    keep_text_from_driving_the_terminal()
+    _ascii_output = bool(enabled)
 
 
 def keep_text_from_driving_the_terminal() -> None:
