@@ -189,6 +189,30 @@ class Fields:
             raise self.error(name, f"must be 0 or at least {smallest:g} in size, got {value:g}")
         return value
 
+    def numbers(self, name: str, n: int, *, maximum: float, positive: bool = False, unit: str = "mm") -> list[float]:
+        """A list of exactly ``n`` finite numbers at ``name`` (required), each of magnitude at most
+        ``maximum`` (in ``unit``, named in the message); ``positive`` means every one > 0."""
+        if name not in self.data:
+            raise self.error(name, "missing")
+        raw = self.data[name]
+        if not isinstance(raw, list) or len(raw) != n:
+            raise self.error(name, f"expected a list of {n} numbers, e.g. [{', '.join(['0'] * n)}]")
+        out = []
+        for value in raw:
+            try:
+                plausible = (not isinstance(value, bool) and isinstance(value, (int, float))
+                             and math.isfinite(value) and abs(value) <= maximum)
+            except OverflowError:
+                plausible = False
+            if not plausible:
+                shown = value if not isinstance(value, int) or abs(value) < 10 ** 20 else "a number that large"
+                raise self.error(name, f"every entry must be a finite number of at most {maximum:g} {unit}, "
+                                       f"got {shown!r}")
+            if positive and value <= 0:
+                raise self.error(name, f"every entry must be greater than 0, got {value!r}")
+            out.append(float(value))
+        return out
+
     def text(self, name: str, default: str | None = None, choices: tuple[str, ...] | None = None) -> str:
         """A string at ``name``, optionally one of ``choices``."""
         if name not in self.data:

@@ -26,6 +26,16 @@ links:                    # inertia about the vertical axis through the link's c
 
 payload: {mass_kg: 0.0, izz_kgm2: 0.0}           # carried part, changed by programs
 
+# Collision bodies (docs/robot-file.md): vertical prisms, checked and drawn at exactly these
+# sizes (no hidden padding; the workcell's margin_mm is the safety distance).
+bodies:
+  base:    {radius_mm: 70, height_mm: 420}       # column on joint 1's axis, floor to link 1
+  link1:   {radius_mm: 47, z_mm: [420, 454]}     # stadium: joint 1 axis to joint 2 axis
+  link2:   {radius_mm: 36, z_mm: [454, 488]}     # stadium: joint 2 axis to the quill axis
+  quill:   {radius_mm: 14, length_mm: 330}       # from the flange (z = 420 - d3) upward
+  tool:    {shape: cylinder, radius_mm: 25}      # from the flange down to the tool centre point
+  payload: {size_mm: [30, 30, 20]}               # the carried part: top face at the tool centre point
+
 gravity_m_s2: 9.81
 
 joints:

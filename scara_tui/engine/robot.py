@@ -23,6 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from scara_tui.engine import kinematics as _kin
+from scara_tui.engine.bodies import RobotBodies, default_bodies
 
 Hand = Literal["right", "left"]
 
@@ -67,7 +68,9 @@ class Robot:
     """A 4-axis SCARA: D-H geometry (seed Table 1), mass properties and limits.
 
     Build one with :func:`scara_tui.engine.load_robot`. Instances are immutable; use
-    :meth:`with_payload` or :func:`dataclasses.replace` for variants.
+    :meth:`with_payload` or :func:`dataclasses.replace` for variants. ``bodies`` are the
+    collision bodies (:mod:`scara_tui.engine.bodies`); left ``None`` they are derived from the
+    dimensions (:func:`~scara_tui.engine.bodies.default_bodies`).
     """
 
     name: str
@@ -83,6 +86,12 @@ class Robot:
     joints: tuple[Joint, Joint, Joint, Joint]
     gravity: float = 9.81
     source: Path | None = field(default=None, compare=False)
+    bodies: RobotBodies = None  # type: ignore[assignment]
+
+    def __post_init__(self) -> None:
+        if self.bodies is None:
+            object.__setattr__(self, "bodies", default_bodies(self.base_height, self.link1, self.link2,
+                                                              self.joints[2].upper))
 
     # ----------------------------------------------------------------- limits
     def _per_joint(self, field: str) -> NDArray[np.float64]:

@@ -1,6 +1,7 @@
 """Loading and validating robot description files (YAML, mm and degrees for people).
 
-The format is documented by the bundled default, ``scara_tui/data/fara.robot.yaml``.
+The format is documented in ``docs/robot-file.md`` and by the bundled default,
+``scara_tui/data/fara.robot.yaml``.
 Everything is converted to SI here, once.
 """
 
@@ -14,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from scara_tui.core.yaml_files import Fields, load_yaml_file, load_yaml_text
+from scara_tui.engine.bodies import TOOL_SHAPES, RobotBodies, default_bodies
 from scara_tui.engine.robot import Joint, LinkInertia, Robot
 
 FORMAT = "scara-robot/1"
@@ -85,7 +87,7 @@ _INERTIA = _bounds("inertia_kgm2")
 def robot_from_mapping(data: object, path: str, source: Path | None = None) -> Robot:
     """Validate a parsed robot mapping and build a :class:`Robot` (SI units)."""
     top = Fields(data, path)
-    top.reject_unknown({"format", "name", "geometry", "links", "payload", "gravity_m_s2", "joints"})
+    top.reject_unknown({"format", "name", "geometry", "links", "payload", "gravity_m_s2", "joints", "bodies"})
     fmt = top.text("format", default=FORMAT)
     if fmt != FORMAT:
         raise top.error("format", f"unsupported format {fmt!r}; this version reads {FORMAT!r}")
@@ -117,10 +119,66 @@ def robot_from_mapping(data: object, path: str, source: Path | None = None) -> R
     joints_fields.reject_unknown({"j1", "j2", "j3", "j4"})
     joints = tuple(_joint(joints_fields.sub(f"j{i + 1}"), f"j{i + 1}", _EXPECTED_TYPES[i]) for i in range(4))
 
+    defaults = default_bodies(d1, l1, l2, joints[2].upper)
+    body_fields = top.optional_sub("bodies")
+    bodies = _bodies(body_fields, defaults) if body_fields else defaults
+
     return Robot(name=name, base_height=d1, link1=l1, link2=l2, tool_length=d4,
                  link1_inertia=link1, link2_inertia=link2, quill_inertia=quill,
                  tool_inertia=tool, payload=payload, gravity=gravity, joints=joints,
-                 source=source)
+                 source=source, bodies=bodies)
+
+
+def _bodies(f: Fields, d: RobotBodies) -> RobotBodies:
+    """The ``bodies`` mapping (mm): each body optional, its missing keys from ``d`` (m)."""
+    f.reject_unknown({"base", "link1", "link2", "quill", "tool", "payload"})
+
+    def body(name: str, keys: set[str]) -> Fields:
+        sub = f.optional_sub(name) or Fields({}, f.path, f.key(name))
+        sub.reject_unknown(keys)
+        return sub
+
+    def length(b: Fields, key: str, default: float) -> float:
+        return b.number(key, default=default * 1000.0, positive=True, **_LENGTH_MM) / 1000.0
+
+    def heights(b: Fields, default: tuple[float, float]) -> tuple[float, float]:
+        if not b.has("z_mm"):
+            return default
+        low, high = b.numbers("z_mm", 2, maximum=_LENGTH_MM["maximum"])
+        if low >= high:
+            raise b.error("z_mm", f"expected [bottom, top] with bottom below top, got [{low:g}, {high:g}]")
+        return low / 1000.0, high / 1000.0
+
+    base = body("base", {"radius_mm", "height_mm"})
+    link1 = body("link1", {"radius_mm", "z_mm"})
+    link2 = body("link2", {"radius_mm", "z_mm"})
+    quill = body("quill", {"radius_mm", "length_mm"})
+    tool = body("tool", {"shape", "radius_mm", "size_mm"})
+    payload = body("payload", {"size_mm"})
+    tool_shape = tool.text("shape", default=d.tool_shape, choices=TOOL_SHAPES)
+    if tool_shape == "cylinder":
+        if tool.has("size_mm"):
+            raise tool.error("size_mm", "a cylinder tool has radius_mm; size_mm is for shape: box")
+        r = length(tool, "radius_mm", d.tool_size[0] / 2.0)
+        tool_size = (2 * r, 2 * r)
+    else:
+        if tool.has("radius_mm"):
+            raise tool.error("radius_mm", "a box tool has size_mm: [x, y]; radius_mm is for shape: cylinder")
+        if not tool.has("size_mm"):
+            raise tool.error("size_mm", "missing (a box tool needs size_mm: [x, y])")
+        tool_size = tuple(v / 1000.0 for v in tool.numbers("size_mm", 2, maximum=_LENGTH_MM["maximum"],
+                                                            positive=True))
+    payload_size = (tuple(v / 1000.0 for v in payload.numbers("size_mm", 3, maximum=_LENGTH_MM["maximum"],
+                                                               positive=True))
+                    if payload.has("size_mm") else d.payload_size)
+    return RobotBodies(
+        base_radius=length(base, "radius_mm", d.base_radius), base_height=length(base, "height_mm", d.base_height),
+        link1_radius=length(link1, "radius_mm", d.link1_radius), link1_z=heights(link1, d.link1_z),
+        link2_radius=length(link2, "radius_mm", d.link2_radius), link2_z=heights(link2, d.link2_z),
+        quill_radius=length(quill, "radius_mm", d.quill_radius),
+        quill_length=length(quill, "length_mm", d.quill_length),
+        tool_shape=tool_shape, tool_size=tool_size, payload_size=payload_size,  # type: ignore[arg-type]
+    )
 
 
 def _link(f: Fields, has_com: bool, allow_zero: bool = False) -> LinkInertia:

@@ -5,6 +5,7 @@ robot's joint-1 axis, z up); the bundled ``scara_tui/data/default.workcell.yaml`
 
     format: scara-workcell/1
     name: My cell
+    margin_mm: 5               # clearance below this is a warning (default 5; per object too)
     objects:
       - name: table            # unique, required
         shape: box             # box | cylinder
@@ -18,6 +19,14 @@ robot's joint-1 axis, z up); the bundled ``scara_tui/data/default.workcell.yaml`
         position_mm: [350, 300, 100]
         radius_mm: 60          # cylinder only
         height_mm: 60          # cylinder only
+        margin_mm: 10          # optional: this object's margin (default the cell's)
+    keep_out:                  # optional: zones no robot body may enter (box or cylinder)
+      - name: operator side
+        shape: box
+        position_mm: [0, -650, 0]
+        size_mm: [1200, 300, 1000]
+
+The full description of every key is ``docs/workcell-file.md``.
 
 Errors are :class:`~scara_tui.engine.errors.RobotFileError` naming the file and the key, e.g.
 ``cell.yaml: objects[1].size_mm: expected 3 numbers``.
@@ -38,10 +47,15 @@ from scara_tui.core.errors import RobotFileError
 from scara_tui.core.yaml_files import Fields, load_yaml_file, load_yaml_text
 
 FORMAT = "scara-workcell/1"
+#: The safety margin (m) of a cell whose file gives no ``margin_mm``.
+DEFAULT_MARGIN = 0.005
+#: The role of a ``keep_out`` zone (not a role a file can give an object).
+KEEP_OUT_ROLE = "keep_out"
 DEFAULT_WORKCELL_NAME = "default.workcell.yaml"
 SHAPES = ("box", "cylinder")
 ROLES = ("table", "feeder", "pallet", "part", "fixture", "obstacle")
-_COMMON_KEYS = {"name", "shape", "role", "position_mm", "yaw_deg"}
+_COMMON_KEYS = {"name", "shape", "role", "position_mm", "yaw_deg", "margin_mm"}
+_KEEP_OUT_KEYS = {"name", "shape", "position_mm", "yaw_deg", "margin_mm"}
 _SHAPE_KEYS = {"box": {"size_mm", "grid"}, "cylinder": {"radius_mm", "height_mm"}}
 
 
@@ -59,6 +73,10 @@ class WorkcellObject:
         Turn about the vertical (rad).
     grid : tuple (rows, cols) or None
         Pockets drawn on a box's top face.
+    margin : float
+        Safety margin (m): a robot body nearer than this is a clearance warning.
+    keep_out : bool
+        A zone no robot body may enter (no allowed contact), not a physical object.
     """
 
     name: str
@@ -68,6 +86,8 @@ class WorkcellObject:
     size: tuple[float, float, float]
     yaw: float = 0.0
     grid: tuple[int, int] | None = None
+    margin: float = DEFAULT_MARGIN
+    keep_out: bool = False
 
     @property
     def top(self) -> float:
@@ -94,11 +114,18 @@ class WorkcellObject:
 
 @dataclass(frozen=True)
 class Workcell:
-    """The objects around the robot."""
+    """The objects around the robot, and the keep-out zones (``keep_out`` objects, last).
+
+    Attributes
+    ----------
+    margin : float
+        The cell's default safety margin (m), each object's unless it gives its own.
+    """
 
     name: str
     objects: tuple[WorkcellObject, ...]
     source: Path | None = None
+    margin: float = DEFAULT_MARGIN
 
     def object(self, name: str) -> WorkcellObject:
         """The object called ``name`` (KeyError if none)."""
@@ -134,43 +161,53 @@ def load_workcell(path: str | os.PathLike[str] | None = None) -> Workcell:
 def workcell_from_mapping(data: object, path: str, source: Path | None = None) -> Workcell:
     """Validate a parsed workcell mapping and build a :class:`Workcell` (SI units)."""
     top = Fields(data, path)
-    top.reject_unknown({"format", "name", "objects"})
+    top.reject_unknown({"format", "name", "margin_mm", "objects", "keep_out"})
     fmt = top.text("format", default=FORMAT)
     if fmt != FORMAT:
         raise top.error("format", f"unsupported format {fmt!r}; this version reads {FORMAT!r}")
     name = top.text("name", default="workcell")
-    raw = top.data.get("objects", [])
-    if raw is None:
-        raw = []
-    if not isinstance(raw, list):
-        raise top.error("objects", "expected a list of objects (each starting with '- name: ...')")
+    margin = top.number("margin_mm", default=DEFAULT_MARGIN * 1000.0, minimum=0.0, maximum=MAX_MARGIN_MM) / 1000.0
     objects: list[WorkcellObject] = []
     seen: set[str] = set()
-    for i, item in enumerate(raw):
-        obj = _object(Fields(item, path, f"objects[{i}]"))
-        if obj.name in seen:
-            raise RobotFileError(path, f"objects[{i}].name", f"duplicate object name {obj.name!r}")
-        seen.add(obj.name)
-        objects.append(obj)
-    return Workcell(name=name, objects=tuple(objects), source=source)
+    for key in ("objects", "keep_out"):
+        raw = top.data.get(key, [])
+        if raw is None:
+            raw = []
+        if not isinstance(raw, list):
+            raise top.error(key, f"expected a list of {'objects' if key == 'objects' else 'zones'} "
+                                 "(each starting with '- name: ...')")
+        for i, item in enumerate(raw):
+            obj = _object(Fields(item, path, f"{key}[{i}]"), margin, keep_out=key == "keep_out")
+            if obj.name in seen:
+                raise RobotFileError(path, f"{key}[{i}].name", f"duplicate object name {obj.name!r}")
+            seen.add(obj.name)
+            objects.append(obj)
+    return Workcell(name=name, objects=tuple(objects), source=source, margin=margin)
 
 
 #: Largest coordinate or size in a workcell file (mm): a cell is a few metres across.
 MAX_CELL_MM = 100_000.0
+#: Largest safety margin (mm) a file may give.
+MAX_MARGIN_MM = 1_000.0
 
 
-def _object(f: Fields) -> WorkcellObject:
+def _object(f: Fields, cell_margin: float, keep_out: bool) -> WorkcellObject:
     name = f.text("name")
     if not name.strip():
         raise f.error("name", "must not be empty")
     shape = f.text("shape", choices=SHAPES)
-    f.reject_unknown(_COMMON_KEYS | _SHAPE_KEYS[shape])
-    role = f.text("role", default="obstacle", choices=ROLES)
-    position = tuple(v / 1000.0 for v in _vector(f, "position_mm", 3))
+    if keep_out:
+        f.reject_unknown(_KEEP_OUT_KEYS | (_SHAPE_KEYS[shape] - {"grid"}))
+        role = KEEP_OUT_ROLE
+    else:
+        f.reject_unknown(_COMMON_KEYS | _SHAPE_KEYS[shape])
+        role = f.text("role", default="obstacle", choices=ROLES)
+    margin = f.number("margin_mm", default=cell_margin * 1000.0, minimum=0.0, maximum=MAX_MARGIN_MM) / 1000.0
+    position = tuple(v / 1000.0 for v in f.numbers("position_mm", 3, maximum=MAX_CELL_MM))
     yaw = math.radians(f.number("yaw_deg", default=0.0, minimum=-3600.0, maximum=3600.0))
     grid = None
     if shape == "box":
-        size = tuple(v / 1000.0 for v in _vector(f, "size_mm", 3, positive=True))
+        size = tuple(v / 1000.0 for v in f.numbers("size_mm", 3, maximum=MAX_CELL_MM, positive=True))
         if f.has("grid"):
             grid = _grid(f)
     else:
@@ -178,29 +215,7 @@ def _object(f: Fields) -> WorkcellObject:
         h = f.number("height_mm", positive=True, maximum=MAX_CELL_MM) / 1000.0
         size = (2 * r, 2 * r, h)
     return WorkcellObject(name=name, shape=shape, role=role, position=position,  # type: ignore[arg-type]
-                          size=size, yaw=yaw, grid=grid)  # type: ignore[arg-type]
-
-
-def _vector(f: Fields, name: str, n: int, positive: bool = False) -> list[float]:
-    if not f.has(name):
-        raise f.error(name, "missing")
-    raw = f.data[name]
-    if not isinstance(raw, list) or len(raw) != n:
-        raise f.error(name, f"expected a list of {n} numbers, e.g. [{', '.join(['0'] * n)}]")
-    out = []
-    for value in raw:
-        try:
-            plausible = (not isinstance(value, bool) and isinstance(value, (int, float)) and math.isfinite(value)
-                         and abs(value) <= MAX_CELL_MM)
-        except OverflowError:
-            plausible = False
-        if not plausible:
-            shown = value if not isinstance(value, int) or abs(value) < 10 ** 20 else "a number that large"
-            raise f.error(name, f"every entry must be a finite number of at most {MAX_CELL_MM:g} mm, got {shown!r}")
-        if positive and value <= 0:
-            raise f.error(name, f"every entry must be greater than 0, got {value!r}")
-        out.append(float(value))
-    return out
+                          size=size, yaw=yaw, grid=grid, margin=margin, keep_out=keep_out)  # type: ignore[arg-type]
 
 
 def _grid(f: Fields) -> tuple[int, int]:
