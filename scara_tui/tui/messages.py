@@ -19,6 +19,7 @@ from pathlib import Path
 from textual.message import Message
 
 from scara_tui.language.diagnostics import Diagnostic
+from scara_tui.runs.record import RunRecord
 from scara_tui.runs.runner import CommandOutcome, RunOutcome
 
 
@@ -95,6 +96,26 @@ class ComparisonFailed(Message, bubble=False):
     reason: str
 
 
+# ------------------------------------------------------------- the workspace state (app)
+@dataclass
+class RunsRestored(Message, bubble=False):
+    """The app's worker read back the runs the state file lists: ``runs`` (each with its saved
+    JSON file), and ``missing``, the references it could not load (plain words each)."""
+
+    runs: list[tuple[RunRecord, Path]]
+    missing: list[str]
+
+
+@dataclass
+class RunCopied(Message, bubble=False):
+    """The app's worker saved a copy of ``record`` as ``path`` (its JSON), or failed for
+    ``error`` (plain words; ``path`` None)."""
+
+    record: RunRecord
+    path: Path | None
+    error: str | None = None
+
+
 # ------------------------------------------------------------------ requests to the app
 @dataclass
 class RunProgram(Message):
@@ -112,8 +133,10 @@ __all__ = [
     "ComparisonFailed",
     "ComparisonFinished",
     "RunCancelled",
+    "RunCopied",
     "RunFailed",
     "RunFinished",
     "RunProgram",
     "RunProgress",
+    "RunsRestored",
 ]

@@ -5,6 +5,7 @@ Screens ask the session and show; they do not keep their own copies of the robot
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -12,6 +13,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from scara_tui.engine import Robot
+from scara_tui.engine.control import ControllerConfig
 from scara_tui.runs.record import RunRecord
 from scara_tui.workspace.folder import Workspace
 
@@ -31,6 +33,18 @@ class Session:
         The program open in the editor / programming screen.
     runs : list of RunRecord
         Simulated runs, newest last.
+    controller : ControllerConfig
+        The controller settings the next runs use.
+    run_numbers : dict of str to int
+        The last number given to a run of each kind (``"program"``, ``"command"``): program runs
+        are numbered on their own, so a command-line MOVE never makes the next run "#5".
+    run_files : dict of int to Path
+        The saved file (JSON) of runs that have one, by ``id`` of the record in ``runs``.
+    restored : bool
+        The session began from a workspace state file left by an earlier one.
+    on_change : callable or None
+        Called after the program, the runs or the controller changed (the app saves the
+        workspace state file).
     """
 
     workspace: Workspace
@@ -38,6 +52,11 @@ class Session:
     ascii_mode: bool = False
     program: Path | None = None
     runs: list[RunRecord] = field(default_factory=list)
+    controller: ControllerConfig = field(default_factory=ControllerConfig)
+    run_numbers: dict[str, int] = field(default_factory=dict)
+    run_files: dict[int, Path] = field(default_factory=dict)
+    restored: bool = False
+    on_change: Callable[[], None] | None = None
 
     def __post_init__(self) -> None:
         if not np.any(self.q):
@@ -58,8 +77,39 @@ class Session:
         """Move the robot's current configuration (clipped to the joint limits)."""
         self.q = np.clip(np.asarray(q, dtype=float), self.robot.q_lower, self.robot.q_upper)
 
-    def add_run(self, run: RunRecord) -> None:
+    def changed(self) -> None:
+        """Tell whoever keeps the state (the app) that it changed."""
+        if self.on_change is not None:
+            self.on_change()
+
+    def next_run_number(self, kind: str = "program") -> int:
+        """The number the next run of ``kind`` gets (1 for the first); see :meth:`add_run`."""
+        return self.run_numbers.get(kind, 0) + 1
+
+    def add_run(self, run: RunRecord, kind: str | None = None) -> None:
+        """Keep ``run`` (newest last); ``kind`` ("program", "command") counts it as
+        numbered by :meth:`next_run_number`, None (a saved run loaded again) does not."""
         self.runs.append(run)
+        if kind is not None:
+            self.run_numbers[kind] = self.next_run_number(kind)
+        if run.saved_from is not None:
+            self.run_files[id(run)] = run.saved_from
+        self.changed()
+
+    def run_file(self, run: RunRecord) -> Path | None:
+        """The saved file (JSON) of ``run``, or None while it has none."""
+        return self.run_files.get(id(run))
+
+    def set_run_file(self, run: RunRecord, path: Path) -> None:
+        """``run`` is now saved as ``path`` (its JSON)."""
+        if any(r is run for r in self.runs):
+            self.run_files[id(run)] = path
+            self.changed()
+
+    def set_controller(self, config: ControllerConfig) -> None:
+        """Use ``config`` for the next runs."""
+        self.controller = config
+        self.changed()
 
     @property
     def last_run(self) -> RunRecord | None:

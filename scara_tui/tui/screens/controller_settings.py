@@ -1,11 +1,16 @@
 """A modal panel for the computed-torque controller's settings (seed Fig. 8) and model error.
 
-Dismisses with the new ``ControllerConfig``, or None when cancelled.
+Dismisses with the new ``ControllerConfig``, or None when cancelled. While it is open, what is
+typed into it is unsaved work: every change is handed to ``on_draft`` (the app keeps it in the
+workspace state file, so a dropped connection loses nothing), and ``None`` when it closes; a
+``draft`` given back fills the panel as it was.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import Any
 
 from textual.app import ComposeResult
 from textual.binding import Binding
@@ -94,19 +99,28 @@ class ControllerSettingsScreen(ModalScreen[ControllerConfig | None]):
         Binding("ctrl+r", "ideal", "Ideal controller", id="controller.ideal"),
     ]
 
-    def __init__(self, config: ControllerConfig) -> None:
+    def __init__(self, config: ControllerConfig, draft: dict[str, Any] | None = None,
+                 on_draft: Callable[[dict[str, Any] | None], None] | None = None) -> None:
         super().__init__()
         self.config = config
+        self.on_draft = on_draft
+        self._values = {field: f"{getattr(config, field):g}" for field, _, _ in NUMBERS}
+        self._switches = {field: bool(getattr(config, field)) for field, _ in SWITCHES}
+        if draft is not None:
+            self._values.update({k: v for k, v in draft.get("values", {}).items()
+                                 if k in self._values and isinstance(v, str)})
+            self._switches.update({k: v for k, v in draft.get("switches", {}).items()
+                                   if k in self._switches and isinstance(v, bool)})
 
     def compose(self) -> ComposeResult:
         with Vertical():
             yield Label("Controller (computed torque, seed Fig. 8)", id="settings-title")
             for field, label in SWITCHES:
-                yield TextCheckbox(label, getattr(self.config, field), id=f"sw-{field}", compact=True)
+                yield TextCheckbox(label, self._switches[field], id=f"sw-{field}", compact=True)
             for field, label, unit in NUMBERS:
                 with Horizontal(classes="number-row"):
                     yield Label(label)
-                    yield Input(f"{getattr(self.config, field):g}", id=f"num-{field}", compact=True)
+                    yield Input(self._values[field], id=f"num-{field}", compact=True)
                     yield Label(unit, classes="unit")
             yield Label("", id="settings-error")
             with Horizontal(id="settings-buttons"):
@@ -119,10 +133,33 @@ class ControllerSettingsScreen(ModalScreen[ControllerConfig | None]):
             box.cursor_blink = False
         self.query_one(Checkbox).focus()
 
+    def contents(self) -> dict[str, Any]:
+        """What the panel holds now: ``{"values": {field: text}, "switches": {field: bool}}``."""
+        return {"values": {field: self.query_one(f"#num-{field}", Input).value for field, _, _ in NUMBERS},
+                "switches": {field: self.query_one(f"#sw-{field}", Checkbox).value for field, _ in SWITCHES}}
+
     def _read(self) -> ControllerConfig:
-        values = {field: self.query_one(f"#num-{field}", Input).value for field, _, _ in NUMBERS}
-        switches = {field: self.query_one(f"#sw-{field}", Checkbox).value for field, _ in SWITCHES}
-        return parse_settings(values, switches, self.config)
+        contents = self.contents()
+        return parse_settings(contents["values"], contents["switches"], self.config)
+
+    def _changed(self) -> None:
+        if self.on_draft is None or not self.is_mounted:
+            return
+        contents = self.contents()
+        original = {"values": {field: f"{getattr(self.config, field):g}" for field, _, _ in NUMBERS},
+                    "switches": {field: bool(getattr(self.config, field)) for field, _ in SWITCHES}}
+        self.on_draft(None if contents == original else contents)
+
+    def on_input_changed(self, event: Input.Changed) -> None:
+        self._changed()
+
+    def on_checkbox_changed(self, event: Checkbox.Changed) -> None:
+        self._changed()
+
+    def _close(self, config: ControllerConfig | None) -> None:
+        if self.on_draft is not None:
+            self.on_draft(None)         # applied or cancelled: nothing left unsaved
+        self.dismiss(config)
 
     def action_apply(self) -> None:
         try:
@@ -130,10 +167,10 @@ class ControllerSettingsScreen(ModalScreen[ControllerConfig | None]):
         except ScaraError as exc:
             self.query_one("#settings-error", Label).update(str(exc))
             return
-        self.dismiss(config)
+        self._close(config)
 
     def action_cancel(self) -> None:
-        self.dismiss(None)
+        self._close(None)
 
     def action_ideal(self) -> None:
         ideal = ControllerConfig()

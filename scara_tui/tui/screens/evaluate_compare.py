@@ -112,11 +112,11 @@ class ComparisonControls(_Base):
         self.running = False
         self.remove_class("-running")
         base = self.run_index
-        name = f"{outcome.name} #{len(self.session.runs) + 1} ({describe_controller(outcome.controller)})"
-        self.session.add_run(outcome.record(name))
+        name = f"{outcome.name} #{self.session.next_run_number()} ({describe_controller(outcome.controller)})"
+        self.session.add_run(outcome.record(name), kind="program")
         self._seen_runs = len(self.session.runs)
         self.run_index = base
         self.compare_index = len(self.session.runs) - 1
         self.window = None
-        self.notify(f"Comparison run stored as #{len(self.session.runs)}: B in the plots and summary.")
+        self.notify(f"Comparison run stored as {name}: B in the plots and summary.")
         self.refresh_all()

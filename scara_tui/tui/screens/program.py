@@ -100,7 +100,6 @@ class ProgramScreen(CommandLineControls, PlaybackControls, ScaraScreen):
         super().__init__(name=name, id=id, classes=classes)
         self.playback: Playback | None = None
         self.outcome: program_run.RunOutcome | None = None
-        self.controller = ControllerConfig()
         self.history = History()
         self._runner: program_run.Runner | None = None
         self._failed_line: str | None = None
@@ -347,14 +346,17 @@ class ProgramScreen(CommandLineControls, PlaybackControls, ScaraScreen):
     def _run_finished(self, outcome: program_run.RunOutcome) -> None:
         self._finish()
         self._log_messages(outcome.messages)
-        self.session.add_run(outcome.record(self._record_name(outcome)))
-        self._log("info", f"stored as run #{len(self.session.runs)}: {outcome.summary()}")
+        record = outcome.record(self._record_name(outcome))
+        self.session.add_run(record, kind="program")
+        self._log("info", f"stored as {record.name}: {outcome.summary()}")
         if outcome.final_q is not None:
             self.session.set_q(outcome.final_q)
         self.show_outcome(outcome, play=True)
 
     def _record_name(self, outcome: program_run.RunOutcome) -> str:
-        return (f"{outcome.name} #{len(self.session.runs) + 1} "
+        """``demo.prg #2 (ideal)``: program runs and command-line motions are numbered apart."""
+        kind = "program" if outcome.program is not None else "command"
+        return (f"{outcome.name} #{self.session.next_run_number(kind)} "
                 f"({describe_controller(outcome.controller)})")
 
     # --------------------------------------------------------------- commands
@@ -390,8 +392,16 @@ class ProgramScreen(CommandLineControls, PlaybackControls, ScaraScreen):
         self._log("warning", "cancelling ...")
 
     # ---------------------------------------------------------------- palette
-    def action_controller(self) -> None:
-        self.app.push_screen(ControllerSettingsScreen(self.controller), self._controller_chosen)
+    @property
+    def controller(self) -> ControllerConfig:
+        """The controller settings of the next runs (the session's: they survive a restart)."""
+        return self.session.controller
+
+    def action_controller(self, draft: dict | None = None) -> None:
+        """Open the controller dialog (with ``draft``: settings typed there and not applied)."""
+        self.app.push_screen(ControllerSettingsScreen(self.controller, draft=draft,
+                                                      on_draft=self.app.set_controller_draft),
+                             self._controller_chosen)
 
     def _controller_chosen(self, config: ControllerConfig | None) -> None:
         if config is not None:
@@ -399,7 +409,7 @@ class ProgramScreen(CommandLineControls, PlaybackControls, ScaraScreen):
 
     def set_controller(self, config: ControllerConfig) -> None:
         """Use ``config`` for the next runs."""
-        self.controller = config
+        self.session.set_controller(config)
         self._log("info", f"controller: {describe_controller(config)}")
 
     def _toggled(self, field: str) -> None:

@@ -38,13 +38,14 @@ class CommandLineControls(_Base):
     """The command line of PROGRAM: submit, complete, show errors, apply the outcome."""
 
     history: History
-    controller: ControllerConfig
     _failed_line: str | None
     _run: int
 
     if TYPE_CHECKING:              # provided by ProgramScreen
         @property
         def runner(self) -> program_run.Runner: ...
+        @property
+        def controller(self) -> ControllerConfig: ...
         def _start(self, kind: str) -> None: ...
         def _finish(self) -> None: ...
         def _progress_poster(self, run: int) -> Callable[[float], None]: ...
@@ -130,7 +131,7 @@ class CommandLineControls(_Base):
         self._log_messages(outcome.messages)
         if outcome.run is not None:
             run = outcome.run
-            self.session.add_run(run.record(self._record_name(run)))
+            self.session.add_run(run.record(self._record_name(run)), kind="command")
             if run.final_q is not None:
                 self.session.set_q(run.final_q)
             self.show_outcome(run, play=True)
