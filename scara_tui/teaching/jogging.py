@@ -2,7 +2,9 @@
 
 A joint jog (θ1, θ2, d3, θ4) that would pass a limit stops at the limit; a world jog (X, Y, Z,
 roll R) follows the straight line with the arm's hand and stops where it leaves the workspace.
-Either way the :class:`JogResult` says what stopped it. Also the hand (elbow) switch and the
+Either way the :class:`JogResult` says what stopped it. Given a collision world, either jog
+also stops where a robot body touches a workcell object or another robot body, and says which
+(:func:`scara_tui.teaching.contact.travel_before_contact`). Also the hand (elbow) switch and the
 eased interpolation used for animated moves. Joints are SI; steps are mm and degrees.
 """
 
@@ -10,13 +12,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from scara_tui.core.units import JOINT_NAMES, JOINT_SCALE, JOINT_SUFFIXES
 from scara_tui.engine import Robot, UnreachableError
+from scara_tui.teaching.contact import travel_before_contact
+
+if TYPE_CHECKING:
+    from scara_tui.engine.collision import CollisionWorld
 
 JogMode = Literal["joint", "world"]
 Hand = Literal["right", "left"]
@@ -108,13 +114,16 @@ class JogResult:
     fraction : float
         Share of the requested step actually made, 0..1.
     message : str or None
-        Why the jog stopped short (which limit, or the inverse kinematics' reason); None when
-        the whole step was made.
+        Why the jog stopped short (which limit, the inverse kinematics' reason, or which
+        bodies touch); None when the whole step was made.
+    contact : tuple (robot body, other body) or None
+        The bodies that stopped the jog when a contact did.
     """
 
     q: NDArray[np.float64]
     fraction: float
     message: str | None = None
+    contact: tuple[str, str] | None = None
 
     @property
     def complete(self) -> bool:
@@ -126,17 +135,21 @@ class JogResult:
 
 
 def jog(robot: Robot, q: ArrayLike, mode: JogMode, axis: int, direction: int, step: StepSize,
-        hand: Hand | None = None) -> JogResult:
-    """Jog one axis by one step in ``direction`` (+1 or -1); see :func:`jog_joint`, :func:`jog_world`."""
+        hand: Hand | None = None, world: CollisionWorld | None = None) -> JogResult:
+    """Jog one axis by one step in ``direction`` (+1 or -1); see :func:`jog_joint`, :func:`jog_world`.
+
+    ``world`` (the robot's collision world, optional) stops the jog at contact.
+    """
     if mode == "joint":
-        return jog_joint(robot, q, axis, direction, step)
+        return jog_joint(robot, q, axis, direction, step, world)
     if mode == "world":
-        return jog_world(robot, q, axis, direction, step, hand)
+        return jog_world(robot, q, axis, direction, step, hand, world)
     raise ValueError(f"jog mode must be 'joint' or 'world', not {mode!r}")
 
 
-def jog_joint(robot: Robot, q: ArrayLike, axis: int, direction: int, step: StepSize) -> JogResult:
-    """Move one joint by one step, stopping at its limit.
+def jog_joint(robot: Robot, q: ArrayLike, axis: int, direction: int, step: StepSize,
+              world: CollisionWorld | None = None) -> JogResult:
+    """Move one joint by one step, stopping at its limit (and, with ``world``, at contact).
 
     Parameters
     ----------
@@ -146,11 +159,13 @@ def jog_joint(robot: Robot, q: ArrayLike, axis: int, direction: int, step: StepS
         Joint index 0-3 (θ1, θ2, d3, θ4).
     direction : {+1, -1}
     step : StepSize
+    world : CollisionWorld, optional
+        The robot's bodies and the workcell: the jog stops where two bodies touch.
 
     Returns
     -------
     JogResult
-        With a message naming the limit when the step was cut short.
+        With a message naming the limit (or the bodies that touch) when the step was cut short.
     """
     _check_axis(axis)
     sign = _sign(direction)
@@ -162,6 +177,12 @@ def jog_joint(robot: Robot, q: ArrayLike, axis: int, direction: int, step: StepS
     result = start.copy()
     result[axis] = reached
     fraction = abs(reached - start[axis]) / increment if increment > 0 else 0.0
+    if world is not None and fraction > 0.0:
+        stopped = _stop_at_contact(world, lambda s: start + np.outer(s, result - start), fraction,
+                                   f"{JOINT_AXES[axis]}{'+' if sign > 0 else '−'}",
+                                   lambda share: joint_text(axis, share * increment))
+        if stopped is not None:
+            return stopped
     if reached == wanted:
         return JogResult(result, 1.0)
     name = JOINT_AXES[axis]
@@ -175,12 +196,13 @@ def jog_joint(robot: Robot, q: ArrayLike, axis: int, direction: int, step: StepS
 
 
 def jog_world(robot: Robot, q: ArrayLike, axis: int, direction: int, step: StepSize,
-              hand: Hand | None = None) -> JogResult:
+              hand: Hand | None = None, world: CollisionWorld | None = None) -> JogResult:
     """Move the tool along one world axis (X, Y, Z or roll R), keeping the other three.
 
     The straight line is followed with the arm's current hand (or ``hand``); where it leaves
     the workspace or would need a joint beyond its limits, the jog stops at the boundary and
-    the message gives the inverse kinematics' reason.
+    the message gives the inverse kinematics' reason. With ``world``, it also stops where two
+    bodies touch, naming them.
 
     Parameters
     ----------
@@ -192,6 +214,7 @@ def jog_world(robot: Robot, q: ArrayLike, axis: int, direction: int, step: StepS
     step : StepSize
     hand : {"right", "left"}, optional
         Default: the hand of ``q``.
+    world : CollisionWorld, optional
     """
     _check_axis(axis)
     sign = _sign(direction)
@@ -201,6 +224,19 @@ def jog_world(robot: Robot, q: ArrayLike, axis: int, direction: int, step: StepS
     pose0 = robot.fk_path(start)
     delta = np.zeros(4)
     delta[axis] = sign * increment
+    result = _jog_world_to_limit(robot, start, axis, sign, increment, pose0, delta, hand)
+    if world is None or not result.moved:
+        return result
+    stopped = _stop_at_contact(
+        world, lambda s: _path_ik(robot, pose0 + np.outer(s * result.fraction, delta), hand, start)[0],
+        result.fraction, f"{WORLD_AXES[axis]}{'+' if sign > 0 else '−'}",
+        lambda share: world_text(axis, share * increment))
+    return result if stopped is None else stopped
+
+
+def _jog_world_to_limit(robot: Robot, start: NDArray[np.float64], axis: int, sign: int, increment: float,
+                        pose0: NDArray[np.float64], delta: NDArray[np.float64], hand: Hand) -> JogResult:
+    """:func:`jog_world` without the contact check: as far as the workspace and the limits allow."""
     resolution = _PATH_RESOLUTION_M if _LINEAR_WORLD[axis] else _PATH_RESOLUTION_RAD
     count = max(1, math.ceil(increment / resolution - 1e-9))
     fractions = np.linspace(0.0, 1.0, count + 1)[1:]
@@ -226,6 +262,23 @@ def jog_world(robot: Robot, q: ArrayLike, axis: int, direction: int, step: StepS
     q_reached, _ = _path_ik(robot, (pose0 + good_fraction * delta)[None, :], hand, start)
     moved = world_text(axis, good_fraction * increment)
     return JogResult(q_reached[0], float(good_fraction), f"{name} stopped after {moved}: {reason}")
+
+
+def _stop_at_contact(world: CollisionWorld, path, fraction: float, name: str,  # type: ignore[no-untyped-def]
+                     moved_text) -> JogResult | None:
+    """The jog cut at the first contact along ``path`` (shares 0..1 of the ``fraction`` of the
+    step the limits allow), or None when the path is clear. ``moved_text(share of the step)``
+    says how far it went."""
+    travelled, contact = travel_before_contact(world, path)
+    if contact is None:
+        return None
+    share = travelled * fraction
+    reached = np.asarray(path(np.array([travelled])), dtype=float).reshape(4)
+    bodies = contact.describe()
+    if share <= 1e-9:
+        start = np.asarray(path(np.zeros(1)), dtype=float).reshape(4)
+        return JogResult(start, 0.0, f"{name} cannot move: {bodies}", contact.bodies)
+    return JogResult(reached, float(share), f"{name} stopped after {moved_text(share)}: {bodies}", contact.bodies)
 
 
 def _path_ik(robot: Robot, poses: NDArray[np.float64], hand: Hand,

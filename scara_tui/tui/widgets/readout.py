@@ -1,4 +1,5 @@
-"""Live readout of the robot's joints (with a bar between each joint's limits) and tool pose."""
+"""Live readout of the robot's joints (with a bar between each joint's limits), tool pose and
+the pose's clearance (the nearest body, as TEACH's jogs see it: :mod:`scara_tui.teaching.contact`)."""
 
 from __future__ import annotations
 
@@ -11,6 +12,7 @@ from textual.widget import Widget
 
 from scara_tui.engine import Robot
 from scara_tui.teaching import JOINT_AXES, limit_fractions
+from scara_tui.teaching.contact import PoseContact, pose_contact
 
 #: Within this share of a joint's range from a limit, the bar is drawn as a warning.
 NEAR_LIMIT = 0.05
@@ -27,14 +29,28 @@ def limit_bar(fraction: float, width: int, ascii_mode: bool = False) -> str:
     return left + "".join(cells) + right
 
 
+def clearance_text(contact: PoseContact | None, margin: float | None = None) -> tuple[str, str]:
+    """The clearance line and its style: ``clear 18.0 mm tool-feeder`` (dim), yellow below the
+    cell's ``margin`` (m), ``INSIDE 2.0 mm tool-feeder`` in red when a body is inside another."""
+    if contact is None:
+        return "clear   no workcell", "dim"
+    pair = f"{contact.robot_body}-{contact.other_body}"
+    mm = contact.distance * 1000.0
+    if contact.inside:
+        return f"INSIDE {-mm:6.1f} mm {pair}", "bold red"
+    near = margin is not None and contact.distance < margin
+    return f"clear  {mm:6.1f} mm {pair}", "yellow" if near else "dim"
+
+
 class PoseReadout(Widget):
-    """Four joint lines with limit bars and two world-pose lines (mm, degrees).
+    """Four joint lines with limit bars, two world-pose lines (mm, degrees) and, given a
+    collision world, the clearance of the pose.
 
     Call :meth:`show` with the robot and joints whenever they change.
     """
 
     DEFAULT_CSS = """
-    PoseReadout { height: 6; width: 1fr; }
+    PoseReadout { height: 7; width: 1fr; }
     """
 
     def __init__(self, *, id: str | None = None, classes: str | None = None) -> None:
@@ -42,11 +58,17 @@ class PoseReadout(Widget):
         self._robot: Robot | None = None
         self._q = np.zeros(4)
         self._ascii = False
+        self.contact: PoseContact | None = None
+        self._margin: float | None = None
 
-    def show(self, robot: Robot, q: ArrayLike, ascii_mode: bool = False) -> None:
+    def show(self, robot: Robot, q: ArrayLike, ascii_mode: bool = False, world=None) -> None:  # type: ignore[no-untyped-def]
+        """The robot at joints ``q`` (4,) (SI); ``world`` (a CollisionWorld or None) for the clearance."""
         self._robot = robot
         self._q = np.asarray(q, dtype=float).copy()
         self._ascii = ascii_mode
+        self.contact = pose_contact(world, self._q) if world is not None else None
+        self._margin = (world.margin_for(self.contact.other_body)
+                        if self.contact is not None and self.contact.other_body in world.cell_body_names else None)
         self.refresh()
 
     def render(self) -> Text:
@@ -76,5 +98,7 @@ class PoseReadout(Widget):
         text.append(f"{pose[2] * 1000:6.1f} mm\n")
         text.append("R ", style="bold")
         text.append(f"{math.degrees(pose[3]):7.1f}°  ")
-        text.append(f"{robot.hand_of(q)} hand")
+        text.append(f"{robot.hand_of(q)} hand\n")
+        line, style = clearance_text(self.contact, self._margin)
+        text.append(line, style=style)
         return text

@@ -1,4 +1,5 @@
-"""A one-line scrub bar: the run's duration, the playback cursor and marks (DISPLAY, events).
+"""A one-line scrub bar: the run's duration, the playback cursor, marks (DISPLAY, events) and
+contacts (where a robot body touches a workcell object; drawn ``╳``, ``X`` in ASCII, over marks).
 
 Click or drag on the bar to scrub: :class:`Timeline.Scrubbed` is posted with the fraction 0..1.
 """
@@ -13,9 +14,13 @@ from textual.message import Message
 from textual.reactive import reactive
 from textual.widget import Widget
 
+#: The character of a contact on the bar (Unicode, ASCII).
+CONTACT_MARKS = ("╳", "X")
 
-def bar_cells(width: int, fraction: float, marks: Sequence[float] = (), ascii_mode: bool = False) -> str:
-    """The bar as ``width`` characters: played part, cursor, rest, marks at their fractions.
+
+def bar_cells(width: int, fraction: float, marks: Sequence[float] = (), ascii_mode: bool = False,
+              contacts: Sequence[float] = ()) -> str:
+    """The bar as ``width`` characters: played part, cursor, rest, marks and contacts at their fractions.
 
     Parameters
     ----------
@@ -25,6 +30,8 @@ def bar_cells(width: int, fraction: float, marks: Sequence[float] = (), ascii_mo
         Cursor position 0..1 (clipped).
     marks : sequence of float
         Fractions 0..1 of marked times.
+    contacts : sequence of float
+        Fractions 0..1 of the contacts' times (drawn over marks, under the cursor).
     """
     width = max(1, width)
     fraction = min(max(fraction, 0.0), 1.0)
@@ -33,6 +40,8 @@ def bar_cells(width: int, fraction: float, marks: Sequence[float] = (), ascii_mo
     cells = [played if i < cursor else rest for i in range(width)]
     for m in marks:
         cells[cell_of(m, width)] = mark
+    for c in contacts:
+        cells[cell_of(c, width)] = CONTACT_MARKS[1 if ascii_mode else 0]
     cells[cursor] = knob
     return "".join(cells)
 
@@ -56,6 +65,8 @@ class Timeline(Widget):
         Cursor 0..1.
     marks : tuple of float
         Marked fractions.
+    contacts : tuple of float
+        Fractions where a contact (collision) begins.
     """
 
     DEFAULT_CSS = """
@@ -64,11 +75,14 @@ class Timeline(Widget):
     Timeline > .timeline--rest { color: $text-muted; }
     Timeline > .timeline--knob { color: $text; text-style: bold; }
     Timeline > .timeline--mark { color: $warning; }
+    Timeline > .timeline--contact { color: $error; text-style: bold; }
     """
-    COMPONENT_CLASSES = {"timeline--played", "timeline--rest", "timeline--knob", "timeline--mark"}
+    COMPONENT_CLASSES = {"timeline--played", "timeline--rest", "timeline--knob", "timeline--mark",
+                         "timeline--contact"}
 
     fraction: reactive[float] = reactive(0.0)
     marks: reactive[tuple[float, ...]] = reactive(())
+    contacts: reactive[tuple[float, ...]] = reactive(())
     ascii_mode: reactive[bool] = reactive(False)
 
     class Scrubbed(Message):
@@ -85,18 +99,21 @@ class Timeline(Widget):
 
     def render(self) -> Text:
         width = self.size.width
-        text = bar_cells(width, self.fraction, self.marks, self.ascii_mode)
+        text = bar_cells(width, self.fraction, self.marks, self.ascii_mode, self.contacts)
         knob = cell_of(self.fraction, width)
         mark_cells = {cell_of(m, width) for m in self.marks}
+        contact_cells = {cell_of(c, width) for c in self.contacts}
         styles = {
             "played": self.get_component_rich_style("timeline--played", partial=True),
             "rest": self.get_component_rich_style("timeline--rest", partial=True),
             "knob": self.get_component_rich_style("timeline--knob", partial=True),
             "mark": self.get_component_rich_style("timeline--mark", partial=True),
+            "contact": self.get_component_rich_style("timeline--contact", partial=True),
         }
         out = Text(no_wrap=True, overflow="crop")
         for i, ch in enumerate(text):
-            kind = "knob" if i == knob else "mark" if i in mark_cells else "played" if i < knob else "rest"
+            kind = ("knob" if i == knob else "contact" if i in contact_cells else "mark" if i in mark_cells
+                    else "played" if i < knob else "rest")
             out.append(ch, styles[kind])
         return out
 

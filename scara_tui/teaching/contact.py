@@ -1,0 +1,185 @@
+"""Contact in TEACH: where a jog into a body stops, whether a pose may be recorded, and the
+current pose's nearest body.
+
+The checks ask an engine :class:`~scara_tui.engine.collision.CollisionWorld` (the robot's
+bodies against the workcell's and against each other). TEACH's one allowance is the grip: the
+tool may go into a cell object of role ``part`` from above (over the part's footprint, the
+world's allowed-contact rule), since a pick point lies inside the part it grips; every other
+contact stops a jog and refuses a recording. Distances are SI (m) here and mm in messages.
+
+* :func:`travel_before_contact` -- the share of a joint path the robot can travel before a
+  body enters another (the jogs of :mod:`.jogging` stop there, as at a joint limit).
+* :func:`record_refusal` -- why a pose cannot be recorded as a point (a body inside another).
+* :func:`pose_contact` -- the nearest body pair of a pose and its signed distance.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+if TYPE_CHECKING:
+    from scara_tui.engine.collision import CollisionWorld
+
+#: Roles of the cell objects the tool may enter from above (what it grips).
+GRIP_ROLES = ("part",)
+#: A signed distance below minus this (m) is a body inside another.
+INSIDE_TOLERANCE = 1e-5
+#: A jog stops where the clearance falls below minus this (m), so where it stops is never
+#: inside a body by :data:`INSIDE_TOLERANCE`.
+STOP_TOLERANCE = 1e-6
+#: Largest distance (m) any point of the robot's bodies moves between two checked samples.
+PATH_RESOLUTION = 0.0005
+#: Lever arm (m) beyond the reach that bounds how far a body point is from a rotary axis.
+_BODY_LEVER = 0.25
+_MAX_SAMPLES = 20000
+_BISECTIONS = 40
+
+JointPath = Callable[[NDArray[np.float64]], NDArray[np.float64]]
+
+
+@dataclass(frozen=True)
+class PoseContact:
+    """The nearest pair of bodies of one pose.
+
+    Attributes
+    ----------
+    distance : float
+        Signed distance (m) between them; < 0 is the depth one is inside the other.
+    robot_body : str
+        The robot's body (``link1``, ``link2``, ``quill``, ``tool``, ...).
+    other_body : str
+        A workcell object's name, or another robot body (a self-collision).
+    """
+
+    distance: float
+    robot_body: str
+    other_body: str
+
+    @property
+    def inside(self) -> bool:
+        """One body is inside the other (beyond :data:`INSIDE_TOLERANCE`)."""
+        return self.distance < -INSIDE_TOLERANCE
+
+    @property
+    def bodies(self) -> tuple[str, str]:
+        return self.robot_body, self.other_body
+
+    def describe(self) -> str:
+        """``tool is 52.0 mm inside feeder``, ``tool touches feeder`` or ``link2 is 12.3 mm from base``."""
+        mm = self.distance * 1000.0
+        if self.inside:
+            return f"{self.robot_body} is {-mm:.1f} mm inside {self.other_body}"
+        if self.distance <= INSIDE_TOLERANCE:
+            return f"{self.robot_body} touches {self.other_body}"
+        return f"{self.robot_body} is {mm:.1f} mm from {self.other_body}"
+
+
+def grip_allowed(world: CollisionWorld) -> frozenset[str]:
+    """The cell objects the tool may enter from above in TEACH: those of a role in :data:`GRIP_ROLES`."""
+    cell = getattr(world, "cell", None)
+    objects = getattr(cell, "objects", ()) if cell is not None else ()
+    names = set(world.cell_body_names)
+    return frozenset(o.name for o in objects if o.role in GRIP_ROLES and o.name in names)
+
+
+def pose_contacts(world: CollisionWorld, q: ArrayLike, allowed: frozenset[str] | None = None
+                  ) -> list[PoseContact]:
+    """The nearest body pair of each configuration of ``q`` (N, 4) (SI joints).
+
+    ``allowed`` (default :func:`grip_allowed`) names the cell objects the tool may touch.
+    """
+    qs = np.asarray(q, dtype=float).reshape(-1, 4)
+    clearance = world.clearance(qs, allowed=grip_allowed(world) if allowed is None else allowed)
+    return [PoseContact(float(d), *_names(world, int(r), int(c)))
+            for d, r, c in zip(clearance.distance, clearance.robot_body, clearance.cell_body)]
+
+
+def pose_contact(world: CollisionWorld, q: ArrayLike, allowed: frozenset[str] | None = None) -> PoseContact:
+    """The nearest body pair of one configuration ``q`` (4,) (SI joints); see :func:`pose_contacts`."""
+    return pose_contacts(world, np.asarray(q, dtype=float).reshape(1, 4), allowed)[0]
+
+
+def record_refusal(world: CollisionWorld | None, q: ArrayLike) -> str | None:
+    """Why the pose at joints ``q`` (4,) (SI) cannot be recorded as a point, or None when it can.
+
+    A pose with a robot body inside a workcell object (or inside another robot body) is
+    refused; the tool inside a part it grips from above is not (see :func:`grip_allowed`).
+    ``world`` None (no workcell) refuses nothing.
+    """
+    if world is None:
+        return None
+    contact = pose_contact(world, q)
+    if not contact.inside:
+        return None
+    return f"not recorded: {contact.describe()}; a point cannot be inside a body"
+
+
+def travel_before_contact(world: CollisionWorld, path: JointPath) -> tuple[float, PoseContact | None]:
+    """How far along ``path`` the robot moves before one body enters another.
+
+    Parameters
+    ----------
+    world : CollisionWorld
+    path : callable
+        ``path(s)`` for shares ``s`` (M,) in 0..1 gives the joints (M, 4) (SI) along the
+        motion; ``path(0)`` is the start.
+
+    Returns
+    -------
+    fraction : float
+        The share 0..1 of the path that stays clear: 1 when nothing is touched. Where the
+        start is clear, the robot stops where a body touches another; where the start is
+        already inside a body, it may move as long as it goes no deeper (so it can get out).
+    contact : PoseContact or None
+        The pair that stopped it, just past the stop (None when the whole path is clear).
+
+    Samples are dense enough that no point of any body moves more than
+    :data:`PATH_RESOLUTION` between two of them; the stop is then found by bisection.
+    """
+    allowed = grip_allowed(world)
+
+    def clearance(s: NDArray[np.float64]):  # type: ignore[no-untyped-def]
+        return world.clearance(np.asarray(path(s), dtype=float).reshape(-1, 4), allowed=allowed)
+
+    start = float(clearance(np.zeros(1)).distance[0])
+    floor = min(0.0, start) - STOP_TOLERANCE
+    count = _sample_count(world, path)
+    shares = np.linspace(0.0, 1.0, count + 1)[1:]
+    distances = np.asarray(clearance(shares).distance, dtype=float)
+    bad = np.flatnonzero(distances < floor)
+    if bad.size == 0:
+        return 1.0, None
+    good_share = 0.0 if bad[0] == 0 else float(shares[bad[0] - 1])
+    bad_share = float(shares[bad[0]])
+    for _ in range(_BISECTIONS):
+        middle = 0.5 * (good_share + bad_share)
+        if float(clearance(np.array([middle])).distance[0]) < floor:
+            bad_share = middle
+        else:
+            good_share = middle
+    found = clearance(np.array([bad_share]))
+    contact = PoseContact(float(found.distance[0]), *_names(world, int(found.robot_body[0]), int(found.cell_body[0])))
+    return good_share, contact
+
+
+def _sample_count(world: CollisionWorld, path: JointPath) -> int:
+    """Samples so that no body point moves more than :data:`PATH_RESOLUTION` between two."""
+    robot = world.robot
+    lever = float(robot.reach) + _BODY_LEVER
+    coarse = np.asarray(path(np.linspace(0.0, 1.0, 65)), dtype=float).reshape(-1, 4)
+    step = np.abs(np.diff(coarse, axis=0))
+    # rotary joints move a body point by at most angle x lever; the quill by its stroke
+    moves = (step[:, 0] + step[:, 1] + step[:, 3]) * lever + step[:, 2]
+    return int(min(_MAX_SAMPLES, max(64, math.ceil(64 * float(moves.max(initial=0.0)) / PATH_RESOLUTION))))
+
+
+def _names(world: CollisionWorld, robot_body: int, cell_body: int) -> tuple[str, str]:
+    robot_names = world.robot_body_names
+    other = world.cell_body_names[cell_body] if cell_body >= 0 else robot_names[-1 - cell_body]
+    return robot_names[robot_body], other
