@@ -27,8 +27,13 @@ def test_empty_folder_offers_demo_and_install_never_overwrites(tmp_path):
     copied = ws.install_demo()
     assert (ws.folder / "demo.prg").read_text() == "' mine\n"
     shipped = {p.name for p in demo_folder().iterdir() if p.is_file() and not p.name.startswith((".", "_"))}
-    assert {p.name for p in copied} == shipped - {"demo.prg"}
+    assert {p.name for p in copied} == (shipped | {"workcell.yaml"}) - {"demo.prg"}
     assert ws.default_program() == ws.folder / "demo.prg"
+    # the offer says it copies the workcell: the bundled cell, to edit, used from then on
+    from scara_tui.engine.workcell import default_workcell_text
+
+    assert (ws.folder / "workcell.yaml").read_text(encoding="utf-8") == default_workcell_text()
+    assert ws.workcell_path == ws.folder / "workcell.yaml"
 
 
 def test_workspace_robot_file_is_used(tmp_path):

@@ -128,7 +128,8 @@ class ScaraApp(StateKeeping, OrderedKeysApp):
             self.notify(str(exc), severity="error", timeout=8)
             return
         self.set_program(self.session.workspace.default_program())
-        self.notify(f"Copied {len(copied)} demo files into {self.session.workspace.folder}.")
+        names = ", ".join(path.name for path in copied)
+        self.notify(f"Copied the demo into {self.session.workspace.folder}: {names}.", timeout=8)
         if isinstance(self.screen, MenuScreen):
             self.screen.refresh_info()
 

@@ -18,6 +18,7 @@ from scara_tui.core.fileio import UnreadableFile, atomic_write_text, read_bounde
 from scara_tui.core.paths import PathOutside, resolve_inside
 from scara_tui.core.yaml_files import load_yaml_file
 from scara_tui.engine import Robot, RobotFileError, ScaraError, load_robot
+from scara_tui.engine.workcell import DEFAULT_WORKCELL_NAME
 
 ROBOT_FILE = "robot.yaml"
 WORKCELL_FILE = "workcell.yaml"
@@ -203,23 +204,27 @@ class Workspace:
 
     # ------------------------------------------------------------------- demo
     def install_demo(self) -> list[Path]:
-        """Copy the bundled demo workspace in, never overwriting a file nor writing through a
-        link (a name taken by a file or a link, even a dangling one, is skipped); returns what
-        was copied."""
+        """Copy the bundled demo workspace in (its programs and points) with the bundled
+        workcell as ``workcell.yaml`` (the cell the demo's points are taught in, to edit),
+        never overwriting a file nor writing through a link (a name taken by a file or a link,
+        even a dangling one, is skipped); returns what was copied."""
         copied = []
         source = demo_folder()
-        for item in sorted(source.iterdir()):
-            if not item.is_file() or item.name.startswith((".", "_")):
-                continue
-            target = self.folder / item.name
+        items = [(item, item.name) for item in sorted(source.iterdir())
+                 if item.is_file() and not item.name.startswith((".", "_"))]
+        if WORKCELL_FILE not in {name for _, name in items}:
+            items.append((Path(str(resources.files("scara_tui.data").joinpath(DEFAULT_WORKCELL_NAME))),
+                          WORKCELL_FILE))
+        for item, name in items:
+            target = self.folder / name
             if target.exists() or target.is_symlink():
                 continue
-            self.resolve(item.name)
+            self.resolve(name)
             try:
                 text = read_bounded(item, MAX_DEMO_FILE_BYTES, "a demo file").decode("utf-8")
                 atomic_write_text(target, text)
             except UnreadableFile as exc:
-                raise WorkspaceError(f"cannot copy the demo file {item.name}: {exc.message}") from None
+                raise WorkspaceError(f"cannot copy the demo file {name}: {exc.message}") from None
             except OSError as exc:
                 raise WorkspaceError(f"cannot copy the demo into {self.folder}: {exc.strerror}") from None
             copied.append(target)
