@@ -21,7 +21,7 @@ import tempfile
 from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import TextIO
+from typing import Any, TextIO
 
 try:
     import fcntl
@@ -183,7 +183,13 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
     atomic_write_chunks(path, lambda: (text,))
 
 
-def atomic_write_chunks(path: str | os.PathLike[str], chunks: Callable[[], Iterable[str]]) -> None:
+def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
+    """Write ``data`` to ``path`` as :func:`atomic_write_text` writes a text (a PNG image)."""
+    atomic_write_chunks(path, lambda: (data,), binary=True)
+
+
+def atomic_write_chunks(path: str | os.PathLike[str], chunks: Callable[[], Iterable[Any]],
+                        binary: bool = False) -> None:
     """Write the pieces ``chunks()`` yields to ``path``, one after the other, as
     :func:`atomic_write_text` writes one text: atomically for regular files (the same locked
     temporary file beside the target, fsync, rename), through symbolic links, directly to
@@ -191,7 +197,7 @@ def atomic_write_chunks(path: str | os.PathLike[str], chunks: Callable[[], Itera
 
     Only one piece is held at a time, so writing adds the memory of the largest piece, not of
     the whole text. ``chunks`` is called once, or once more (for a fresh iterable) if the
-    temporary vanished before the rename.
+    temporary vanished before the rename. With ``binary`` the pieces are bytes, written as they are.
 
     Raises
     ------
@@ -206,7 +212,7 @@ def atomic_write_chunks(path: str | os.PathLike[str], chunks: Callable[[], Itera
     if status is not None and not stat.S_ISREG(status.st_mode):
         descriptor = os.open(path, os.O_WRONLY | getattr(os, "O_NONBLOCK", 0))
         os.set_blocking(descriptor, True)
-        with os.fdopen(descriptor, "w", encoding="utf-8", newline="") as handle:
+        with _open_for_writing(descriptor, binary) as handle:
             for piece in chunks():
                 handle.write(piece)
         return
@@ -215,7 +221,8 @@ def atomic_write_chunks(path: str | os.PathLike[str], chunks: Callable[[], Itera
     remove_stale_temporaries(folder, target.name)
     for attempt in range(2):
         tmp_name = _write_temporary_chunks(folder, target.name, chunks,
-                                           status.st_mode & 0o7777 if status is not None else _new_file_mode())
+                                           status.st_mode & 0o7777 if status is not None else _new_file_mode(),
+                                           binary)
         try:
             os.replace(tmp_name, target)
             break
@@ -228,11 +235,16 @@ def atomic_write_chunks(path: str | os.PathLike[str], chunks: Callable[[], Itera
     _sync_folder(folder)
 
 
-def _write_temporary_chunks(folder: Path, name: str, chunks: Callable[[], Iterable[str]], mode: int) -> str:
+def _open_for_writing(descriptor: int, binary: bool) -> Any:
+    return os.fdopen(descriptor, "wb") if binary else os.fdopen(descriptor, "w", encoding="utf-8", newline="")
+
+
+def _write_temporary_chunks(folder: Path, name: str, chunks: Callable[[], Iterable[Any]], mode: int,
+                            binary: bool = False) -> str:
     fd, tmp_name = tempfile.mkstemp(prefix=f".{name[:_TEMPORARY_NAME_CHARS]}.", suffix=".tmp", dir=folder)
     try:
         _lock(fd)
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as handle:
+        with _open_for_writing(fd, binary) as handle:
             for piece in chunks():
                 handle.write(piece)
             handle.flush()

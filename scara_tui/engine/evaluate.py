@@ -122,21 +122,23 @@ class Evaluation:
         """Write :meth:`to_json` atomically."""
         atomic_write_text(path, self.to_json())
 
-    def csv_chunks(self, rows: int | None = None) -> Iterator[str]:
+    def csv_chunks(self, rows: int | None = None, step_s: float | None = None) -> Iterator[str]:
         """The run's time series as CSV text (:data:`CSV_COLUMNS`), in pieces: the header line,
         then blocks of ``rows`` rows (default :data:`CSV_CHUNK_ROWS`), so that only one block is
-        ever formatted in memory. Joined, they are :meth:`csv_text`."""
-        return csv_chunks(self.result, CSV_CHUNK_ROWS if rows is None else rows)
+        ever formatted in memory; a row every ``step_s`` seconds (:func:`csv_samples`; None:
+        every sample). Joined, they are :meth:`csv_text`."""
+        return csv_chunks(self.result, CSV_CHUNK_ROWS if rows is None else rows, step_s)
 
     def csv_text(self) -> str:
         """The run's time series as one CSV text (:data:`CSV_COLUMNS`), one row per sample, units
         in the header. For small runs: :meth:`write_csv` streams it to a file instead."""
         return "".join(self.csv_chunks())
 
-    def write_csv(self, path: str | os.PathLike[str], rows: int | None = None) -> None:
+    def write_csv(self, path: str | os.PathLike[str], rows: int | None = None, step_s: float | None = None) -> None:
         """Write the CSV time series atomically, block by block (:meth:`csv_chunks`, ``rows`` a
-        block): the extra memory is one block's, whatever the run's length."""
-        atomic_write_chunks(path, lambda: self.csv_chunks(rows))
+        block): the extra memory is one block's, whatever the run's length. Every sample by
+        default; a row every ``step_s`` seconds for a compact file (:data:`COMPACT_CSV_STEP_S`)."""
+        atomic_write_chunks(path, lambda: self.csv_chunks(rows, step_s))
 
 
 @dataclass(frozen=True)
@@ -198,7 +200,29 @@ CSV_FORMAT = "%.9g"
 CSV_CHUNK_ROWS = 250
 
 
-def _chunk_series(result: SimulationResult, rows: slice) -> dict[str, NDArray[np.float64]]:
+#: The compact CSV's spacing (s): a row every 10 ms instead of every step (10 times smaller at
+#: dt = 1 ms), the first and last samples always written.
+COMPACT_CSV_STEP_S = 0.01
+
+
+def csv_stride(dt: float, step_s: float | None) -> int:
+    """Samples between two rows of a CSV written every ``step_s`` seconds (1: every sample)."""
+    if step_s is None or not dt > 0 or step_s <= dt:
+        return 1
+    return max(1, int(round(step_s / dt)))
+
+
+def csv_samples(result: SimulationResult, step_s: float | None = None) -> NDArray[np.int64]:
+    """The indices of the samples a CSV written every ``step_s`` seconds holds: every
+    :func:`csv_stride`-th sample from the first, and the last (None: all of them)."""
+    total = result.t.size
+    index = np.arange(0, total, csv_stride(result.dt, step_s))
+    if total and index[-1] != total - 1:
+        index = np.append(index, total - 1)
+    return index
+
+
+def _chunk_series(result: SimulationResult, rows: slice | NDArray[np.int64]) -> dict[str, NDArray[np.float64]]:
     """The series :data:`CSV_COLUMNS` name, for the samples ``rows`` only (SI units)."""
     q_d, q, x_d, x = result.q_d[rows], result.q[rows], result.x_d[rows], result.x[rows]
     return {"t": result.t[rows], "segment": result.segment[rows].astype(float), "q_d": q_d, "q": q,
@@ -207,20 +231,23 @@ def _chunk_series(result: SimulationResult, rows: slice) -> dict[str, NDArray[np
             "path_deviation": np.linalg.norm(x[:, :3] - x_d[:, :3], axis=1)}
 
 
-def csv_chunks(result: SimulationResult, rows: int = CSV_CHUNK_ROWS) -> Iterator[str]:
+def csv_chunks(result: SimulationResult, rows: int = CSV_CHUNK_ROWS, step_s: float | None = None) -> Iterator[str]:
     """``result``'s time series as CSV text in pieces: the header line (:data:`CSV_HEADER`), then
     blocks of at most ``rows`` rows, each value in :data:`CSV_FORMAT`, comma-separated, every
-    line ending in a newline."""
+    line ending in a newline; every sample, or those of :func:`csv_samples` for ``step_s``."""
     if rows < 1:
         raise ValueError(f"rows must be at least 1, got {rows!r}")
     yield CSV_HEADER + "\n"
     width = len(CSV_COLUMNS)
     line = ",".join([CSV_FORMAT] * width) + "\n"
     total = result.t.size
-    for start in range(0, total, rows):
-        part = slice(start, min(start + rows, total))
+    samples = None if csv_stride(result.dt, step_s) == 1 else csv_samples(result, step_s)
+    count = total if samples is None else samples.size
+    for start in range(0, count, rows):
+        stop = min(start + rows, count)
+        part = slice(start, stop) if samples is None else samples[start:stop]
         series = _chunk_series(result, part)
-        table = np.empty((part.stop - part.start, width))
+        table = np.empty((stop - start, width))
         for k, column in enumerate(CSV_COLUMNS):
             values = series[column.series]
             table[:, k] = (values if column.index is None else values[:, column.index]) * column.scale

@@ -29,7 +29,7 @@ from scara_tui.core.errors import ScaraError
 from scara_tui.core.fileio import UnreadableFile, atomic_write_text, open_bounded_text, read_bounded
 from scara_tui.core.json_text import json_text
 from scara_tui.engine.control import ControllerConfig
-from scara_tui.engine.evaluate import CSV_COLUMNS, evaluate
+from scara_tui.engine.evaluate import COMPACT_CSV_STEP_S, CSV_COLUMNS, csv_stride, evaluate
 from scara_tui.engine.evaluate import SCHEMA as EVALUATION_SCHEMA
 from scara_tui.engine.result import Event, SimulationResult
 from scara_tui.language.diagnostics import Diagnostic
@@ -71,8 +71,12 @@ def record_document(record: RunRecord, csv_name: str | None) -> dict[str, Any]:
     return document
 
 
-def export_run(record: RunRecord, folder: Path, stem: str | None = None) -> tuple[Path, Path]:
+def export_run(record: RunRecord, folder: Path, stem: str | None = None, full_rate: bool = False
+               ) -> tuple[Path, Path]:
     """Write a run's CSV and JSON into ``folder`` (created if needed), never overwriting.
+
+    The CSV is compact by default, a row every :data:`COMPACT_CSV_STEP_S` (10 ms); every
+    simulated step with ``full_rate``. The spacing written is the run block's ``csv_step_s``.
 
     Returns
     -------
@@ -86,9 +90,11 @@ def export_run(record: RunRecord, folder: Path, stem: str | None = None) -> tupl
     folder.mkdir(parents=True, exist_ok=True)
     stem = free_stem(folder, stem or export_stem(record.name), (".csv", ".json"))
     csv_path, json_path = folder / f"{stem}.csv", folder / f"{stem}.json"
-    record.evaluation.write_csv(csv_path)
+    step_s = None if full_rate else COMPACT_CSV_STEP_S
+    record.evaluation.write_csv(csv_path, step_s=step_s)
     document = record.evaluation.to_dict()
     document["run"] = record_document(record, csv_path.name)
+    document["run"]["csv_step_s"] = record.result.dt * csv_stride(record.result.dt, step_s)
     atomic_write_text(json_path, json_text(document))
     return csv_path, json_path
 
@@ -269,7 +275,7 @@ def load_run(json_path: Path, workspace: Any) -> RunRecord | None:
         segment = _series(columns, "segment").astype(np.int64)
     except KeyError as exc:
         raise ScaraError(f"{csv_path.name}: column {exc.args[0]} is missing") from None
-    dt = float(document.get("dt_s") or (t[1] - t[0]))
+    dt = float(_positive_float(meta.get("csv_step_s")) or document.get("dt_s") or (t[1] - t[0]))
     result = SimulationResult(t=t, q_d=q_d, qd_d=qd_d, qdd_d=np.zeros_like(q_d), q=q, qd=qd, tau=tau,
                               x_d=x_d, x=x, segment=segment, events=_events(document.get("events")),
                               robot=_robot(workspace.robot, document.get("payload_kg")),

@@ -124,7 +124,7 @@ def test_write_csv_is_atomic_and_a_failing_write_leaves_the_old_file(tmp_path, m
     target.chmod(0o640)
     ev = evaluate(long_result(3000))
 
-    def broken(result, rows=None):
+    def broken(result, rows=None, step_s=None):
         yield CSV_HEADER + "\n"
         raise OSError(28, "No space left on device")
 

@@ -28,7 +28,7 @@ def saved(tmp_path_factory):
     workspace = Workspace(folder)
     outcome = Runner(workspace).run_program(folder / "demo.prg", workspace.robot.home(), ControllerConfig(bandwidth=50.0))
     record = outcome.record("demo.prg #1")
-    csv_path, json_path = export_run(record, workspace.results_folder)
+    csv_path, json_path = export_run(record, workspace.results_folder, full_rate=True)
     return workspace, record, csv_path, json_path
 
 

@@ -287,8 +287,8 @@ def test_exported_runs_load_back_with_the_same_series_and_figures(tmp_path):
     result = synthetic_result()
     record = RunRecord("demo.prg #1 (ideal)", workspace.folder / "demo.prg", result, evaluate(result),
                        segment_lines=(7, 9))
-    csv_path, json_path = export_run(record, workspace.results_folder)
-    again_csv, again_json = export_run(record, workspace.results_folder)
+    csv_path, json_path = export_run(record, workspace.results_folder, full_rate=True)
+    again_csv, again_json = export_run(record, workspace.results_folder, full_rate=True)
     assert again_csv != csv_path and again_json.name == "demo_1_ideal-2.json"   # never overwrites
     loaded = load_run(json_path, workspace)
     assert loaded is not None and loaded.segment_lines == (7, 9)

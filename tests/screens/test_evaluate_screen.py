@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import shutil
 
 import numpy as np
@@ -208,7 +209,7 @@ async def test_at_80x24_the_header_and_footer_fit_and_export_writes_both_compare
         table = screen.query_one(SummaryTable)
         assert [str(c) for c in table.get_row_at(table.row_count - 1)[:3]] == ["started from", "HOME", "HOME"]
         await pilot.press("x")
-        assert await wait_until(pilot, lambda: len(screen.exported) == 6)
+        assert await wait_until(pilot, lambda: len(screen.exported) == 8)   # 2 x (CSV, JSON), 2 x (SVG, PNG)
         names = sorted(p.name for p in screen.exported if p.suffix in (".csv", ".json"))
         assert len(set(p.stem for p in screen.exported if p.suffix == ".json")) == 2
         folder = workspace.results_folder
@@ -229,22 +230,35 @@ async def test_controller_key_opens_the_settings_and_cancel_runs_nothing(workspa
         assert isinstance(app.screen, EvaluateScreen) and len(app.session.runs) == 1
 
 
-async def test_export_writes_csv_json_and_svg_plots(workspace):
-    app = make_app(workspace, [record_run(workspace)])
+async def test_export_writes_csv_json_and_vector_plots(workspace):
+    import xml.etree.ElementTree as ET
+
+    pytest.importorskip("matplotlib", reason="PNG needs the optional extra [plots]; the test extra installs it")
+    run = record_run(workspace)
+    app = make_app(workspace, [run])
     async with app.run_test(size=(80, 24)) as pilot:
         screen = await open_evaluate(pilot)
         await pilot.press("x")
-        assert await wait_until(pilot, lambda: len(screen.exported) == 4)
+        assert await wait_until(pilot, lambda: len(screen.exported) == 6)
         names = sorted(p.name for p in screen.exported)
-        assert names == ["demo_1-joints.svg", "demo_1-world.svg", "demo_1.csv", "demo_1.json"]
+        assert names == ["demo_1-joints.png", "demo_1-joints.svg", "demo_1-world.png", "demo_1-world.svg",
+                         "demo_1.csv", "demo_1.json"]
         folder = workspace.results_folder
         assert json.loads((folder / "demo_1.json").read_text())["schema"] == "scara-tui/evaluation/1"
-        assert (folder / "demo_1.csv").read_text().startswith("t_s,segment,")
-        joints_svg = (folder / "demo_1-joints.svg").read_text()
-        world_svg = (folder / "demo_1-world.svg").read_text()
-        assert joints_svg.startswith("<svg") and "position" in joints_svg
-        assert "from&#160;above" in world_svg or "from above" in world_svg
-        assert screen.view == "joints"                       # back where the user was
+        rows = (folder / "demo_1.csv").read_text().splitlines()
+        assert rows[0].startswith("t_s,segment,")
+        assert len(rows) - 1 == pytest.approx(run.result.t.size / 10, abs=2)   # compact: every 10 ms
+        for name in ("joints", "world"):                     # vector figures, not Braille screenshots
+            svg = (folder / f"demo_1-{name}.svg").read_text()
+            root = ET.fromstring(svg)
+            assert root.findall(".//{http://www.w3.org/2000/svg}path") and not re.search("[\u2800-\u28ff]", svg)
+            assert (folder / f"demo_1-{name}.png").read_bytes().startswith(b"\x89PNG")
+        assert "θ1 position [deg]" in (folder / "demo_1-joints.svg").read_text()
+        assert "path from above" in (folder / "demo_1-world.svg").read_text()
+        await pilot.press("X")                               # full rate on request
+        assert await wait_until(pilot, lambda: any(p.name == "demo_1-2.csv" for p in screen.exported))
+        full = (folder / "demo_1-2.csv").read_text().splitlines()
+        assert len(full) - 1 == run.result.t.size
 
 
 async def test_a_saved_run_shown_from_files_opens_in_evaluate(workspace):
@@ -327,8 +341,8 @@ async def test_a_saturated_run_exported_from_evaluate_loads_back_with_the_same_f
     app = make_app(workspace, [run])
     async with app.run_test(size=(80, 24)) as pilot:
         screen = await open_evaluate(pilot)
-        await pilot.press("x")
-        assert await wait_until(pilot, lambda: len(screen.exported) == 4)
+        await pilot.press("X")                               # the full-rate CSV: figures exactly
+        assert await wait_until(pilot, lambda: len(screen.exported) >= 4)
     [json_path] = [p for p in screen.exported if p.suffix == ".json"]
     loaded = load_run(json_path, workspace)
     assert loaded is not None

@@ -36,7 +36,7 @@ from scara_tui.runs.saved import load_run
 from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.screens.dialogs import PromptScreen
 from scara_tui.tui.screens.evaluate_compare import ComparisonControls
-from scara_tui.tui.screens.evaluate_export import SCREENSHOT_SETTLE_S, ExportControls
+from scara_tui.tui.screens.evaluate_export import ExportControls
 from scara_tui.tui.screens.picker import RunPickerScreen
 from scara_tui.tui.widgets.plots import EvaluationPlot
 from scara_tui.tui.widgets.summary_table import EventsTable, SummaryTable
@@ -106,6 +106,7 @@ class EvaluateScreen(ComparisonControls, ExportControls, ScaraScreen):
         Binding("c", "compare_controller", "Ctrl", tooltip="compare with a changed controller",
                 id="evaluate.compare_controller"),
         Binding("x", "export", "Export", id="evaluate.export"),
+        Binding("X", "export_full_rate", "Export full rate", show=False, id="evaluate.export_full_rate"),
         Binding("question_mark", "keys", "Keys", key_display="?", id="evaluate.keys"),
     ]
 
@@ -414,7 +415,10 @@ class EvaluateScreen(ComparisonControls, ExportControls, ScaraScreen):
                             self.action_compare_controller)
         yield SystemCommand("Evaluate: choose the comparison run", "overlay another run (b)", self.action_pick_compare)
         yield SystemCommand("Evaluate: time range", "zoom to a time range (z)", self.action_time_range)
-        yield SystemCommand("Evaluate: export", "CSV, JSON and SVG plots to results/ (x)", self.action_export)
+        yield SystemCommand("Evaluate: export", "compact CSV, JSON, SVG (and PNG) plots to results/ (x)",
+                            self.action_export)
+        yield SystemCommand("Evaluate: export at full rate", "as x, the CSV with every simulated step (X)",
+                            self.action_export_full_rate)
         yield SystemCommand("Evaluate: choose the run", "the run A shown (r)", self.action_pick_run)
         yield SystemCommand("Evaluate: keys", "list every key of this screen (?)", self.action_keys)
         for key, quantity in (("p", "position"), ("v", "velocity"), ("e", "error"), ("t", "effort")):
@@ -429,4 +433,4 @@ class EvaluateScreen(ComparisonControls, ExportControls, ScaraScreen):
         yield SystemCommand("Evaluate: all time", "show the whole run (0)", self.action_reset_zoom)
 
 
-__all__ = ["SCREENSHOT_SETTLE_S", "EvaluateScreen", "export_stem", "load_saved_run"]
+__all__ = ["EvaluateScreen", "export_stem", "load_saved_run"]

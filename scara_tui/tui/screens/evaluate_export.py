@@ -1,18 +1,28 @@
-"""EVALUATE's export: the run's data (CSV, JSON) and SVG screenshots of its plots to results/.
+"""EVALUATE's export: the run's data (CSV, JSON) and its plots (vector SVG; PNG where
+matplotlib is installed) to results/.
 
-With a comparison shown, run B's CSV and JSON are written too, under B's own names (the
-plots show both). The files are written by :mod:`scara_tui.runs.saved`, atomically.
-:class:`ExportControls` is mixed into :class:`~scara_tui.tui.screens.evaluate.EvaluateScreen`.
+``x`` writes the compact CSV (a row every 10 ms), ``X`` the full-rate one (every simulated
+step). With a comparison shown, run B's CSV and JSON are written too, under B's own names, and
+the plots show both. The data files are written by :mod:`scara_tui.runs.saved`, the figures
+drawn by :mod:`scara_tui.runs.plot_export`, all atomically. :class:`ExportControls` is mixed
+into :class:`~scara_tui.tui.screens.evaluate.EvaluateScreen`.
 """
 
 from __future__ import annotations
 
-import asyncio
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from scara_tui.core.errors import ScaraError
-from scara_tui.core.fileio import atomic_write_text
+from scara_tui.core.fileio import atomic_write_bytes, atomic_write_text
+from scara_tui.runs.plot_export import (
+    PNG_INSTALL_HINT,
+    figure_png,
+    figure_svg,
+    joints_figure,
+    png_available,
+    world_figure,
+)
 from scara_tui.runs.saved import export_run, free_stem
 from scara_tui.workspace.files import plain_reason
 
@@ -24,14 +34,13 @@ if TYPE_CHECKING:
 else:
     _Base = object
 
-#: Seconds to wait after switching views before an SVG screenshot (a few frames).
-SCREENSHOT_SETTLE_S = 0.25
+#: The figures exported (``<stem>-joints.svg``...): name -> columns of panels.
+FIGURES = {"joints": 2, "world": 1}
 
 
 class ExportControls(_Base):
-    """Export (x) the run shown (and B) to the workspace's results folder."""
+    """Export (x; X at full rate) the run shown (and B) to the workspace's results folder."""
 
-    view: str
     run_index: int | None
     compare_index: int | None
     exported: list[Path]
@@ -41,11 +50,15 @@ class ExportControls(_Base):
         def run(self) -> RunView | None: ...
         @property
         def compare(self) -> RunView | None: ...
-        def refresh_all(self) -> None: ...
+        def _workcell(self) -> object: ...
 
-    async def action_export(self) -> None:
-        """Write the run's data (CSV, JSON) and SVG screenshots of its plots to results/; with a
-        comparison shown, run B's CSV and JSON too (under B's own names)."""
+    def action_export_full_rate(self) -> None:
+        """:meth:`action_export` with the CSV of every simulated step."""
+        self.action_export(full_rate=True)
+
+    def action_export(self, full_rate: bool = False) -> None:
+        """Write the run's data (CSV, compact unless ``full_rate``; JSON) and its plots (SVG, and
+        PNG with matplotlib) to results/; with a comparison shown, run B's CSV and JSON too."""
         if self.run_index is None or self.run is None:
             self.notify("No run to export.", severity="warning")
             return
@@ -57,28 +70,35 @@ class ExportControls(_Base):
             return
         compared = self.session.runs[self.compare_index] if self.compare is not None else None
         try:
-            csv_path, json_path = export_run(record, folder)
+            csv_path, json_path = export_run(record, folder, full_rate=full_rate)
             written = [csv_path, json_path]
             if compared is not None:            # B too, under its own names
-                written.extend(export_run(compared, folder))
+                written.extend(export_run(compared, folder, full_rate=full_rate))
         except OSError as exc:
             self.notify(f"cannot export to {folder.name}/: {plain_reason(exc)}", severity="error", timeout=10)
             return
-        stem = free_stem(folder, csv_path.stem, ("-joints.svg", "-world.svg"))
-        previous = self.view
-        for view in ("joints", "world"):
-            self.view = view
-            self.refresh_all()
-            await asyncio.sleep(SCREENSHOT_SETTLE_S)     # let the switched view lay out and draw
-            path = folder / f"{stem}-{view}.svg"
-            try:
-                atomic_write_text(path, self.app.export_screenshot(title=f"{record.name} — {view}"))
-            except OSError as exc:
-                self.notify(f"cannot write {path.name}: {plain_reason(exc)}", severity="error")
-            else:
-                written.append(path)
-        self.view = previous
-        self.refresh_all()
+        png = png_available()
+        kinds = ("svg", "png") if png else ("svg",)
+        stem = free_stem(folder, csv_path.stem, tuple(f"-{name}.{kind}" for name in FIGURES for kind in kinds))
+        for name, columns in FIGURES.items():
+            plots = (joints_figure(self.run, self.compare) if name == "joints" else
+                     world_figure(self.run, self.compare, self._workcell(), self.session.robot.reach * 1000.0))
+            title = f"{record.name} — {name}" + (f" (B: {compared.name})" if compared is not None else "")
+            for kind in kinds:
+                path = folder / f"{stem}-{name}.{kind}"
+                try:
+                    if kind == "svg":
+                        atomic_write_text(path, figure_svg(plots, title, columns))
+                    else:
+                        atomic_write_bytes(path, figure_png(plots, title, columns))
+                except (OSError, ScaraError) as exc:
+                    reason = plain_reason(exc) if isinstance(exc, OSError) else str(exc)
+                    self.notify(f"cannot write {path.name}: {reason}", severity="error")
+                else:
+                    written.append(path)
         self.exported = written
         both = " (A and B; the plots show both)" if compared is not None else ""
-        self.notify(f"Exported{both} to {folder.name}/: " + ", ".join(p.name for p in written), timeout=8)
+        rate = "full-rate" if full_rate else "compact (10 ms; X for full rate)"
+        hint = "" if png else f". {PNG_INSTALL_HINT}"
+        self.notify(f"Exported{both}, CSV {rate}, to {folder.name}/: " + ", ".join(p.name for p in written) + hint,
+                    timeout=10)
