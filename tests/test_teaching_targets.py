@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from scara_tui.language.points import Point
 from scara_tui.teaching import TeachError, point_from_q
 from scara_tui.teaching.targets import (
+    TargetError,
     joint_field_texts,
     pose_field_texts,
     pose_goal,
@@ -99,3 +100,16 @@ def test_a_pose_in_the_dead_zone_or_beyond_the_reach_is_refused_with_the_reason(
 def test_typed_coordinates_are_kept_at_the_points_file_resolution():
     point = read_point(["300.00049", "-0.0001", "100", "45.5"], "l", note="edited")
     assert point == Point(300.0, 0.0, 100.0, 45.5, "left", "edited")
+
+
+def test_a_refusal_names_the_fields_to_fix(robot):
+    cases = [(lambda: pose_goal(robot, Point(robot.inner_reach * 500, 0.0, 200.0, 0.0, "right"), robot.home()),
+              ("x", "y")),
+             (lambda: pose_goal(robot, Point(350.0, 0.0, 5000.0, 0.0, "right"), robot.home()), ("z",)),
+             (lambda: read_joints(robot, ["0", "90", "0", "999"]), ("θ4",)),
+             (lambda: read_point(["1", "2", "x3", "0"], ""), ("z",)),
+             (lambda: read_hand("?"), ("hand",))]
+    for call, fields in cases:
+        with pytest.raises(TargetError) as caught:
+            call()
+        assert caught.value.fields == fields

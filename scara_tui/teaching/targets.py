@@ -26,6 +26,17 @@ POSE_FIELDS = (("x", "mm"), ("y", "mm"), ("z", "mm"), ("roll", "°"))
 JOINT_FIELDS = tuple((name, suffix.strip()) for name, suffix in zip(JOINT_NAMES, JOINT_SUFFIXES))
 
 _HANDS: dict[str, Hand | None] = {"": None, "r": "right", "right": "right", "l": "left", "left": "left"}
+#: The pose fields that set what stops a pose (the inverse kinematics' reason, a joint's limit).
+_POSE_FIELDS_AT_FAULT = {"outer_reach": ("x", "y"), "inner_dead_zone": ("x", "y"), "stroke": ("z",)}
+_JOINT_POSE_FIELDS = (("x", "y"), ("x", "y"), ("z",), ("roll",))
+
+
+class TargetError(TeachError):
+    """A typed target that cannot be taken; ``fields`` names the fields at fault."""
+
+    def __init__(self, message: str, fields: tuple[str, ...] = ()) -> None:
+        super().__init__(message)
+        self.fields = fields
 
 
 def read_number(name: str, text: str, bound: float = MAX_COORDINATE_MM) -> float:
@@ -33,7 +44,7 @@ def read_number(name: str, text: str, bound: float = MAX_COORDINATE_MM) -> float
 
     Raises
     ------
-    TeachError
+    TargetError
         For text that is not a finite number, or one beyond ``bound`` (in magnitude); the
         message names the field.
     """
@@ -41,10 +52,10 @@ def read_number(name: str, text: str, bound: float = MAX_COORDINATE_MM) -> float
     try:
         value = float(stripped)
     except ValueError:
-        raise TeachError(f"{name}: {text.strip()!r} is not a number" if stripped
-                         else f"{name}: type a number") from None
+        raise TargetError(f"{name}: {text.strip()!r} is not a number" if stripped
+                          else f"{name}: type a number", (name,)) from None
     if not math.isfinite(value) or abs(value) > bound:
-        raise TeachError(f"{name}: {text.strip()} is not a number within ±{format_number(bound)}")
+        raise TargetError(f"{name}: {text.strip()} is not a number within ±{format_number(bound)}", (name,))
     return 0.0 if value == 0 else value
 
 
@@ -53,12 +64,12 @@ def read_hand(text: str) -> Hand | None:
 
     Raises
     ------
-    TeachError
+    TargetError
         For anything else.
     """
     key = text.strip().lower()
     if key not in _HANDS:
-        raise TeachError(f"hand: {text.strip()!r} is not right (r) or left (l)")
+        raise TargetError(f"hand: {text.strip()!r} is not right (r) or left (l)", ("hand",))
     return _HANDS[key]
 
 
@@ -74,14 +85,17 @@ def pose_goal(robot: Robot, point: Point, q_ref: ArrayLike) -> NDArray[np.float6
 
     Raises
     ------
-    TeachError
+    TargetError
         When the pose cannot be reached, with the inverse kinematics' reason (outer reach,
-        dead zone, stroke, which joint limit).
+        dead zone, stroke, which joint limit) and the fields that set it.
     """
     try:
         return q_for_point(robot, point, q_ref)
     except UnreachableError as exc:
-        raise TeachError(f"cannot reach {point.describe()}: {exc}") from None
+        fields = _POSE_FIELDS_AT_FAULT.get(exc.reason, ())
+        if exc.reason == "joint_limit" and exc.joint is not None:
+            fields = _JOINT_POSE_FIELDS[exc.joint]
+        raise TargetError(f"cannot reach {point.describe()}: {exc}", fields) from None
 
 
 def read_joints(robot: Robot, texts: Sequence[str]) -> NDArray[np.float64]:
@@ -89,7 +103,7 @@ def read_joints(robot: Robot, texts: Sequence[str]) -> NDArray[np.float64]:
 
     Raises
     ------
-    TeachError
+    TargetError
         For a field that is not a number, or a joint outside its limits (the message gives
         the typed value and the limits in the units typed).
     """
@@ -98,8 +112,9 @@ def read_joints(robot: Robot, texts: Sequence[str]) -> NDArray[np.float64]:
     for j, value in enumerate(typed):
         if not lower[j] - 1e-9 <= value <= upper[j] + 1e-9:
             unit = JOINT_SUFFIXES[j]
-            raise TeachError(f"joint {j + 1} ({JOINT_NAMES[j]}) = {format_number(value)}{unit} is outside "
-                             f"its limits {format_number(lower[j])}{unit} .. {format_number(upper[j])}{unit}")
+            raise TargetError(f"joint {j + 1} ({JOINT_NAMES[j]}) = {format_number(value)}{unit} is outside "
+                              f"its limits {format_number(lower[j])}{unit} .. {format_number(upper[j])}{unit}",
+                              (JOINT_FIELDS[j][0],))
     return np.clip(joints_from_human(np.array(typed)), robot.q_lower, robot.q_upper)
 
 

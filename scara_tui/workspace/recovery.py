@@ -4,7 +4,9 @@ While a buffer has unsaved changes the editor writes it every few seconds — an
 SIGHUP (the terminal or SSH connection went away) and SIGTERM — to a recovery file in the
 workspace's ``.scara-recovery/`` folder. Opening the file again offers the recovered text
 back; a clean save removes the recovery file. Recovery files are written atomically, so a
-kill during an autosave leaves the previous autosave intact.
+kill during an autosave leaves the previous autosave intact. TEACH keeps its unsaved taught
+points the same way, in files of their own suffix (:data:`POINTS_SUFFIX`), written on every
+change.
 
 Recovery files stay inside the workspace: the folder and each file pass
 :func:`scara_tui.core.paths.resolve_inside` before being read, written or removed (a
@@ -33,6 +35,8 @@ from scara_tui.workspace.folder import WorkspaceError, resolve_in
 
 RECOVERY_FOLDER = ".scara-recovery"
 SUFFIX = ".recovery"
+#: The suffix of TEACH's recovery of unsaved taught points.
+POINTS_SUFFIX = ".points-recovery"
 SCHEMA = "scara-tui/recovery/1"
 #: Seconds between autosaves while a buffer is dirty.
 AUTOSAVE_SECONDS = 2.0
@@ -97,11 +101,16 @@ class RecoveryStore:
     ----------
     workspace_folder : Path
         The workspace; recovery files go to ``<folder>/.scara-recovery/``.
+    suffix : str
+        The recovery files' suffix: :data:`SUFFIX` for the editor's buffers; another kind of
+        unsaved work (TEACH's points: :data:`POINTS_SUFFIX`) keeps its own, so two kinds
+        for one file never overwrite each other.
     """
 
-    def __init__(self, workspace_folder: Path) -> None:
+    def __init__(self, workspace_folder: Path, suffix: str = SUFFIX) -> None:
         self.workspace_folder = Path(workspace_folder)
         self.folder = self.workspace_folder / RECOVERY_FOLDER
+        self.suffix = suffix
 
     def relative_name(self, path: Path) -> str:
         """``path`` relative to the workspace, with POSIX separators."""
@@ -109,7 +118,7 @@ class RecoveryStore:
 
     def path_for(self, relative: str) -> Path:
         """The recovery file of a workspace file (unchecked; see :meth:`checked_path`)."""
-        return self.folder / f"{_encode(relative)}{SUFFIX}"
+        return self.folder / f"{_encode(relative)}{self.suffix}"
 
     def checked_path(self, relative: str) -> Path:
         """:meth:`path_for`, after checking the folder and the file stay inside the workspace.
@@ -185,7 +194,7 @@ class RecoveryStore:
         folder leads outside the workspace)."""
         if not self._inside() or not self.folder.is_dir():
             return []
-        found = [r for p in sorted(self.folder.glob(f"*{SUFFIX}")) if (r := self._read(p))]
+        found = [r for p in sorted(self.folder.glob(f"*{self.suffix}")) if (r := self._read(p))]
         return sorted(found, key=lambda r: r.saved_at)
 
     def _read(self, path: Path) -> Recovery | None:
@@ -201,7 +210,7 @@ class RecoveryStore:
             return None
         relative = record.get("file")
         if not isinstance(relative, str):
-            relative = _decode(path.name[:-len(SUFFIX)])
+            relative = _decode(path.name[:-len(self.suffix)])
         saved_at = record.get("saved_at")
         base = record.get("base_sha256")
         return Recovery(relative, record["text"],

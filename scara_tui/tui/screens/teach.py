@@ -2,14 +2,19 @@
 
 A teach pendant on screen: a +/− button (and key) per axis in joint mode (θ1, θ2, d3, θ4) or
 world mode (X, Y, Z, roll), a step size from 0.1 to 50 mm/°, the hand (elbow) switch, the live
-readout with each joint's limits, and the taught points beside the wireframe. The logic lives
-in :mod:`scara_tui.teaching`; this screen wires it to the session, the view and the keys.
-Saving, reloading and merging the points file are in
-:mod:`scara_tui.tui.screens.teach_points_file`.
+readout with each joint's limits, and the taught points beside the wireframe. Like a teach
+pendant it also goes to a typed pose or typed joint values (t, checked like a jog), and a
+speed override (v: 10/25/50/100 %) sets how fast the robot moves to a point, a typed target
+or the other hand. The logic lives in :mod:`scara_tui.teaching`; this screen wires it to the
+session, the view and the keys. The edits of the points and their undo/redo are in
+:mod:`scara_tui.tui.screens.teach_edits`, the recovery file of unsaved points in
+:mod:`scara_tui.tui.screens.teach_recovery`, saving, reloading and merging the points file
+in :mod:`scara_tui.tui.screens.teach_points_file`.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 
 import numpy as np
@@ -19,17 +24,14 @@ from textual import events
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
-from textual.markup import escape
 from textual.screen import ModalScreen
 from textual.widgets import Footer, Header, OptionList, Static
 
 from scara_tui.engine import ScaraError
-from scara_tui.language.points import point_name_problem
 from scara_tui.teaching import (
     STEPS,
     JogMode,
     PointsFile,
-    TeachError,
     axis_names,
     interpolate_joints,
     jog,
@@ -38,9 +40,22 @@ from scara_tui.teaching import (
     step_text,
     switch_hand,
 )
+from scara_tui.teaching.history import EditHistory
+from scara_tui.teaching.targets import (
+    JOINT_FIELDS,
+    POSE_FIELDS,
+    joint_field_texts,
+    pose_field_texts,
+    pose_goal,
+    read_joints,
+    read_point,
+)
 from scara_tui.tui.screens.base import ScaraScreen
-from scara_tui.tui.screens.dialogs import ConfirmScreen, PromptScreen, keep_key_order
+from scara_tui.tui.screens.dialogs import keep_key_order
+from scara_tui.tui.screens.teach_edits import PointEditControls
+from scara_tui.tui.screens.teach_goto import TargetScreen
 from scara_tui.tui.screens.teach_points_file import PointsFileControls
+from scara_tui.tui.screens.teach_recovery import PointsRecoveryControls
 from scara_tui.tui.widgets.jog_panel import JOG_KEYS, JogPanel
 from scara_tui.tui.widgets.point_list import PointList
 from scara_tui.tui.widgets.readout import PoseReadout
@@ -59,11 +74,8 @@ MESSAGE_LINES = 2
 #: Duration (s) of an animated move to a taught point or to the other hand.
 MOVE_DURATION = 0.5
 _FRAME = 1.0 / 30.0
-
-
-def _name_problem(name: str) -> str | None:
-    issue = point_name_problem(name)
-    return f"{name!r} cannot name a point: {issue}" if issue else None
+#: The speed override's settings (%), slow to full: a move at p % takes 100/p times as long.
+SPEED_OVERRIDES = (10, 25, 50, 100)
 
 
 def _jog_bindings() -> list[Binding]:
@@ -76,8 +88,10 @@ def _jog_bindings() -> list[Binding]:
     return bindings
 
 
-class TeachScreen(PointsFileControls, ScaraScreen):
-    """Jog, record and manage taught points (the points file: :class:`PointsFileControls`)."""
+class TeachScreen(PointEditControls, PointsRecoveryControls, PointsFileControls, ScaraScreen):
+    """Jog, go to typed targets, record and manage taught points (their edits and undo:
+    :class:`PointEditControls`; their recovery file: :class:`PointsRecoveryControls`; the
+    points file: :class:`PointsFileControls`)."""
 
     CSS_PATH = "teach.tcss"
     BINDINGS = [
@@ -88,9 +102,14 @@ class TeachScreen(PointsFileControls, ScaraScreen):
         Binding("h", "switch_hand", "Hand", id="teach.hand"),
         Binding("p", "record", "Record", id="teach.record"),
         Binding("g", "goto", "Go to", id="teach.goto"),
+        Binding("t", "type_target", "Type pose", id="teach.type_target"),
+        Binding("v", "speed", "Speed", show=False, id="teach.speed"),
         Binding("o", "overwrite", "Overwrite", id="teach.overwrite"),
+        Binding("c", "edit_point", "Edit point", show=False, id="teach.edit_point"),
         Binding("n", "rename", "Rename", id="teach.rename"),
         Binding("x,delete", "delete", "Delete", key_display="x", id="teach.delete"),
+        Binding("ctrl+z", "undo", "Undo", show=False, id="teach.undo"),
+        Binding("ctrl+y", "redo", "Redo", show=False, id="teach.redo"),
         Binding("ctrl+s", "save", "Save", id="teach.save"),
         Binding("ctrl+r", "reload", "Reload", show=False, id="teach.reload"),
         Binding("escape", "stop", "Stop", show=False, id="teach.stop"),
@@ -107,6 +126,10 @@ class TeachScreen(PointsFileControls, ScaraScreen):
         self.move_duration = MOVE_DURATION
         self._workcell_problem: str | None = None
         self._under_dialog = False
+        self.speed_index = len(SPEED_OVERRIDES) - 1
+        self.history = EditHistory()
+        self._recovery_ready = False
+        self._recovery_warned = False
 
     # ------------------------------------------------------------------ layout
     def compose(self) -> ComposeResult:
@@ -133,11 +156,17 @@ class TeachScreen(PointsFileControls, ScaraScreen):
         """True while an animated move is running."""
         return self._move is not None
 
+    @property
+    def speed_override(self) -> int:
+        """The speed override (%) of TEACH's moves."""
+        return SPEED_OVERRIDES[self.speed_index]
+
     def on_mount(self) -> None:
         self._open_points()
         self.set_focus(self.query_one(PointList))
         self.refresh_robot()
         self.refresh_points()
+        self.call_after_refresh(self.offer_points_recovery)
         if self.load_problem:
             self.say(f"Could not read the points: {self.load_problem}", "error")
         elif self._workcell_problem:
@@ -170,7 +199,7 @@ class TeachScreen(PointsFileControls, ScaraScreen):
     def refresh_robot(self) -> None:
         """Readout, jog labels and view from ``session.q``."""
         session = self.session
-        self.query_one(JogPanel).show(self.mode, self.step, session.hand)
+        self.query_one(JogPanel).show(self.mode, self.step, session.hand, self.speed_override)
         self.query_one(PoseReadout).show(session.robot, session.q, session.ascii_mode)
         show_robot(self.query_one("#teach-view", WireframeView), session)
 
@@ -203,6 +232,10 @@ class TeachScreen(PointsFileControls, ScaraScreen):
             self.action_set_step((self.step_index + 1) % len(STEPS))
         elif message.name == "hand":
             self.action_switch_hand()
+        elif message.name == "speed":
+            self.action_speed()
+        elif message.name == "type":
+            self.action_type_target()
 
     def action_jog(self, axis: int, direction: int) -> None:
         if self.moving:
@@ -230,6 +263,13 @@ class TeachScreen(PointsFileControls, ScaraScreen):
         self.refresh_robot()
         self.say(f"Step {self.step.label}")
 
+    def action_speed(self) -> None:
+        """Next speed override: 10, 25, 50, 100 %, then 10 % again."""
+        self.speed_index = (self.speed_index + 1) % len(SPEED_OVERRIDES)
+        self.refresh_robot()
+        self.say(f"Speed override {self.speed_override} %: a move to a point or a typed target takes "
+                 f"{self.move_duration * 100 / self.speed_override:g} s.")
+
     def action_switch_hand(self) -> None:
         if self.moving:
             return
@@ -242,8 +282,13 @@ class TeachScreen(PointsFileControls, ScaraScreen):
         self.start_move(result.q, f"the {target} hand")
 
     # ------------------------------------------------------------------ animated moves
+    @property
+    def move_frames(self) -> int:
+        """Frames (at 30 frames/s) a move takes: ``move_duration`` s at 100 %, longer at a lower override."""
+        return max(1, math.ceil(self.move_duration * 100.0 / self.speed_override / _FRAME - 1e-9))
+
     def start_move(self, q_goal: NDArray[np.float64], label: str) -> None:
-        """Move the robot to ``q_goal`` in ``move_duration`` s (at 30 frames/s), without blocking.
+        """Move the robot to ``q_goal`` in :attr:`move_frames` frames, without blocking.
 
         Progress counts frames, not wall time, so every frame of the move is shown even when
         the machine is busy.
@@ -251,7 +296,7 @@ class TeachScreen(PointsFileControls, ScaraScreen):
         self.action_stop(quiet=True)
         self._move = (self.session.q.copy(), np.asarray(q_goal, dtype=float), 0, label)
         self._move_timer = self.set_interval(_FRAME, self._move_tick)
-        self.say(f"Moving to {label}…")
+        self.say(f"Moving to {label} at {self.speed_override} %…")
 
     def _move_tick(self) -> None:
         if self._move is None:
@@ -259,7 +304,7 @@ class TeachScreen(PointsFileControls, ScaraScreen):
         q_start, q_goal, frame, label = self._move
         frame += 1
         self._move = (q_start, q_goal, frame, label)
-        s = frame * _FRAME / self.move_duration
+        s = frame / self.move_frames
         self.session.set_q(interpolate_joints(q_start, q_goal, s))
         self.refresh_robot()
         if s >= 1.0:
@@ -295,87 +340,6 @@ class TeachScreen(PointsFileControls, ScaraScreen):
             if name in self.points.book:
                 event.option_list.border_subtitle = f"{name}: {self.points.book[name].describe()}"
 
-    def action_record(self) -> None:
-        assert self.points is not None
-        default = self.points.book.default_name()
-        self.app.push_screen(PromptScreen("Record the current pose as point:", default,
-                                          validate=_name_problem), self._record_named)
-
-    def _record_named(self, name: str | None) -> None:
-        if not name or self.points is None:
-            return
-        book = self.points.book
-        point = point_from_q(self.session.robot, self.session.q)
-        existing = book.find(name)
-        if existing is not None:
-            self.app.push_screen(
-                ConfirmScreen(escape(f"{existing} exists already:\n  {book[existing].describe()}\n"
-                              f"Overwrite it with the current pose?\n  {point.describe()}"),
-                              yes="Overwrite", no="Keep it"),
-                lambda yes: self._record(existing, point, True) if yes else self.say(f"Kept {existing} as it was."))
-            return
-        self._record(name, point, False)
-
-    def _record(self, name: str, point, overwrite: bool) -> None:  # type: ignore[no-untyped-def]
-        assert self.points is not None
-        try:
-            stored = self.points.book.record(name, point, overwrite=overwrite)
-        except TeachError as exc:
-            self.say(str(exc), "error")
-            return
-        self.refresh_points(select=stored)
-        self.say(f"{'Overwrote' if overwrite else 'Recorded'} {stored} = {point.describe()} (Ctrl+S saves)")
-
-    def action_overwrite(self) -> None:
-        name = self._selected()
-        if name is None or self.points is None:
-            return
-        point = point_from_q(self.session.robot, self.session.q)
-        self.app.push_screen(
-            ConfirmScreen(escape(f"Overwrite {name}\n  {self.points.book[name].describe()}\nwith the current pose\n"
-                          f"  {point.describe()}?"), yes="Overwrite", no="Keep it"),
-            lambda yes: self._record(name, point, True) if yes else self.say(f"Kept {name} as it was."))
-
-    def action_rename(self) -> None:
-        name = self._selected()
-        if name is None:
-            return
-
-        def renamed(new: str | None) -> None:
-            if not new or new == name or self.points is None:
-                return
-            try:
-                stored = self.points.book.rename(name, new)
-            except TeachError as exc:
-                self.say(str(exc), "error")
-                return
-            self.refresh_points(select=stored)
-            self.say(f"Renamed {name} to {stored}.")
-
-        def problem(new: str) -> str | None:
-            issue = point_name_problem(new)
-            if issue:
-                return f"{new!r} cannot name a point: {issue}"
-            clash = self.points.book.find(new) if self.points is not None else None
-            return f"a point named {clash} exists already" if clash not in (None, name) else None
-
-        self.app.push_screen(PromptScreen(escape(f"Rename {name} to:"), name, validate=problem), renamed)
-
-    def action_delete(self) -> None:
-        name = self._selected()
-        if name is None or self.points is None:
-            return
-
-        def confirmed(yes: bool | None) -> None:
-            if not yes or self.points is None:
-                return
-            self.points.book.delete(name)
-            self.refresh_points()
-            self.say(f"Deleted {name}.")
-
-        self.app.push_screen(ConfirmScreen(escape(f"Delete point {name}?\n  {self.points.book[name].describe()}"),
-                                           yes="Delete", no="Keep"), confirmed)
-
     def action_goto(self) -> None:
         name = self._selected()
         if name is None or self.points is None:
@@ -386,6 +350,28 @@ class TeachScreen(PointsFileControls, ScaraScreen):
             self.say(f"Cannot go to {name}: {exc}", "error")
             return
         self.start_move(q_goal, name)
+
+    def action_type_target(self) -> None:
+        """Type a pose (world mode) or joint values (joint mode) and go there, checked like a jog."""
+        if self.moving:
+            self.say("The robot is moving (Esc stops it).", "warning")
+            return
+        robot, q = self.session.robot, self.session.q.copy()
+        if self.mode == "joint":
+            dialog = TargetScreen("Go to the typed joints (joint mode; m: world):", JOINT_FIELDS,
+                                  joint_field_texts(q), lambda texts: read_joints(robot, texts))
+        else:
+            here = point_from_q(robot, q)
+            dialog = TargetScreen("Go to the typed pose (world mode; m: joints):", POSE_FIELDS,
+                                  pose_field_texts(here),
+                                  lambda texts: pose_goal(robot, read_point(texts[:4], texts[4]), q),
+                                  hand=here.hand or "")
+
+        def typed(q_goal: NDArray[np.float64] | None) -> None:
+            if q_goal is not None:
+                self.start_move(q_goal, "the typed " + ("joints" if self.mode == "joint" else "pose"))
+
+        self.app.push_screen(dialog, typed)
 
     def on_screen_resume(self) -> None:
         if self.points is None:
@@ -415,5 +401,11 @@ class TeachScreen(PointsFileControls, ScaraScreen):
         yield SystemCommand("Teach: save points", "write the taught points to the points file", self.action_save)
         yield SystemCommand("Teach: reload points", "read the points file again", self.action_reload)
         yield SystemCommand("Teach: record point", "record the current pose", self.action_record)
+        yield SystemCommand("Teach: go to a typed pose or joints", "type the target (t)", self.action_type_target)
+        yield SystemCommand("Teach: edit the point's coordinates", "type x, y, z, roll, hand (c)",
+                            self.action_edit_point)
+        yield SystemCommand("Teach: undo", "undo the last edit of the points (Ctrl+Z)", self.action_undo)
+        yield SystemCommand("Teach: redo", "redo the last undone edit (Ctrl+Y)", self.action_redo)
+        yield SystemCommand("Teach: speed override", "10, 25, 50, 100 % (v)", self.action_speed)
         yield SystemCommand("Teach: joint/world jog", "switch the jog mode", self.action_toggle_mode)
         yield SystemCommand("Teach: switch hand", "same pose with the other elbow", self.action_switch_hand)

@@ -12,6 +12,7 @@ from textual.markup import escape
 
 from scara_tui.engine import ScaraError
 from scara_tui.teaching import MergeResult, PointsChangedOnDisk, PointsFile
+from scara_tui.teaching.history import EditHistory
 from scara_tui.tui.screens.dialogs import ConfirmScreen
 from scara_tui.tui.screens.merge_choice import MergeChoiceScreen
 
@@ -28,10 +29,11 @@ class PointsFileControls(_Base):
 
     points: PointsFile | None
     load_problem: str | None
+    history: EditHistory
 
     if TYPE_CHECKING:              # provided by TeachScreen
         def say(self, text: str, severity: str = "information") -> None: ...
-        def refresh_points(self, select: str | None = None) -> None: ...
+        def points_changed(self, select: str | None = None) -> None: ...
         def _open_points(self) -> None: ...
 
     def action_save(self) -> None:
@@ -60,7 +62,7 @@ class PointsFileControls(_Base):
             self.say(str(exc), "error")
             return
         self.load_problem = None
-        self.refresh_points()
+        self.points_changed()
         self.say(f"Saved {len(self.points.book)} points to {self.points.name}.")
 
     def _after_save_choice(self, choice: str | None) -> None:
@@ -83,7 +85,8 @@ class PointsFileControls(_Base):
         except ScaraError as exc:
             self.say(f"Cannot merge: {exc}", "error")
             return None
-        self.refresh_points()
+        self.history.clear()          # the table now holds the file's points too
+        self.points_changed()
         return result
 
     def action_reload(self) -> None:
@@ -96,7 +99,8 @@ class PointsFileControls(_Base):
 
     def _reload(self) -> None:
         self._open_points()
-        self.refresh_points()
+        self.history.clear()
+        self.points_changed()
         if self.load_problem is None:
             self.say(f"Reloaded {len(self.points.book) if self.points else 0} points.")
 

@@ -1,0 +1,132 @@
+"""TEACH's recovery file: unsaved taught points written on every change, offered back on
+the next start naming the points, removed when saved or discarded."""
+
+from __future__ import annotations
+
+import json
+
+from screen_support import make_app, wait_for
+
+from scara_tui.language.points import Point, load_points, load_points_text, save_points
+from scara_tui.tui.screens.dialogs import ConfirmScreen
+from scara_tui.tui.screens.teach import TeachScreen
+from scara_tui.workspace.recovery import POINTS_SUFFIX, SUFFIX, RecoveryStore
+
+
+async def open_teach(app, pilot) -> TeachScreen:
+    await pilot.pause()
+    await pilot.press("f3")
+    await wait_for(pilot, lambda: isinstance(app.screen, TeachScreen), "TEACH")
+    return app.screen
+
+
+def recovery_files(workspace):
+    folder = workspace / ".scara-recovery"
+    return sorted(folder.glob(f"*{POINTS_SUFFIX}")) if folder.is_dir() else []
+
+
+def recovered_points(workspace) -> dict[str, Point]:
+    (path,) = recovery_files(workspace)
+    record = json.loads(path.read_text())
+    assert record["file"] == "points.yaml"
+    return load_points_text(record["text"])
+
+
+async def test_every_change_is_written_and_a_save_removes_the_file(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        assert recovery_files(workspace) == []
+        await pilot.press("p", "enter")
+        await pilot.pause()
+        assert recovered_points(workspace) == screen.points.book.as_dict()    # at once, no timer
+        await pilot.press("n", "home", "ctrl+k", *"pick", "enter")
+        await pilot.pause()
+        assert list(recovered_points(workspace)) == ["pick"]
+        await pilot.press("ctrl+z")                                  # undo the rename: still unsaved
+        await pilot.pause()
+        assert list(recovered_points(workspace)) == ["P1"]
+        await pilot.press("ctrl+z")                                  # undo the record: nothing unsaved
+        await pilot.pause()
+        assert recovery_files(workspace) == []
+        await pilot.press("ctrl+y")
+        await pilot.pause()
+        assert list(recovered_points(workspace)) == ["P1"]
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        assert list(load_points(workspace / "points.yaml")) == ["P1"]
+        assert recovery_files(workspace) == [] and not (workspace / ".scara-recovery").exists()
+
+
+async def test_a_reload_that_drops_the_changes_removes_the_file(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await open_teach(app, pilot)
+        await pilot.press("p", "enter")
+        await pilot.pause()
+        assert recovery_files(workspace)
+        await pilot.press("ctrl+r", "y")
+        await pilot.pause()
+        assert recovery_files(workspace) == []
+
+
+async def test_the_next_start_offers_the_points_back_naming_them(workspace):
+    save_points(workspace / "points.yaml", {"P1": Point(350.0, 0.0, 200.0, 0.0, "right")})
+    first = make_app(workspace)
+    async with first.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(first, pilot)
+        await pilot.press("5", "q", "p", "home", "ctrl+k", *"lost_pick", "enter")
+        await pilot.pause()
+        taught = screen.points.book.as_dict()
+    # the session ended without saving (the connection dropped): the file is as it was
+    assert list(load_points(workspace / "points.yaml")) == ["P1"]
+
+    second = make_app(workspace)
+    async with second.run_test(size=(80, 24)) as pilot:
+        await pilot.pause()
+        await pilot.press("f3")
+        await wait_for(pilot, lambda: isinstance(second.screen, ConfirmScreen), "the recovery offer")
+        question = second.screen.question
+        assert "Restore the recovered points?" in question and "new: lost_pick" in question
+        assert "2 points" in question
+        await pilot.press("y")
+        await wait_for(pilot, lambda: isinstance(second.screen, TeachScreen), "TEACH again")
+        screen = second.screen
+        assert screen.points.book.as_dict() == taught and screen.points.book.modified
+        assert "lost_pick" in [option.id for option in screen.query_one("#teach-points")._options]
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+    assert list(load_points(workspace / "points.yaml")) == ["P1", "lost_pick"]
+    assert recovery_files(workspace) == []
+
+
+async def test_declining_the_offer_removes_the_recovery(workspace):
+    first = make_app(workspace)
+    async with first.run_test(size=(80, 24)) as pilot:
+        await open_teach(first, pilot)
+        await pilot.press("p", "enter")
+        await pilot.pause()
+    second = make_app(workspace)
+    async with second.run_test(size=(80, 24)) as pilot:
+        await pilot.pause()
+        await pilot.press("f3")
+        await wait_for(pilot, lambda: isinstance(second.screen, ConfirmScreen), "the recovery offer")
+        assert recovery_files(workspace)                               # kept while the question is open
+        await pilot.press("n")
+        await wait_for(pilot, lambda: isinstance(second.screen, TeachScreen), "TEACH again")
+        assert second.screen.points.book.names() == [] and not second.screen.points.book.modified
+    assert recovery_files(workspace) == []
+
+
+async def test_teachs_recovery_and_the_editors_of_the_same_file_are_apart(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await open_teach(app, pilot)
+        await pilot.press("p", "enter")
+        await pilot.pause()
+    editor_store = RecoveryStore(workspace)
+    editor_store.save("points.yaml", "edited text", None)
+    assert [r.relative for r in editor_store.pending()] == ["points.yaml"]
+    assert editor_store.load("points.yaml").text == "edited text"
+    assert list(recovered_points(workspace)) == ["P1"]             # TEACH's is untouched
+    assert len(list((workspace / ".scara-recovery").glob(f"*{SUFFIX}"))) == 1
