@@ -15,6 +15,7 @@ from typing import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
+from scara_tui.graphics.labels import Label, place_labels
 from scara_tui.graphics.layers import ASCII_FIXED, DOTTED_MASK, RANK
 
 #: Braille dot bits by (row 0-3, column 0-1) inside a cell (Unicode U+2800 block).
@@ -103,17 +104,6 @@ def _ascii_codes(counts: NDArray[np.int64]) -> NDArray[np.uint32]:
     np.copyto(codes, special, where=special > 0)
     codes[present == 0] = np.where(counts[present == 0, 4] > 0, ord("."), SPACE)
     return codes
-
-
-@dataclass(frozen=True)
-class Label:
-    """Text placed on the frame at a dot position (``x``, ``y`` in dots), ``offset`` cells right."""
-
-    x: float
-    y: float
-    text: str
-    layer: int
-    offset: int = 1
 
 
 @dataclass
@@ -326,7 +316,7 @@ def rasterize_braille(screen: NDArray[np.float64], layer: NDArray[np.uint8], col
     if cols <= 0 or rows <= 0 or len(screen) == 0:
         frame = empty_frame(cols, rows)
         if cols > 0 and rows > 0:
-            _place_labels(frame, labels, 2.0, 4.0)
+            place_labels(frame, labels, 2.0, 4.0)
         return frame
     work = work or Workspace()
     screen = np.asarray(screen, dtype=float).reshape(-1, 4)
@@ -349,7 +339,7 @@ def rasterize_braille(screen: NDArray[np.float64], layer: NDArray[np.uint8], col
     codes = BRAILLE_CODES[packed]
     np.copyto(flat_layers, 0, where=packed == 0)
     frame = Frame(codes.reshape(rows, cols), flat_layers.reshape(rows, cols))
-    _place_labels(frame, labels, 2.0, 4.0)
+    place_labels(frame, labels, 2.0, 4.0)
     return frame
 
 
@@ -393,7 +383,7 @@ def rasterize_ascii(screen: NDArray[np.float64], layer: NDArray[np.uint8], cols:
         frame.codes.reshape(ncell)[touched] = _ascii_codes(counts[touched])
         for fixed_layer, char in ASCII_FIXED.items():
             frame.codes.reshape(ncell)[flat_layers == fixed_layer] = ord(char)
-    _place_labels(frame, labels, 1.0, 1.0)
+    place_labels(frame, labels, 1.0, 1.0)
     return frame
 
 
@@ -440,21 +430,6 @@ def _dot_layers(layer: NDArray[np.uint8], segment: NDArray[np.int32], work: Work
     out = work.get("dot_layers", segment.size, np.uint8)
     np.take(layer, segment, out=out, mode="clip")
     return out
-
-
-def _place_labels(frame: Frame, labels: Sequence[Label], dots_x: float, dots_y: float) -> None:
-    for label in labels:
-        if not (math.isfinite(label.x) and math.isfinite(label.y)):
-            continue
-        row = int(math.floor(label.y / dots_y))
-        col = int(math.floor(label.x / dots_x)) + label.offset
-        if not 0 <= row < frame.rows:
-            continue
-        for i, char in enumerate(label.text):
-            c = col + i
-            if 0 <= c < frame.cols:
-                frame.codes[row, c] = ord(char)
-                frame.layers[row, c] = label.layer
 
 
 def changed_spans(old: Frame | None, new: Frame) -> list[tuple[int, int, int]]:

@@ -173,14 +173,14 @@ def test_ascii_line_is_continuous_cell_by_cell():
 
 
 # ------------------------------------------------------------------ labels and diffs
-def test_labels_are_placed_right_of_their_point_and_cut_at_the_edge():
+def test_labels_are_placed_right_of_their_point_or_moved_inside_the_edge():
     labels = [Label(4.5, 5.0, "P1", Layer.VIA), Label(17.0, 0.0, "LONGNAME", Layer.VIA),
               Label(-3.0, 9.0, "ABCD", Layer.VIA), Label(3.0, 12.5, "BELOW", Layer.VIA)]
     frame = rasterize_braille(np.empty((0, 4)), np.empty(0, np.uint8), 10, 3, labels)
     lines = frame.lines()
     assert lines[1][3:5] == "P1" and frame.layers[1, 3] == Layer.VIA
-    assert lines[0][9] == "L" and lines[0][:9].strip() == ""
-    assert lines[2][:3] == "BCD"          # cut at the left edge too
+    assert lines[0][:8] == "LONGNAME"     # no room right of its point: left of it, whole (tests/graphics/test_labels.py)
+    assert "BCD" not in frame.text()      # its point is off the frame
     assert "BELOW" not in frame.text() and all(len(s) == 10 for s in lines)
 
 
