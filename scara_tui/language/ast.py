@@ -123,11 +123,16 @@ class Go(Statement):
 
 
 @dataclass(frozen=True)
+class Auto(Node):
+    """``AUTO`` where a LIMZ height is expected: the planner chooses the lowest one that clears."""
+
+
+@dataclass(frozen=True)
 class Jump(Statement):
-    """``JUMP p [LIMZ z]``: up to the clearance height, across, down."""
+    """``JUMP p [LIMZ z | LIMZ AUTO]``: up to the clearance height, across, down."""
 
     target: Expr
-    limz: Expr | None
+    limz: Expr | Auto | None
 
 
 @dataclass(frozen=True)
@@ -137,10 +142,10 @@ class Home(Statement):
 
 @dataclass(frozen=True)
 class Setting(Statement):
-    """``SPEED``, ``ACCEL`` (percent), ``SPEEDS`` (mm/s), ``ACCELS`` (mm/s²), ``LIMZ`` (mm)."""
+    """``SPEED``, ``ACCEL`` (percent), ``SPEEDS`` (mm/s), ``ACCELS`` (mm/s²), ``LIMZ`` (mm or AUTO)."""
 
     setting: str
-    value: Expr
+    value: Expr | Auto
 
 
 @dataclass(frozen=True)

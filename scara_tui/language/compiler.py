@@ -3,7 +3,8 @@
 :func:`compile_program` walks the syntax tree statement by statement (a ``do_<Statement>``
 method each), evaluating expressions against the :class:`~scara_tui.language.state.ProgramState`
 it changes, and calls the engine's planners for every motion: MOVE (straight lines, blended
-under CP ON), GO and HOME (joint moves), JUMP (arches) and DELAY (dwells). Each planning error
+under CP ON), GO and HOME (joint moves), JUMP (arches, at a fixed LIMZ or the one LIMZ AUTO
+chooses: :mod:`scara_tui.language.jumps`) and DELAY (dwells). Each planning error
 becomes a diagnostic at the statement's line, with a hint from :mod:`scara_tui.language.hints`.
 """
 
@@ -20,9 +21,10 @@ from numpy.typing import NDArray
 
 from scara_tui.core.errors import ScaraError
 from scara_tui.core.paths import PathOutside, resolve_inside
+from scara_tui.engine.collision import CollisionWorld
 from scara_tui.engine.errors import PlanningError, UnreachableError
 from scara_tui.engine.robot import Robot
-from scara_tui.engine.trajectory import Trajectory, concatenate, dwell, joint_move, jump_move, linear_path
+from scara_tui.engine.trajectory import Trajectory, concatenate, dwell, joint_move, linear_path
 from scara_tui.language import ast
 from scara_tui.language.diagnostics import Diagnostic, Failure, ProgramError
 from scara_tui.language.expressions import (
@@ -35,8 +37,9 @@ from scara_tui.language.expressions import (
     point,
 )
 from scara_tui.language.hints import planning_hint, unreachable_hint
+from scara_tui.language.jumps import plan_jump
 from scara_tui.language.limits import OPTION_OF, Limits
-from scara_tui.language.plan import DisplayMarker, LogEntry, MotionTarget, PayloadChange, Plan
+from scara_tui.language.plan import AutoLimz, DisplayMarker, LogEntry, MotionTarget, PayloadChange, Plan
 from scara_tui.language.points import (  # noqa: F401 - MAX_ROLL_DEG: the bounds a points file has
     MAX_COORDINATE_MM,
     MAX_ROLL_DEG,
@@ -59,7 +62,7 @@ _SETTING_FIELDS = {"SPEED": "speed_pct", "ACCEL": "accel_pct", "SPEEDS": "speeds
 
 
 def compile_program(program: ast.Program, state: ProgramState, *, robot: Robot, limits: Limits,
-                    folder: Path | None) -> Plan:
+                    folder: Path | None, world: CollisionWorld | None = None) -> Plan:
     """Execute ``program`` from ``state`` into a plan; ``state`` ends as the program leaves it.
 
     Parameters
@@ -73,13 +76,15 @@ def compile_program(program: ast.Program, state: ProgramState, *, robot: Robot, 
         Runaway bounds.
     folder : Path or None
         The program's folder (resolved): POINTS files are read from it, never outside it.
+    world : CollisionWorld, optional
+        The robot in its workcell, for LIMZ AUTO (default: the robot alone, no cell).
 
     Raises
     ------
     ProgramError
         The first planning or run-time error, at its statement.
     """
-    run = Compilation(program, state, robot=robot, limits=limits, folder=folder)
+    run = Compilation(program, state, robot=robot, limits=limits, folder=folder, world=world)
     try:
         with np.errstate(all="ignore"):
             run.block(program.statements)
@@ -104,8 +109,9 @@ class Compilation:
     """One execution of a program's statements into trajectory pieces (see :func:`compile_program`)."""
 
     def __init__(self, program: ast.Program, state: ProgramState, *, robot: Robot, limits: Limits,
-                 folder: Path | None) -> None:
+                 folder: Path | None, world: CollisionWorld | None = None) -> None:
         self.robot = robot
+        self.world = world
         self.limits = limits
         self.folder = folder
         self.program = program
@@ -143,6 +149,12 @@ class Compilation:
                     tuple(self.warnings), self.statements, self.motions, tuple(self.targets))
 
     # ---------------------------------------------------------- utilities
+    def collision_world(self) -> CollisionWorld:
+        """The robot in its cell (built for the robot alone when none was given)."""
+        if self.world is None:
+            self.world = CollisionWorld(self.robot, None)
+        return self.world
+
     def fail(self, node: ast.Node, message: str, hint: str | None = None, length: int = 1) -> Failure:
         return Failure(Diagnostic(self.file, node.line, node.column, message, hint, length=length))
 
@@ -195,9 +207,10 @@ class Compilation:
             raise self.fail(node, f"the program plans more than {self.limits.max_moves} motions",
                             _raise_bound("max_moves"))
 
-    def add_target(self, st: ast.Statement, node: ast.Expr | None, target: Point) -> None:
+    def add_target(self, st: ast.Statement, node: ast.Expr | None, target: Point, limz_mm: float | None = None,
+                   auto_limz: AutoLimz | None = None) -> None:
         name = node.name if isinstance(node, ast.Name) else None
-        self.targets.append(MotionTarget(st.line, name, target))
+        self.targets.append(MotionTarget(st.line, name, target, limz_mm, auto_limz))
 
     def add_piece(self, node: ast.Node, piece: Trajectory) -> None:
         self.pieces.append(piece)
@@ -305,28 +318,7 @@ class Compilation:
         self.joint_motion(st, "GO", q_goal)
 
     def do_Jump(self, st: ast.Jump) -> None:
-        self.flush(st)
-        target = self.pt(st.target, "the JUMP target")
-        limz = self.num(st.limz, "LIMZ") if st.limz is not None else self.state.limz(self.robot)
-        self.count_motion(st)
-        hand = target.hand or self.hand()
-        self.ik(st, "JUMP", target, hand)
-        here = self.here()
-        top = self.robot.z_range[1] * 1000.0
-        if limz > top + 1e-6:
-            raise self.fail(st.limz or st, f"LIMZ {format_number(limz)} mm is above the top of the quill's "
-                                           f"stroke ({format_number(top)} mm)",
-                            f"use LIMZ {format_number(top)} or lower")
-        highest = max(here.z, target.z)
-        if limz < highest - 1e-6:
-            which = "the start" if here.z >= target.z else "the target"
-            raise self.fail(st.limz or st, f"LIMZ {format_number(limz)} mm is below {which} "
-                                           f"(z = {format_number(highest)} mm); JUMP rises to LIMZ first",
-                            f"raise LIMZ to at least {format_number(highest)} or use GO")
-        self.add_target(st, st.target, target.with_hand(hand))  # type: ignore[arg-type]
-        self.add_piece(st, self.planning(st, "JUMP", lambda: jump_move(
-            self.robot, self.state.q, target.pose_si(), hand=hand, clearance_z=limz / 1000.0,
-            label=st.line, **self.fractions())))
+        plan_jump(self, st)
 
     def do_Home(self, st: ast.Home) -> None:
         self.flush(st)
@@ -345,6 +337,9 @@ class Compilation:
         return {"speed_fraction": self.state.speed_pct / 100.0, "accel_fraction": self.state.accel_pct / 100.0}
 
     def do_Setting(self, st: ast.Setting) -> None:
+        if isinstance(st.value, ast.Auto):  # LIMZ AUTO: later JUMPs choose their height
+            self.state.limz_auto = True
+            return
         value = self.num(st.value, st.setting)
         if st.setting in ("SPEED", "ACCEL"):
             if not 0.0 < value <= 100.0:
@@ -358,6 +353,7 @@ class Compilation:
                                           f"{unit}, got {format_number(value)}")
             self.flush(st)
         else:
+            self.state.limz_auto = False
             lo, hi = (v * 1000.0 for v in self.robot.z_range)
             if not lo - 1e-6 <= value <= hi + 1e-6:
                 raise self.fail(st.value, f"LIMZ {format_number(value)} mm is outside the quill's stroke "

@@ -26,7 +26,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from scara_tui.core.errors import ScaraError
+from scara_tui.engine.collision import CollisionWorld
 from scara_tui.engine.robot import Robot
+from scara_tui.engine.workcell import Workcell
 from scara_tui.language import ast
 from scara_tui.language.compiler import compile_program
 from scara_tui.language.limits import Limits
@@ -54,15 +56,20 @@ class Interpreter:
         The robot's current joints (default: its home configuration).
     limits : Limits, optional
         Runaway bounds.
+    workcell : Workcell, optional
+        The cell the robot works in: ``LIMZ AUTO`` clears its bodies (default: none, so only
+        the robot's own bodies count). :attr:`workcell` may be set later.
     """
 
     def __init__(self, robot: Robot, *, folder: str | os.PathLike[str] | None = None,
                  points: Mapping[str, Point] | None = None, points_source: str | None = None,
                  q: Sequence[float] | NDArray[np.float64] | None = None,
-                 limits: Limits = Limits()) -> None:
+                 limits: Limits = Limits(), workcell: Workcell | None = None) -> None:
         self.robot = robot
         self.folder = Path(folder).resolve() if folder is not None else None
         self.limits = limits
+        self.workcell = workcell
+        self._world: tuple[Robot, Workcell | None, CollisionWorld] | None = None
         self._given_points = dict(points) if points is not None else None
         self._given_source = points_source
         start_q = robot.home() if q is None else np.asarray(q, dtype=float).copy()
@@ -92,6 +99,12 @@ class Interpreter:
     def settings(self) -> dict[str, object]:
         """The motion settings in the language's units (for a status line)."""
         return self._state.settings(self.robot)
+
+    def collision_world(self) -> CollisionWorld:
+        """The robot in :attr:`workcell` (built again when either was replaced)."""
+        if self._world is None or self._world[0] is not self.robot or self._world[1] is not self.workcell:
+            self._world = (self.robot, self.workcell, CollisionWorld(self.robot, self.workcell))
+        return self._world[2]
 
     def reset(self, q: Sequence[float] | NDArray[np.float64] | None = None) -> None:
         """Forget variables and settings; reload the points; keep (or set) the joints."""
@@ -150,4 +163,5 @@ class Interpreter:
 
     def _compile(self, program: ast.Program, state: ProgramState) -> Plan:
         """Compile ``program`` from ``state``, which ends as the program leaves it."""
-        return compile_program(program, state, robot=self.robot, limits=self.limits, folder=self.folder)
+        return compile_program(program, state, robot=self.robot, limits=self.limits, folder=self.folder,
+                               world=self.collision_world())

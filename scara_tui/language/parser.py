@@ -7,8 +7,8 @@ the next line. It never raises anything but :class:`~scara_tui.language.diagnost
 Grammar (one statement per line; keywords case-insensitive)::
 
     statement  := NAME "=" expr
-                | MOVE expr {"," expr} | GO expr | JUMP expr [LIMZ expr] | HOME
-                | (SPEED | ACCEL | SPEEDS | ACCELS | LIMZ | DELAY) expr
+                | MOVE expr {"," expr} | GO expr | JUMP expr [LIMZ (expr | AUTO)] | HOME
+                | LIMZ (expr | AUTO) | (SPEED | ACCEL | SPEEDS | ACCELS | DELAY) expr
                 | PRINT [item {"," item}] | DISPLAY | PAYLOAD expr ["," expr]
                 | CP (ON | OFF) | POINTS STRING
                 | PALLET expr "," expr "," expr "," expr "," expr "," expr
@@ -93,9 +93,9 @@ class _Parser:
         self.diags = list(diags)
         self.depth = 0
         self.operands = 0
-        # The height of each node built in the current top-level expression, by id (with the
-        # node, which keeps the id its own): how deep evaluating it recurses. Postfixes build their nodes in a loop, so the
-        # parser's own depth does not see them; the height does.
+        # The height of each node built in the current top-level expression, by id (with the node,
+        # which keeps the id its own): how deep evaluating it recurses. Postfixes build their nodes
+        # in a loop, so the parser's own depth does not see them; the height does.
         self.heights: dict[int, tuple[ast.Expr, int]] = {}
 
     # ------------------------------------------------------------ utilities
@@ -122,13 +122,20 @@ class _Parser:
     def is_word(self, word: str) -> bool:
         return self.tok.kind is Kind.NAME and self.tok.upper == word
 
-    def optional_expression(self, introduced: bool) -> ast.Expr | None:
+    def optional_expression(self, introduced: bool, auto: bool = False) -> ast.Expr | ast.Auto | None:
         """An optional clause: when ``introduced`` (the current token is its keyword or comma),
-        skip that token and parse the expression after it; else None."""
+        skip that token and parse the value after it (a :meth:`limz_height` when ``auto``); else None."""
         if not introduced:
             return None
         self.advance()
-        return self.expression()
+        return self.limz_height() if auto else self.expression()
+
+    def limz_height(self) -> ast.Expr | ast.Auto:
+        """A LIMZ height: an expression (mm), or the word AUTO (the planner chooses it)."""
+        if not self.is_word("AUTO"):
+            return self.expression()
+        tok = self.advance()
+        return ast.Auto(tok.line, tok.column)
 
     def expect_op(self, text: str, what: str) -> Token:
         if not self.is_op(text):
@@ -266,11 +273,11 @@ class _Parser:
             return ast.Go(line, col, self.expression())
         if word == "JUMP":
             target = self.expression()
-            return ast.Jump(line, col, target, self.optional_expression(self.is_word("LIMZ")))
+            return ast.Jump(line, col, target, self.optional_expression(self.is_word("LIMZ"), auto=True))
         if word in ("HOME", "DISPLAY"):
             return ast.Home(line, col) if word == "HOME" else ast.Display(line, col)
         if word in ("SPEED", "ACCEL", "SPEEDS", "ACCELS", "LIMZ"):
-            return ast.Setting(line, col, word, self.expression())
+            return ast.Setting(line, col, word, self.limz_height() if word == "LIMZ" else self.expression())
         if word == "DELAY":
             return ast.Delay(line, col, self.expression())
         if word == "PRINT":
@@ -304,14 +311,9 @@ class _Parser:
                 raise self._trailing()
             if not loops:
                 raise self.fail(tok, "NEXT without a FOR", "every NEXT closes a FOR above it")
-            self._close_loop(loops, self._top_ref, name, tok)
+            self._close_loop(loops, self._top, name, tok)
             return None
         raise self.fail(tok, f"'{tok.text}' is not a statement")  # pragma: no cover
-
-    @property
-    def _top_ref(self) -> list[ast.Statement]:
-        # Set by program(); _close_loop appends the finished loop to its parent.
-        return self._top
 
     def _print(self, line: int, col: int) -> ast.Print:
         items: list[ast.Expr] = []

@@ -42,6 +42,37 @@ class DisplayMarker:
 
 
 @dataclass(frozen=True)
+class AutoLimz:
+    """What ``LIMZ AUTO`` chose for one JUMP, and the cycle time it saved.
+
+    Attributes
+    ----------
+    fixed_limz_mm : float
+        The LIMZ the JUMP would otherwise use (mm): the last ``LIMZ z`` statement's, else the top
+        of the quill's stroke.
+    duration, fixed_duration : float
+        Planned time (s) of the JUMP at the chosen height and at ``fixed_limz_mm`` (None when
+        ``fixed_limz_mm`` is below the start or the target, so no fixed JUMP exists).
+    min_clearance_mm : float
+        The chosen arch's smallest clearance to the cell (mm, raw distance, allowed contacts
+        left out); at least the margin of the body at ``bodies``.
+    bodies : (str, str)
+        The robot body and the cell body of that clearance.
+    """
+
+    fixed_limz_mm: float
+    duration: float
+    fixed_duration: float | None
+    min_clearance_mm: float
+    bodies: tuple[str, str]
+
+    @property
+    def saving(self) -> float:
+        """Planned time (s) saved against the fixed LIMZ (0 when there is none to compare)."""
+        return 0.0 if self.fixed_duration is None else self.fixed_duration - self.duration
+
+
+@dataclass(frozen=True)
 class MotionTarget:
     """Where a motion statement sends the tool: a MOVE via point, a GO, JUMP or HOME target.
 
@@ -53,11 +84,18 @@ class MotionTarget:
         The point's name when the target was written as one (``GO P1``), else None.
     position : Point
         The target (mm, degrees, hand).
+    limz_mm : float or None
+        A JUMP's gate height (mm): its ``LIMZ z``, the current LIMZ, or what ``LIMZ AUTO``
+        chose; None for the other motions.
+    auto_limz : AutoLimz or None
+        How ``LIMZ AUTO`` chose ``limz_mm`` (None for a fixed LIMZ).
     """
 
     line: int
     name: str | None
     position: Point
+    limz_mm: float | None = None
+    auto_limz: AutoLimz | None = None
 
 
 @dataclass(frozen=True)
@@ -132,6 +170,11 @@ class Plan:
     def payload_schedule(self) -> tuple[tuple[float, float, float], ...]:
         """(t s, mass kg, izz kg·m²) for :func:`scara_tui.engine.simulate`."""
         return tuple((c.time, c.mass, c.izz) for c in self.payload_changes)
+
+    @property
+    def limz_saving(self) -> float:
+        """Planned time (s) the AUTO JUMPs saved against their fixed LIMZ, in all."""
+        return sum(t.auto_limz.saving for t in self.targets if t.auto_limz is not None)
 
     def line_at(self, time: float) -> int | None:
         """The source line whose motion is under way at ``time`` (s), or None."""

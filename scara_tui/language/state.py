@@ -51,7 +51,10 @@ class ProgramState:
     speeds_mm_s, accels_mm_s2 : float
         SPEEDS (mm/s) and ACCELS (mm/s²) of straight lines.
     limz_mm : float or None
-        LIMZ (mm); None for the top of the quill's stroke.
+        LIMZ (mm); None for the top of the quill's stroke. ``LIMZ AUTO`` keeps it: it is the
+        fixed height an AUTO JUMP's saving is measured against.
+    limz_auto : bool
+        ``LIMZ AUTO``: every JUMP without its own LIMZ chooses its height.
     cp : bool
         CP ON.
     payload : (float, float)
@@ -69,6 +72,7 @@ class ProgramState:
     speeds_mm_s: float = DEFAULT_SPEEDS_MM_S
     accels_mm_s2: float = DEFAULT_ACCELS_MM_S2
     limz_mm: float | None = None
+    limz_auto: bool = False
     cp: bool = False
     payload: tuple[float, float] = (0.0, 0.0)
     pallets: dict[int, Pallet] = field(default_factory=dict)
@@ -136,7 +140,7 @@ class ProgramState:
     def settings(self, robot: Robot) -> dict[str, object]:
         """The motion settings in the language's units, by statement name."""
         return {"SPEED": self.speed_pct, "ACCEL": self.accel_pct, "SPEEDS": self.speeds_mm_s,
-                "ACCELS": self.accels_mm_s2, "LIMZ": self.limz(robot), "CP": self.cp,
+                "ACCELS": self.accels_mm_s2, "LIMZ": "AUTO" if self.limz_auto else self.limz(robot), "CP": self.cp,
                 "PAYLOAD": self.payload}
 
 

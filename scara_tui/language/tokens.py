@@ -47,7 +47,7 @@ STATEMENTS = (
 )
 
 #: Other reserved words (cannot name a variable or a point).
-RESERVED = frozenset(STATEMENTS) | {"HERE", "TO", "STEP", "MOD", "ON", "OFF"}
+RESERVED = frozenset(STATEMENTS) | {"HERE", "TO", "STEP", "MOD", "ON", "OFF", "AUTO"}
 
 #: Functions: name -> (minimum, maximum) number of arguments. Recognised only before "(",
 #: so a variable may still be called X or MAX.
