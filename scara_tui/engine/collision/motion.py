@@ -1,0 +1,360 @@
+"""The continuous check of motions: adaptive sampling with a guarantee, contacts, clearances.
+
+Between two samples a and b (Δt apart) of one motion, every checked pair's signed distance
+changes at most at V, a bound on the speed of every point of every robot body
+(:meth:`DistanceWorld.speed_bound`). So with safety values s_a, s_b
+(:func:`~scara_tui.engine.collision.kernel.evaluate`) no pair can touch inside (a, b) when
+s_a + s_b ≥ V·Δt, and any contact there is shallower than (V·Δt − s_a − s_b) / 2. The check
+splits intervals in half until
+
+* that bound is below :data:`DEPTH_TOLERANCE` (0.1 mm): no contact deeper is missed, so an
+  obstacle of any thickness above twice that (a 2 mm plate) is found at any speed;
+* the smallest clearance over the interval, at least (d_a + d_b − V·Δt) / 2, is within
+  :data:`CLEARANCE_TOLERANCE` (0.5 mm) or :data:`RELATIVE_TOLERANCE` (5 %) of it, whichever is
+  larger, of the motion's smallest sampled clearance: the reported minimum is the true one to
+  that tolerance;
+* at a contact's start, the interval is shorter than 2 · :data:`DEPTH_TOLERANCE` / V (its first
+  instant), and inside a contact short enough for its depth to be found within 10 %.
+
+All motions of a plan are refined together, one vectorised kernel call per halving.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from scara_tui.engine.collision.distances import DistanceWorld
+from scara_tui.engine.trajectory.base import Trajectory
+
+#: No contact deeper than this (m) can fall between samples.
+DEPTH_TOLERANCE = 1e-4
+#: The reported smallest clearance of a motion is within this (m) of the true one.
+CLEARANCE_TOLERANCE = 5e-4
+#: ... or this share of it, when larger.
+RELATIVE_TOLERANCE = 0.05
+#: Inside a contact, samples are refined until the bodies move less than this (m) or half the
+#: depth between them, and the deepest is then refined locally.
+CONTACT_RESOLUTION = 1e-3
+#: First sampling step (s) of every motion, refined from there.
+FIRST_STEP = 0.2
+#: Share of the joints' speed limits a plan may exceed (the planner's own tolerance is far below).
+SPEED_SLACK = 0.01
+_MAX_HALVINGS = 60
+_SHORTEST = 1e-9
+
+Sampler = Callable[[NDArray[np.float64]], NDArray[np.float64]]
+
+
+@dataclass(frozen=True)
+class MotionSpan:
+    """One motion of a trajectory to check: its program line, times, payload and allowed contacts.
+
+    ``allowed_start`` / ``allowed_end``: the cell objects the motion's start / end point lies on
+    or in (:meth:`DistanceWorld.objects_at`), which the tool and payload may touch over their
+    footprints.
+    """
+
+    line: int
+    t0: float
+    t1: float
+    carrying: bool = False
+    allowed_start: frozenset[str] = frozenset()
+    allowed_end: frozenset[str] = frozenset()
+
+
+@dataclass(frozen=True)
+class Contact:
+    """A body inside another during a motion.
+
+    Attributes
+    ----------
+    line : int
+    time : float
+        First instant (s) of the contact (within 2 · depth tolerance / V).
+    bodies : tuple (robot body, cell body or robot body)
+    depth : float
+        The deepest penetration (m, > 0) along the contact.
+    q : ndarray (4,)
+        Joints at the deepest.
+    """
+
+    line: int
+    time: float
+    bodies: tuple[str, str]
+    depth: float
+    q: NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class MotionCheck:
+    """The check of one motion.
+
+    Attributes
+    ----------
+    line : int
+    t0, t1 : float
+        The motion's times (s).
+    min_clearance : float
+        The smallest signed distance (m) over the motion (< 0: the deepest contact); +inf when
+        nothing was checked.
+    bodies : tuple (robot body, cell body or robot body)
+        The pair at the minimum (("", "") when nothing was checked).
+    time : float
+        When (s) the minimum occurs.
+    q : ndarray (4,)
+        Joints at the minimum.
+    contacts : tuple of Contact
+    times, clearances : ndarray (K,)
+        The samples taken (s) and their smallest clearance (m), in time order (for plots).
+    """
+
+    line: int
+    t0: float
+    t1: float
+    min_clearance: float
+    bodies: tuple[str, str]
+    time: float
+    q: NDArray[np.float64]
+    contacts: tuple[Contact, ...]
+    times: NDArray[np.float64]
+    clearances: NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class PathCheck:
+    """The check of every motion of a path.
+
+    Attributes
+    ----------
+    motions : tuple of MotionCheck
+    contacts : tuple of Contact
+        Every motion's contacts, in time order.
+    min_clearance : float
+        The smallest over the motions (m; +inf for none).
+    """
+
+    motions: tuple[MotionCheck, ...]
+    contacts: tuple[Contact, ...]
+    min_clearance: float
+    margin_of: Callable[[str], float] | None = field(default=None, compare=False, repr=False)
+
+    def warnings(self, margin_of: Callable[[str], float]) -> tuple[MotionCheck, ...]:
+        """The motions whose smallest clearance d is in [0, margin), the margin (m) being
+        ``margin_of(name of the cell body at the minimum)``."""
+        return tuple(m for m in self.motions
+                     if m.bodies[1] and 0.0 <= m.min_clearance < margin_of(m.bodies[1]))
+
+    def below_margin(self) -> tuple[MotionCheck, ...]:
+        """:meth:`warnings` with the world's margins (:meth:`DistanceWorld.margin_for`)."""
+        return self.warnings(self.margin_of or (lambda name: 0.0))
+
+
+def check_motion(world: DistanceWorld, sample: Sampler, t0: float, t1: float, *, line: int,
+                 carrying: bool = False, allowed_start: frozenset[str] = frozenset(),
+                 allowed_end: frozenset[str] = frozenset(), qd_bound: ArrayLike | None = None) -> MotionCheck:
+    """Check one motion continuously (see the module docstring for the guarantee).
+
+    Parameters
+    ----------
+    sample : callable
+        ``sample(t)`` with t (M,) (s) gives the joints (M, 4) at those times.
+    t0, t1 : float
+        The motion's start and end (s).
+    qd_bound : array_like (4,), optional
+        A bound on |q̇| over the motion (rad/s, m/s); default the robot's limits plus
+        :data:`SPEED_SLACK`.
+    """
+    span = MotionSpan(line, t0, t1, carrying, frozenset(allowed_start), frozenset(allowed_end))
+    qd = world.robot.qd_max * (1.0 + SPEED_SLACK) if qd_bound is None else np.abs(np.asarray(qd_bound, float))
+    return _check(world, sample, [span], np.atleast_2d(qd)).motions[0]
+
+
+def check_trajectory(world: DistanceWorld, trajectory: Trajectory, spans: Sequence[MotionSpan]) -> PathCheck:
+    """Check the motions ``spans`` of a planned trajectory.
+
+    The speed bound between two samples a and b comes from the plan's joint rates there:
+    |q̇| ≤ max(|q̇_a|, |q̇_b|) + q̈_max · Δt / 2 (the planner keeps |q̈| within the acceleration
+    limits, here with :data:`SPEED_SLACK`), never above the speed limits (with the same slack).
+    """
+    def rates(t: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        joints = trajectory.sample_joints(t)
+        return joints.q, joints.qd
+
+    robot = world.robot
+    qd_max = np.broadcast_to(robot.qd_max * (1.0 + SPEED_SLACK), (len(spans), 4))
+    return _check(world, lambda t: rates(t)[0], spans, qd_max, rates=rates,
+                  accel=robot.qdd_max * (1.0 + SPEED_SLACK))
+
+
+def check_sampled(world: DistanceWorld, times: ArrayLike, q: ArrayLike, spans: Sequence[MotionSpan]) -> PathCheck:
+    """Check a sampled path (a simulation's), joined by straight lines in joint space.
+
+    Parameters
+    ----------
+    times : array_like (N,)
+        Increasing sample times (s).
+    q : array_like (N, 4)
+        Joints at those times.
+    spans : sequence of MotionSpan
+
+    The speed bound of each motion is exact for the joined path: its largest |Δq / Δt|.
+    """
+    t = np.asarray(times, dtype=float).ravel()
+    qs = np.asarray(q, dtype=float).reshape(-1, 4)
+    rate = np.abs(np.diff(qs, axis=0)) / np.maximum(np.diff(t), 1e-300)[:, None]
+    qd_bound = np.zeros((len(spans), 4))
+    for i, s in enumerate(spans):
+        lo = max(int(np.searchsorted(t, s.t0, "right")) - 1, 0)
+        hi = min(int(np.searchsorted(t, s.t1, "left")), len(rate))
+        if hi > lo:
+            qd_bound[i] = rate[lo:hi].max(axis=0)
+
+    def sample(tt: NDArray[np.float64]) -> NDArray[np.float64]:
+        return np.column_stack([np.interp(tt, t, qs[:, j]) for j in range(4)])
+
+    return _check(world, sample, spans, qd_bound)
+
+
+# ------------------------------------------------------------------ the refinement
+def _step(span: MotionSpan) -> float:
+    duration = max(span.t1 - span.t0, 0.0)
+    return duration / max(int(np.ceil(duration / FIRST_STEP)), 1)
+
+
+def _grid(spans: Sequence[MotionSpan]) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    counts = np.array([max(int(np.ceil(max(s.t1 - s.t0, 0.0) / FIRST_STEP)), 1) + 1 for s in spans], dtype=np.int64)
+    motion = np.repeat(np.arange(len(spans), dtype=np.int64), counts)
+    if not len(motion):
+        return np.zeros(0), motion
+    first = np.repeat(np.cumsum(counts) - counts, counts)
+    k = np.arange(len(motion)) - first
+    t0 = np.array([s.t0 for s in spans])
+    t1 = np.array([max(s.t1, s.t0) for s in spans])
+    frac = k / (counts[motion] - 1)
+    return t0[motion] + frac * (t1 - t0)[motion], motion
+
+
+class _Samples:
+    """The growing sample store of a check: time, motion, joints (and rates), the kernel's outputs."""
+
+    def __init__(self, world: DistanceWorld, carrying: NDArray[np.bool_], allowed: NDArray[np.bool_]) -> None:
+        self.world, self.carrying, self.allowed = world, carrying, allowed
+        self.parts: list[tuple[NDArray, ...]] = []
+        self.size = 0
+
+    def add(self, t: NDArray[np.float64], motion: NDArray[np.int64], q: NDArray[np.float64],
+            qd: NDArray[np.float64]) -> NDArray[np.int64]:
+        q = np.ascontiguousarray(q, dtype=float).reshape(-1, 4)
+        d, rb, cb, s = self.world.evaluate(q, motion, self.carrying, self.allowed)
+        self.parts.append((t, motion, q, d, rb, cb, s, np.abs(qd).reshape(-1, 4)))
+        index = np.arange(self.size, self.size + len(t), dtype=np.int64)
+        self.size += len(t)
+        return index
+
+    def arrays(self) -> tuple[NDArray, ...]:
+        """(t, motion, q, d, robot body, cell body, s, |q̇|) of every sample, in the order added."""
+        columns = tuple(np.concatenate(column) for column in zip(*self.parts))
+        self.parts = [columns]
+        return columns
+
+
+def _check(world: DistanceWorld, sample: Sampler, spans: Sequence[MotionSpan], qd_bound: NDArray[np.float64], *,
+           rates: Callable[[NDArray[np.float64]], tuple[NDArray[np.float64], NDArray[np.float64]]] | None = None,
+           accel: NDArray[np.float64] | None = None) -> PathCheck:
+    """Refine every motion's samples together (the module docstring's rules).
+
+    ``qd_bound`` (M, 4) bounds |q̇| per motion; with ``rates`` (t -> (q, q̇)) and ``accel`` (4,)
+    each interval gets the tighter bound max(|q̇_a|, |q̇_b|) + accel · Δt / 2.
+    """
+    n_motions = len(spans)
+    carrying = np.array([s.carrying for s in spans], dtype=np.bool_)
+    allowed = np.zeros((n_motions, len(world.cell_body_names)), dtype=np.bool_)
+    for i, s in enumerate(spans):
+        allowed[i] = world.allowed_mask(s.allowed_start | s.allowed_end)
+    levers = world.speed_levers()
+    speed = np.maximum(np.abs(np.asarray(qd_bound, dtype=float)).reshape(-1, 4) @ levers, 1e-12)
+
+    def take(t: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        if not len(t):
+            return np.zeros((0, 4)), np.zeros((0, 4))
+        if rates is not None:
+            return rates(t)
+        return np.asarray(sample(t), dtype=float), np.full((len(t), 4), np.inf)
+
+    store = _Samples(world, carrying, allowed)
+    t, motion = _grid(spans)
+    store.add(t, motion, *take(t))
+    ia = np.flatnonzero(motion[1:] == motion[:-1]).astype(np.int64)
+    ib = ia + 1
+    running = np.full(n_motions, np.inf)
+    np.minimum.at(running, motion, store.parts[0][3])
+    for _ in range(_MAX_HALVINGS):
+        if not len(ia):
+            break
+        tt, mm, _, dd, _, _, ss, rr = store.arrays()
+        m = mm[ia]
+        dt = tt[ib] - tt[ia]
+        v = speed[m]
+        if accel is not None:
+            local = (np.maximum(rr[ia], rr[ib]) + accel * dt[:, None] / 2.0) @ levers
+            v = np.minimum(v, np.maximum(local, 1e-12))
+        da, db, sa, sb = dd[ia], dd[ib], ss[ia], ss[ib]
+        in_a, in_b = da < 0.0, db < 0.0
+        free = ~in_a & ~in_b
+        missed = (v * dt - sa - sb) / 2.0
+        low = (np.minimum(da, 1e300) + np.minimum(db, 1e300) - v * dt) / 2.0
+        tolerance = np.maximum(CLEARANCE_TOLERANCE, RELATIVE_TOLERANCE * running[m])
+        split = free & ((missed > DEPTH_TOLERANCE) | (low < running[m] - tolerance))
+        split |= (in_a ^ in_b) & (v * dt > 2.0 * DEPTH_TOLERANCE)
+        split |= in_a & in_b & (v * dt > np.maximum(CONTACT_RESOLUTION, 0.5 * np.maximum(-da, -db)))
+        split &= dt > _SHORTEST
+        if not split.any():
+            break
+        ia, ib, m = ia[split], ib[split], m[split]
+        mid_t = 0.5 * (tt[ia] + tt[ib])
+        new = store.add(mid_t, m, *take(mid_t))
+        np.minimum.at(running, m, store.parts[-1][3])
+        ia, ib = np.concatenate([ia, new]), np.concatenate([new, ib])
+    return _collect(world, spans, store)
+
+
+def _collect(world: DistanceWorld, spans: Sequence[MotionSpan], store: _Samples) -> PathCheck:
+    t, motion, q, d, rb, cb, _, _ = store.arrays()
+    order = np.lexsort((t, motion))
+    t, motion, q, d, rb, cb = t[order], motion[order], q[order], d[order], rb[order], cb[order]
+    bounds = np.searchsorted(motion, np.arange(len(spans) + 1))
+    checks = []
+    for i, span in enumerate(spans):
+        lo, hi = bounds[i], bounds[i + 1]
+        if hi <= lo:
+            checks.append(MotionCheck(span.line, span.t0, span.t1, np.inf, ("", ""), span.t0, np.zeros(4), (),
+                                      np.zeros(0), np.zeros(0)))
+            continue
+        k = lo + int(np.argmin(d[lo:hi]))
+        contacts = _contacts(world, span, t[lo:hi], q[lo:hi], d[lo:hi]) if d[k] < 0.0 else ()
+        checks.append(MotionCheck(span.line, span.t0, span.t1, float(d[k]), world.body_pair(int(rb[k]), int(cb[k])),
+                                  float(t[k]), q[k].copy(), contacts, t[lo:hi].copy(), d[lo:hi].copy()))
+    contacts = tuple(sorted((c for m in checks for c in m.contacts), key=lambda c: c.time))
+    smallest = min((m.min_clearance for m in checks), default=np.inf)
+    return PathCheck(tuple(checks), contacts, float(smallest), world.margin_for)
+
+
+def _contacts(world: DistanceWorld, span: MotionSpan, t: NDArray, q: NDArray, d: NDArray) -> tuple[Contact, ...]:
+    """Each pair's runs of consecutive samples inside a body, as contacts."""
+    inside = np.flatnonzero(d < 0.0)
+    pairs = world.pair_distances(q[inside], carrying=span.carrying, allowed=span.allowed_start | span.allowed_end)
+    full = np.full((len(t), pairs.shape[1]), np.inf)
+    full[inside] = pairs
+    found = []
+    for column in np.flatnonzero((pairs < 0.0).any(axis=0)):
+        neg = full[:, column] < 0.0
+        edges = np.diff(np.concatenate([[False], neg, [False]]).astype(np.int8))
+        for start, stop in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)):
+            k = start + int(np.argmin(full[start:stop, column]))
+            found.append(Contact(span.line, float(t[start]), world.column_pair(int(column)),
+                                 float(-full[k, column]), q[k].copy()))
+    return tuple(sorted(found, key=lambda c: c.time))
