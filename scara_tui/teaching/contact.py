@@ -30,13 +30,10 @@ if TYPE_CHECKING:
 GRIP_ROLES = ("part",)
 #: A signed distance below minus this (m) is a body inside another.
 INSIDE_TOLERANCE = 1e-5
-#: A jog stops where the clearance falls below minus this (m), so where it stops is never
-#: inside a body by :data:`INSIDE_TOLERANCE`.
-STOP_TOLERANCE = 1e-6
 #: Largest distance (m) any point of the robot's bodies moves between two checked samples.
 PATH_RESOLUTION = 0.0005
-#: Lever arm (m) beyond the reach that bounds how far a body point is from a rotary axis.
-_BODY_LEVER = 0.25
+_COARSE = 64
+_TOUCH_MM = 0.05
 _MAX_SAMPLES = 20000
 _BISECTIONS = 40
 
@@ -62,6 +59,11 @@ class PoseContact:
     other_body: str
 
     @property
+    def near(self) -> bool:
+        """There is a body to be near (False when the world has nothing to check)."""
+        return math.isfinite(self.distance)
+
+    @property
     def inside(self) -> bool:
         """One body is inside the other (beyond :data:`INSIDE_TOLERANCE`)."""
         return self.distance < -INSIDE_TOLERANCE
@@ -73,19 +75,29 @@ class PoseContact:
     def describe(self) -> str:
         """``tool is 52.0 mm inside feeder``, ``tool touches feeder`` or ``link2 is 12.3 mm from base``."""
         mm = self.distance * 1000.0
+        if not self.near:
+            return "nothing near"
         if self.inside:
             return f"{self.robot_body} is {-mm:.1f} mm inside {self.other_body}"
         if self.distance <= INSIDE_TOLERANCE:
             return f"{self.robot_body} touches {self.other_body}"
         return f"{self.robot_body} is {mm:.1f} mm from {self.other_body}"
 
+    def stop_reason(self, started_inside: bool = False) -> str:
+        """Why a motion stopped at this contact (just past the stop): ``tool touches feeder``,
+        ``tool would enter part 2.0 mm`` (a sideways entry), or, for a motion that started
+        inside, ``tool would go deeper into part (2.0 mm inside)``."""
+        depth = -self.distance * 1000.0
+        if started_inside:
+            return f"{self.robot_body} would go deeper into {self.other_body} ({depth:.1f} mm inside)"
+        if depth <= _TOUCH_MM:
+            return f"{self.robot_body} touches {self.other_body}"
+        return f"{self.robot_body} would enter {self.other_body} {depth:.1f} mm"
+
 
 def grip_allowed(world: CollisionWorld) -> frozenset[str]:
     """The cell objects the tool may enter from above in TEACH: those of a role in :data:`GRIP_ROLES`."""
-    cell = getattr(world, "cell", None)
-    objects = getattr(cell, "objects", ()) if cell is not None else ()
-    names = set(world.cell_body_names)
-    return frozenset(o.name for o in objects if o.role in GRIP_ROLES and o.name in names)
+    return frozenset(o.name for o in world.objects if o.role in GRIP_ROLES and not o.keep_out)
 
 
 def pose_contacts(world: CollisionWorld, q: ArrayLike, allowed: frozenset[str] | None = None
@@ -96,7 +108,7 @@ def pose_contacts(world: CollisionWorld, q: ArrayLike, allowed: frozenset[str] |
     """
     qs = np.asarray(q, dtype=float).reshape(-1, 4)
     clearance = world.clearance(qs, allowed=grip_allowed(world) if allowed is None else allowed)
-    return [PoseContact(float(d), *_names(world, int(r), int(c)))
+    return [PoseContact(float(d), *world.body_pair(int(r), int(c)))
             for d, r, c in zip(clearance.distance, clearance.robot_body, clearance.cell_body)]
 
 
@@ -137,7 +149,8 @@ def travel_before_contact(world: CollisionWorld, path: JointPath) -> tuple[float
         start is clear, the robot stops where a body touches another; where the start is
         already inside a body, it may move as long as it goes no deeper (so it can get out).
     contact : PoseContact or None
-        The pair that stopped it, just past the stop (None when the whole path is clear).
+        The pair that stopped it, just past the stop (None when the whole path is clear);
+        :meth:`PoseContact.stop_reason` says it.
 
     Samples are dense enough that no point of any body moves more than
     :data:`PATH_RESOLUTION` between two of them; the stop is then found by bisection.
@@ -148,7 +161,7 @@ def travel_before_contact(world: CollisionWorld, path: JointPath) -> tuple[float
         return world.clearance(np.asarray(path(s), dtype=float).reshape(-1, 4), allowed=allowed)
 
     start = float(clearance(np.zeros(1)).distance[0])
-    floor = min(0.0, start) - STOP_TOLERANCE
+    floor = min(0.0, start)
     count = _sample_count(world, path)
     shares = np.linspace(0.0, 1.0, count + 1)[1:]
     distances = np.asarray(clearance(shares).distance, dtype=float)
@@ -164,22 +177,13 @@ def travel_before_contact(world: CollisionWorld, path: JointPath) -> tuple[float
         else:
             good_share = middle
     found = clearance(np.array([bad_share]))
-    contact = PoseContact(float(found.distance[0]), *_names(world, int(found.robot_body[0]), int(found.cell_body[0])))
+    contact = PoseContact(float(found.distance[0]), *world.body_pair(int(found.robot_body[0]), int(found.cell_body[0])))
     return good_share, contact
 
 
 def _sample_count(world: CollisionWorld, path: JointPath) -> int:
-    """Samples so that no body point moves more than :data:`PATH_RESOLUTION` between two."""
-    robot = world.robot
-    lever = float(robot.reach) + _BODY_LEVER
-    coarse = np.asarray(path(np.linspace(0.0, 1.0, 65)), dtype=float).reshape(-1, 4)
-    step = np.abs(np.diff(coarse, axis=0))
-    # rotary joints move a body point by at most angle x lever; the quill by its stroke
-    moves = (step[:, 0] + step[:, 1] + step[:, 3]) * lever + step[:, 2]
-    return int(min(_MAX_SAMPLES, max(64, math.ceil(64 * float(moves.max(initial=0.0)) / PATH_RESOLUTION))))
-
-
-def _names(world: CollisionWorld, robot_body: int, cell_body: int) -> tuple[str, str]:
-    robot_names = world.robot_body_names
-    other = world.cell_body_names[cell_body] if cell_body >= 0 else robot_names[-1 - cell_body]
-    return robot_names[robot_body], other
+    """Samples so that no body point moves more than :data:`PATH_RESOLUTION` between two: a
+    body point moves at most ``speed_levers · |Δq|`` (see ``CollisionWorld.speed_bound``)."""
+    coarse = np.asarray(path(np.linspace(0.0, 1.0, _COARSE + 1)), dtype=float).reshape(-1, 4)
+    moves = np.abs(np.diff(coarse, axis=0)) @ world.speed_levers()
+    return int(min(_MAX_SAMPLES, max(_COARSE, math.ceil(_COARSE * float(moves.max(initial=0.0)) / PATH_RESOLUTION))))

@@ -19,7 +19,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from scara_tui.core.units import JOINT_NAMES, JOINT_SCALE, JOINT_SUFFIXES
 from scara_tui.engine import Robot, UnreachableError
-from scara_tui.teaching.contact import travel_before_contact
+from scara_tui.teaching.contact import pose_contact, travel_before_contact
 
 if TYPE_CHECKING:
     from scara_tui.engine.collision import CollisionWorld
@@ -178,7 +178,7 @@ def jog_joint(robot: Robot, q: ArrayLike, axis: int, direction: int, step: StepS
     result[axis] = reached
     fraction = abs(reached - start[axis]) / increment if increment > 0 else 0.0
     if world is not None and fraction > 0.0:
-        stopped = _stop_at_contact(world, lambda s: start + np.outer(s, result - start), fraction,
+        stopped = _stop_at_contact(world, lambda s: start + np.outer(s, result - start), fraction, increment,
                                    f"{JOINT_AXES[axis]}{'+' if sign > 0 else '−'}",
                                    lambda share: joint_text(axis, share * increment))
         if stopped is not None:
@@ -229,7 +229,7 @@ def jog_world(robot: Robot, q: ArrayLike, axis: int, direction: int, step: StepS
         return result
     stopped = _stop_at_contact(
         world, lambda s: _path_ik(robot, pose0 + np.outer(s * result.fraction, delta), hand, start)[0],
-        result.fraction, f"{WORLD_AXES[axis]}{'+' if sign > 0 else '−'}",
+        result.fraction, increment, f"{WORLD_AXES[axis]}{'+' if sign > 0 else '−'}",
         lambda share: world_text(axis, share * increment))
     return result if stopped is None else stopped
 
@@ -264,21 +264,21 @@ def _jog_world_to_limit(robot: Robot, start: NDArray[np.float64], axis: int, sig
     return JogResult(q_reached[0], float(good_fraction), f"{name} stopped after {moved}: {reason}")
 
 
-def _stop_at_contact(world: CollisionWorld, path, fraction: float, name: str,  # type: ignore[no-untyped-def]
-                     moved_text) -> JogResult | None:
+def _stop_at_contact(world: CollisionWorld, path, fraction: float, increment: float,  # type: ignore[no-untyped-def]
+                     name: str, moved_text) -> JogResult | None:
     """The jog cut at the first contact along ``path`` (shares 0..1 of the ``fraction`` of the
-    step the limits allow), or None when the path is clear. ``moved_text(share of the step)``
-    says how far it went."""
+    step, ``increment`` SI, that the limits allow), or None when the path is clear.
+    ``moved_text(share of the step)`` says how far it went."""
     travelled, contact = travel_before_contact(world, path)
     if contact is None:
         return None
+    start = np.asarray(path(np.zeros(1)), dtype=float).reshape(4)
+    reason = contact.stop_reason(pose_contact(world, start).inside)
     share = travelled * fraction
+    if share * increment < 1e-7:
+        return JogResult(start, 0.0, f"{name} cannot move: {reason}", contact.bodies)
     reached = np.asarray(path(np.array([travelled])), dtype=float).reshape(4)
-    bodies = contact.describe()
-    if share <= 1e-9:
-        start = np.asarray(path(np.zeros(1)), dtype=float).reshape(4)
-        return JogResult(start, 0.0, f"{name} cannot move: {bodies}", contact.bodies)
-    return JogResult(reached, float(share), f"{name} stopped after {moved_text(share)}: {bodies}", contact.bodies)
+    return JogResult(reached, float(share), f"{name} stopped after {moved_text(share)}: {reason}", contact.bodies)
 
 
 def _path_ik(robot: Robot, poses: NDArray[np.float64], hand: Hand,

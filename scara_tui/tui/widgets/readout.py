@@ -34,6 +34,8 @@ def clearance_text(contact: PoseContact | None, margin: float | None = None) -> 
     cell's ``margin`` (m), ``INSIDE 2.0 mm tool-feeder`` in red when a body is inside another."""
     if contact is None:
         return "clear   no workcell", "dim"
+    if not contact.near:
+        return "clear   nothing near", "dim"
     pair = f"{contact.robot_body}-{contact.other_body}"
     mm = contact.distance * 1000.0
     if contact.inside:
