@@ -105,10 +105,31 @@ def pose_text(pose: ArrayLike) -> str:
     within (-180°, 180°]: how messages name a pose."""
     x, y, z, roll = (float(v) for v in np.asarray(pose, dtype=float)[:4])
     shown = -math.degrees(math.remainder(-roll, 2.0 * math.pi))
-    return f"pose (x={x * MM_PER_M:.1f} mm, y={y * MM_PER_M:.1f} mm, z={z * MM_PER_M:.1f} mm, roll={shown:.1f}°)"
+    return (f"pose (x={fixed(x * MM_PER_M)} mm, y={fixed(y * MM_PER_M)} mm, z={fixed(z * MM_PER_M)} mm, "
+            f"roll={fixed(shown)}°)")
 
 
 def position_text(pose_mm_deg: ArrayLike) -> str:
     """``X 350.0 Y 0.0 Z 200.0 U 0.0`` of a pose in mm and degrees: how readouts show one."""
     x, y, z, u = (float(v) for v in np.asarray(pose_mm_deg, dtype=float)[:4])
-    return f"X {x:.1f} Y {y:.1f} Z {z:.1f} U {u:.1f}"
+    return f"X {fixed(x)} Y {fixed(y)} Z {fixed(z)} U {fixed(u)}"
+
+
+def fixed(value: float, digits: int = 1) -> str:
+    """``value`` with ``digits`` decimals, as every message and readout shows a number: never
+    ``-0.0`` (a value that rounds to zero shows as ``0.0``, whatever its sign)."""
+    text = f"{float(value):.{digits}f}"
+    if text.startswith("-") and not text.strip("-0."):
+        return text[1:]
+    return text
+
+
+def distinct_digits(value: float, *others: float, digits: int = 1, most: int = 9) -> int:
+    """The fewest decimals (at least ``digits``, at most ``most``) at which ``value`` does not
+    read as any of ``others``: ``145.0004`` beside a limit ``145.0`` needs 4, so a message
+    never says "145.0° is outside its limits −145.0..145.0°"."""
+    for n in range(digits, most + 1):
+        shown = fixed(value, n)
+        if all(shown != fixed(other, n) for other in others):
+            return n
+    return most

@@ -21,13 +21,21 @@ class UnreachableError(ScaraError):
         Index (0-3) of the joint at fault for ``"joint_limit"`` and ``"stroke"``.
     index : int or None
         For batched calls, the flat index of the first offending pose.
+    radial_mm : float or None
+        How far (mm) the point must move along its radius to be reachable: > 0 outward (the
+        dead zone), < 0 inward (beyond the reach); None when the radius is not the problem.
+    other_hand : bool or None
+        Whether the other hand reaches the pose (None when not tried).
     """
 
     def __init__(self, message: str, reason: str, joint: int | None = None,
-                 index: int | None = None) -> None:
+                 index: int | None = None, *, radial_mm: float | None = None,
+                 other_hand: bool | None = None) -> None:
         self.reason = reason
         self.joint = joint
         self.index = index
+        self.radial_mm = radial_mm
+        self.other_hand = other_hand
         super().__init__(message)
 
 

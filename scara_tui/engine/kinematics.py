@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from scara_tui.core.units import JOINT_NAMES, JOINT_SCALE, JOINT_SUFFIXES, pose_text
+from scara_tui.core.units import JOINT_NAMES, JOINT_SCALE, JOINT_SUFFIXES, distinct_digits, fixed, pose_text
 from scara_tui.engine.errors import UnreachableError
 
 if TYPE_CHECKING:
@@ -217,29 +217,43 @@ def _unreachable(robot: "Robot", pose: NDArray[np.float64], q: NDArray[np.float6
     where = pose_text(pose)
     r = math.hypot(pose[0], pose[1])
     if code == 1:
-        msg = (f"{where} is beyond the outer reach: radius {r * 1000:.1f} mm > "
-               f"L1 + L2 = {robot.reach * 1000:.1f} mm")
-        return UnreachableError(msg, "outer_reach", None, index)
+        msg = (f"{where} is beyond the outer reach: radius {fixed(r * 1000)} mm > "
+               f"L1 + L2 = {fixed(robot.reach * 1000)} mm")
+        return UnreachableError(msg, "outer_reach", None, index, radial_mm=(robot.reach - r) * 1000)
     if code == 2:
-        msg = (f"{where} is inside the inner dead zone: radius {r * 1000:.1f} mm < "
-               f"|L1 - L2| = {abs(robot.link1 - robot.link2) * 1000:.1f} mm")
-        return UnreachableError(msg, "inner_dead_zone", None, index)
+        return UnreachableError(f"{where} is {_dead_zone_text(robot, r)}", "inner_dead_zone", None, index,
+                                radial_mm=(robot.inner_reach - r) * 1000)
     if code == 3:
         lo, hi = robot.z_range
         msg = (f"{where}: height outside the quill's stroke (z must be within "
-               f"{lo * 1000:.1f} .. {hi * 1000:.1f} mm)")
+               f"{fixed(lo * 1000)} .. {fixed(hi * 1000)} mm)")
         return UnreachableError(msg, "stroke", 2, index)
     lower, upper = robot.q_lower, robot.q_upper
     for j in range(4):
         if q[j] < lower[j] - 1e-9 or q[j] > upper[j] + 1e-9:
             value, lo, hi = (v * JOINT_SCALE[j] for v in (q[j], lower[j], upper[j]))
             unit = JOINT_SUFFIXES[j]
-            msg = (f"{where} needs joint {j + 1} ({JOINT_NAMES[j]}) = {value:.1f}{unit}, outside "
-                   f"its limits {lo:.1f} .. {hi:.1f}{unit} with the {hand} hand")
+            n = distinct_digits(value, lo, hi)
+            msg = (f"{where} needs joint {j + 1} ({JOINT_NAMES[j]}) = {fixed(value, n)}{unit}, outside "
+                   f"its limits {fixed(lo, n)} .. {fixed(hi, n)}{unit} with the {hand} hand")
             if j == 1:
-                msg += " (inside the dead zone that joint 2's limits leave)"
-            return UnreachableError(msg, "joint_limit", j, index)
+                msg += f": it is {_dead_zone_text(robot, r)}"
+                return UnreachableError(msg, "joint_limit", j, index, radial_mm=(robot.inner_reach - r) * 1000,
+                                        other_hand=False)
+            other = "left" if hand == "right" else "right"
+            reaches = int(ik_raw(robot, pose, other, None)[1]) == 0
+            return UnreachableError(msg, "joint_limit", j, index, other_hand=reaches)
     return UnreachableError(f"{where} is unreachable", "joint_limit", None, index)  # pragma: no cover
+
+
+def _dead_zone_text(robot: "Robot", r: float) -> str:
+    """``inside the inner dead zone: radius 120.0 mm < 187.0 mm, the inner reach joint 2's
+    limits (±145.0°) leave``: the real inner radius, not |L1 − L2|."""
+    inner = robot.inner_reach * 1000
+    widest = math.degrees(min(max(abs(robot.q_lower[1]), abs(robot.q_upper[1])), math.pi))
+    n = distinct_digits(r * 1000, inner)
+    return (f"inside the inner dead zone: radius {fixed(r * 1000, n)} mm < {fixed(inner, n)} mm, the inner "
+            f"reach joint 2's limits (±{fixed(widest)}°) leave")
 
 
 def jacobian(robot: "Robot", q: ArrayLike) -> NDArray[np.float64]:

@@ -59,7 +59,8 @@ def test_joint_limits_hint_by_where_the_limit_is_met():
     # at the start of a joint move (the robot's joints are outside joint 1's range)
     assert hint_of("GO XY(350, 0, 200, 0)", q=[3.0, 0.0, 0.1, 0.0]) == PLANNING_HINTS["joint_limit"]
     # a target the inverse kinematics cannot reach has the unreachable hints
-    assert hint_of("GO XY(900, 0, 200, 0)") == UNREACHABLE_HINTS["outer_reach"]
+    # (saying how far: 900 mm against the 600 mm reach)
+    assert hint_of("GO XY(900, 0, 200, 0)") == UNREACHABLE_HINTS["outer_reach"] + " by at least 300 mm"
 
 
 def behind_the_base() -> list[np.ndarray]:

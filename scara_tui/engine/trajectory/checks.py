@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
-from scara_tui.core.units import JOINT_NAMES, pose_text
+from scara_tui.core.units import JOINT_NAMES, distinct_digits, fixed, pose_text
 from scara_tui.engine.errors import PlanningError
 from scara_tui.engine.trajectory.jacobian import solve_jacobian
 
@@ -50,11 +50,16 @@ def describe_pose(pose: NDArray[np.float64]) -> str:
     return pose_text(pose)
 
 
-def describe_joint_value(joint: int, value: float, rate: bool = False, accel: bool = False) -> str:
-    """A joint value (or rate, or acceleration) in mm or degrees with its unit."""
+def describe_joint_value(joint: int, value: float, rate: bool = False, accel: bool = False,
+                         digits: int = 1) -> str:
+    """A joint value (or rate, or acceleration) in mm or degrees with its unit (``digits`` decimals)."""
     unit = ("mm" if joint == 2 else "°") + ("/s²" if accel else "/s" if rate else "")
-    scale = 1000.0 if joint == 2 else math.degrees(1.0)
-    return f"{value * scale:.1f} {unit}" if joint == 2 else f"{value * scale:.1f}{unit}"
+    shown = fixed(value * _joint_scale(joint), digits)
+    return f"{shown} {unit}" if joint == 2 else f"{shown}{unit}"
+
+
+def _joint_scale(joint: int) -> float:
+    return 1000.0 if joint == 2 else math.degrees(1.0)
 
 
 def _joint(j: int) -> str:
@@ -71,9 +76,13 @@ def describe_at(what: str, label: object, time: float, pose: NDArray[np.float64]
 
 
 def _outside_limits(robot: "Robot", j: int, value: float) -> str:
+    """``joint 2 (θ2) = 145.0004° is outside its limits -145.0000° .. 145.0000°``: as many
+    decimals as it takes for the value not to read as a limit."""
     lower, upper = robot.q_lower[j], robot.q_upper[j]
-    return (f"{_joint(j)} = {describe_joint_value(j, value)} is outside its limits "
-            f"{describe_joint_value(j, lower)} .. {describe_joint_value(j, upper)}")
+    scale = _joint_scale(j)
+    n = distinct_digits(value * scale, lower * scale, upper * scale)
+    return (f"{_joint(j)} = {describe_joint_value(j, value, digits=n)} is outside its limits "
+            f"{describe_joint_value(j, lower, digits=n)} .. {describe_joint_value(j, upper, digits=n)}")
 
 
 def _over_accel(qdd: NDArray[np.float64], qdd_max: NDArray[np.float64]) -> NDArray[np.bool_]:
@@ -158,9 +167,10 @@ def check_trajectory(trajectory: "Trajectory", *, what: str, label: object = Non
         code = int(codes[i])
         reason, detail = _WORKSPACE[code]
         if code == 1:
-            detail += f" (radius {math.hypot(*sample.pose[i, :2]) * 1000:.1f} mm > {robot.reach * 1000:.1f} mm)"
+            detail += f" (radius {fixed(math.hypot(*sample.pose[i, :2]) * 1000)} mm > {fixed(robot.reach * 1000)} mm)"
         elif code == 2:
-            detail += f" (radius {math.hypot(*sample.pose[i, :2]) * 1000:.1f} mm)"
+            detail += (f" (radius {fixed(math.hypot(*sample.pose[i, :2]) * 1000)} mm < "
+                       f"{fixed(robot.inner_reach * 1000)} mm, the inner reach)")
         found.append(_Problem(i, 2 if code == 3 else None, reason, detail))
         valid = np.arange(times.size) < i
     else:

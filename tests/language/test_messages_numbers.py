@@ -1,0 +1,119 @@
+"""The numbers in messages: the dead zone's real radius, limits shown with the digits that
+differ, advice that can help, and never -0.0."""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+import pytest
+from hypothesis import assume, given
+from hypothesis import strategies as st
+
+from scara_tui.core.units import distinct_digits, fixed, pose_from_human, pose_text, position_text
+from scara_tui.engine import PlanningError, UnreachableError, load_robot
+from scara_tui.engine.kinematics import inner_radius
+from scara_tui.engine.trajectory import linear_path
+from scara_tui.language.hints import unreachable_hint
+
+ROBOT = load_robot()
+finite = st.floats(-1e6, 1e6, allow_nan=False)
+
+
+@given(value=finite, digits=st.integers(0, 6))
+def test_fixed_never_shows_minus_zero_and_keeps_the_value(value, digits):
+    text = fixed(value, digits)
+    assert not re.fullmatch(r"-0(\.0*)?", text)
+    assert float(text) == pytest.approx(value, abs=0.5 * 10.0 ** -digits + 1e-9 * abs(value))
+
+
+def test_small_negatives_read_as_zero_everywhere_a_pose_is_written():
+    assert fixed(-0.04) == "0.0" and fixed(-0.0) == "0.0" and fixed(-0.06) == "-0.1"
+    assert "-0.0" not in pose_text([-1e-7, -0.0, -4e-5, -1e-9])
+    assert position_text([-0.01, -0.0, 200, -0.04]) == "X 0.0 Y 0.0 Z 200.0 U 0.0"
+
+
+@given(value=finite, other=finite)
+def test_distinct_digits_is_the_shortest_precision_that_tells_them_apart(value, other):
+    assume(abs(value - other) > 1e-6 * max(1.0, abs(value)))
+    n = distinct_digits(value, other)
+    assert fixed(value, n) != fixed(other, n) or n == 9
+    if n > 1:
+        assert fixed(value, n - 1) == fixed(other, n - 1)
+
+
+def _ik_error(x_mm: float, y_mm: float, hand: str = "right", robot=ROBOT) -> UnreachableError:
+    with pytest.raises(UnreachableError) as caught:
+        robot.ik(pose_from_human(np.array([x_mm, y_mm, 200.0, 0.0])), hand)
+    return caught.value
+
+
+def _numbers(text: str) -> list[float]:
+    return [float(v) for v in re.findall(r"-?\d+\.\d+", text)]
+
+
+@pytest.mark.parametrize("radius", [20.0, 40.0, 120.0, 180.0])
+def test_the_dead_zone_message_cites_the_inner_reach_joint_2_leaves(radius):
+    inner = inner_radius(ROBOT.link1, ROBOT.link2, ROBOT.q_lower[1], ROBOT.q_upper[1]) * 1000
+    assert inner > abs(ROBOT.link1 - ROBOT.link2) * 1000 + 100       # the real limit, far above |L1 - L2|
+    error = _ik_error(radius, 0.0)
+    assert "|L1 - L2|" not in str(error)
+    assert f"{inner:.1f} mm" in str(error) and "dead zone" in str(error)
+    assert error.radial_mm == pytest.approx(inner - radius)
+    hint = unreachable_hint(error)
+    assert "other hand" not in hint and "roll" not in hint.replace("nor roll", "")
+    assert "away from the base axis" in hint
+    moved = float(re.search(r"by at least ([\d.]+) mm", hint).group(1))
+    assert moved >= inner - radius
+    ROBOT.ik(pose_from_human(np.array([radius + moved + 1e-6, 0.0, 200.0, 0.0])), "right")   # and it helps
+
+
+def test_beyond_the_reach_the_hint_says_how_far_inward():
+    error = _ik_error(ROBOT.reach * 1000 + 25.0, 0.0)
+    hint = unreachable_hint(error)
+    assert "closer to the base axis by at least 25" in hint and "hand" not in hint
+
+
+def test_joint_1_behind_the_base_advises_the_other_hand_only_where_it_reaches():
+    error = _ik_error(-350.0, -10.0, "right")
+    assert error.joint == 0 and error.other_hand is True
+    assert "other hand" in unreachable_hint(error) and "roll cannot help" in unreachable_hint(error)
+    ROBOT.ik(pose_from_human(np.array([-350.0, -10.0, 200.0, 0.0])), "left")
+    # straight behind the base neither hand reaches it
+    behind = [(x, y) for x in range(-580, -200, 20) for y in range(-60, 61, 20)]
+    for x, y in behind:
+        try:
+            ROBOT.ik(pose_from_human(np.array([x, y, 200.0, 0.0])), "right")
+        except UnreachableError as exc:
+            if exc.joint == 0 and exc.other_hand is False:
+                assert "other hand" not in unreachable_hint(exc).replace("neither hand", "")
+                for hand in ("right", "left"):
+                    with pytest.raises(UnreachableError):
+                        ROBOT.ik(pose_from_human(np.array([x, y, 200.0, 0.0])), hand)
+                return
+    pytest.fail("no pose behind the base that neither hand reaches")
+
+
+def test_a_joint_just_over_its_limit_shows_the_digits_that_differ():
+    p0 = pose_from_human(np.array([400.0, 0.0, 200.0, 0.0]))
+    p1 = pose_from_human(np.array([-400.0, 50.0, 200.0, 0.0]))
+    with pytest.raises(PlanningError) as caught:
+        linear_path(ROBOT, [p0, p1], hand="right", q_start=ROBOT.ik(p0, "right"), speed=0.3, accel=2.0)
+    text = str(caught.value)
+    match = re.search(r"= (-?[\d.]+)° is outside its limits (-?[\d.]+)° \.\. (-?[\d.]+)°", text)
+    assert match, text
+    value, low, high = (match.group(k) for k in (1, 2, 3))
+    assert value not in (low, high)                     # the message does not contradict itself
+    assert not float(low) <= float(value) <= float(high)
+    decimals = len(value.split(".")[1])
+    assert decimals == distinct_digits(float(value), float(low), float(high)) or decimals > 1
+
+
+def test_unreachable_joint_2_message_digits_differ_too():
+    limit = math.degrees(ROBOT.q_upper[1])
+    for radius in np.linspace(150.0, 186.0, 10):
+        text = str(_ik_error(float(radius), 0.0))
+        match = re.search(r"= (-?[\d.]+)°, outside its limits (-?[\d.]+) \.\. (-?[\d.]+)°", text)
+        assert match, text
+        assert match.group(1) != match.group(3) and float(match.group(1)) > limit
