@@ -83,12 +83,16 @@ class Playback:
     clock : callable, optional
         Returns the wall time in seconds (default :func:`time.monotonic`); :meth:`tick`
         without an argument advances by how far it moved since the last tick or ``play()``.
+    stop_at : sequence of str, optional
+        Kinds of marker playback pauses at (PROGRAM: ``("display",)``, as DISPLAY's meaning
+        is "show the motion so far"): :meth:`tick` stops the cursor on the marker's time;
+        :meth:`play` goes on from there (past that marker).
     """
 
     def __init__(self, t: ArrayLike, segment: ArrayLike | None = None,
                  labels: Sequence[object] = (), markers: Sequence[Marker] = (),
                  frame_rate: float = FRAME_RATE,
-                 clock: Callable[[], float] = _time.monotonic) -> None:
+                 clock: Callable[[], float] = _time.monotonic, stop_at: Sequence[str] = ()) -> None:
         times = np.asarray(t, dtype=float).reshape(-1)
         if times.size == 0:
             raise ValueError("a playback needs at least one sample")
@@ -109,14 +113,17 @@ class Playback:
         self._speed = 1.0
         self.clock: Callable[[], float] = clock
         self._last_clock: float | None = None
+        self.stop_at: tuple[str, ...] = tuple(stop_at)
+        #: The marker playback last paused at (None once it plays on or is moved).
+        self.stopped_at: Marker | None = None
 
     @classmethod
     def from_result(cls, result: Any, labels: Sequence[object] = (),
                     markers: Sequence[Marker] = (), frame_rate: float = FRAME_RATE,
-                    clock: Callable[[], float] = _time.monotonic) -> "Playback":
+                    clock: Callable[[], float] = _time.monotonic, stop_at: Sequence[str] = ()) -> "Playback":
         """A playback over a ``SimulationResult`` (uses its ``t`` and ``segment``)."""
         segment = getattr(result, "segment", None)
-        return cls(result.t, segment, labels, markers, frame_rate, clock=clock)
+        return cls(result.t, segment, labels, markers, frame_rate, clock=clock, stop_at=stop_at)
 
     # ------------------------------------------------------------------ state
     @property
@@ -201,6 +208,7 @@ class Playback:
         spent paused does not count)."""
         if self.at_end:
             self._time = self.start
+            self.stopped_at = None
         self.playing = self.duration > 0
         self._last_clock = self.clock()
 
@@ -283,7 +291,17 @@ class Playback:
             self.playing = False
         # a marker at the very start counts once, on the tick that leaves the start (a tick
         # that does not move, e.g. a clock that has not moved on, passes nothing)
-        return self.markers_between(old, self._time, include_start=old <= self.start < self._time)
+        passed = self.markers_between(old, self._time, include_start=old <= self.start < self._time)
+        resumed, self.stopped_at = self.stopped_at, None
+        if resumed is not None and old == resumed.time:
+            passed = [m for m in passed if m is not resumed]       # paused there: reported already
+        for k, marker in enumerate(passed):
+            if marker.kind in self.stop_at:
+                self._time = min(max(marker.time, self.start), self.end)
+                self.playing = False
+                self.stopped_at = marker
+                return passed[:k + 1]
+        return passed
 
     def markers_between(self, t0: float, t1: float, include_start: bool = False) -> list[Marker]:
         """Markers with ``t0 < time <= t1`` (``t0 <= time`` when ``include_start``)."""

@@ -128,20 +128,35 @@ class CommandLineControls(_Base):
 
     def _command_finished(self, outcome: program_run.CommandOutcome) -> None:
         self._finish()
-        self._log_messages(outcome.messages)
+        if outcome.replay:              # the line alone moves nothing: its "before any motion" is not news
+            self._log_messages(m for m in outcome.messages if m.kind != "warning")
+        else:
+            self._log_messages(outcome.messages)
         if outcome.run is not None:
             run = outcome.run
             self.session.add_run(run.record(self._record_name(run)), kind="command")
             if run.final_q is not None:
                 self.session.set_q(run.final_q)
             self.show_outcome(run, play=True)
-        elif outcome.replay and self.playback is not None:
-            self.playback.seek(self.playback.start)
-            self._play()
+        elif outcome.replay:
+            self._display_motion_so_far()
         elif outcome.final_q is not None:
             self.session.set_q(outcome.final_q)
             self.query_one(ProgramStage).show_q(self.session.q)
         self._update_status()
+
+    def _display_motion_so_far(self) -> None:
+        """DISPLAY typed at the command line: the animation of the last motion again, from its
+        start (the session's last run when this screen has shown none yet)."""
+        if self.playback is None and self.session.runs:
+            self.show_record(self.session.runs[-1], play=False)
+        if self.playback is None:
+            self._log("info", "DISPLAY: nothing has moved yet in this session (r runs the program)")
+            return
+        self._log("info", "DISPLAY: the motion so far, from its start")
+        self.playback.seek(self.playback.start)
+        self.playback.stopped_at = None
+        self._play()
 
     def _show_diagnostic(self, text: Text) -> None:
         box = self.query_one("#program-diagnostic", Static)

@@ -9,8 +9,8 @@ beyond ``playback``, ``outcome`` and the timer the screen sets up.
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from typing import TYPE_CHECKING
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, Any
 
 from rich.text import Text
 from textual.timer import Timer
@@ -18,6 +18,7 @@ from textual.widgets import Static
 
 from scara_tui.runs import runner as program_run
 from scara_tui.runs.playback import Marker, Playback, format_speed
+from scara_tui.runs.record import RunRecord
 from scara_tui.tui.widgets.listing import ProgramListing
 from scara_tui.tui.widgets.program_stage import ProgramStage
 from scara_tui.tui.widgets.timeline import Timeline
@@ -43,16 +44,27 @@ class PlaybackControls(_Base):
         def _log(self, kind: str, text: str, line: object = None) -> None: ...
 
     def show_outcome(self, outcome: program_run.RunOutcome, play: bool = True) -> None:
-        """Play ``outcome``'s animation from the start."""
+        """Play ``outcome``'s animation from the start (pausing at each DISPLAY, as
+        docs/language.md says: space plays on)."""
         self.outcome = outcome
-        self.playback = Playback.from_result(outcome.result, outcome.labels, outcome.markers,
-                                             clock=self.clock)
+        self._show_run(outcome.result, outcome.labels, outcome.markers, outcome.program, play)
+
+    def show_record(self, record: RunRecord, play: bool = True) -> None:
+        """Play a stored run's animation (one this screen did not run: restored, or EVALUATE's)."""
+        self.outcome = None
+        markers = tuple(Marker(note.time_s, "display", note.text, note.line) for note in record.displays)
+        self._show_run(record.result, record.segment_lines, markers, None, play)
+
+    def _show_run(self, result: Any, labels: Sequence[object], markers: Sequence[Marker],
+                  program: object, play: bool) -> None:
+        self.playback = Playback.from_result(result, labels, markers, clock=self.clock,
+                                             stop_at=("display",))
         timeline = self.query_one(Timeline)
         duration = self.playback.duration
         timeline.marks = tuple((m.time - self.playback.start) / duration
-                               for m in outcome.markers if duration > 0)
-        self.query_one(ProgramStage).set_run(outcome.result)
-        if outcome.program is None:
+                               for m in markers if duration > 0)
+        self.query_one(ProgramStage).set_run(result)
+        if program is None:
             self.query_one(ProgramListing).current = None
         if play:
             self._play()
@@ -183,5 +195,10 @@ class PlaybackControls(_Base):
             return
         glyph = (">" if playback.playing else "||") if self.session.ascii_mode else (
             "▶" if playback.playing else "⏸")
+        if playback.stopped_at is not None and not playback.playing:
+            where = f" line {playback.stopped_at.line}" if playback.stopped_at.line is not None else ""
+            status.update(Text(f"{glyph} DISPLAY{where} at {playback.time:.2f}s: space plays on",
+                               style="bold"), layout=False)
+            return
         status.update(Text(f"{glyph} {playback.time:6.2f}/{playback.end:.2f}s "
                            f"x{format_speed(playback.speed)}"), layout=False)
