@@ -25,9 +25,11 @@ from scara_tui.runs.record import RunRecord
 from scara_tui.runs.saved import controller_from_document, export_run, load_run
 from scara_tui.tui.messages import RunCopied, RunsRestored
 from scara_tui.tui.screens.dialogs import ConfirmScreen
+from scara_tui.tui.screens.menu import MenuScreen
 from scara_tui.workspace.folder import WorkspaceError, resolve_in
 from scara_tui.workspace.state import (
     MAX_STATE_RUNS,
+    STATE_FOLDER,
     WorkspaceState,
     load_state,
     prune_run_copies,
@@ -35,6 +37,9 @@ from scara_tui.workspace.state import (
     runs_folder,
     save_state,
 )
+
+#: What a run loaded from a file has after its name (``runs.saved.load_run``).
+SAVED_MARK = " [saved]"
 
 if TYPE_CHECKING:
     from textual.app import App
@@ -106,8 +111,10 @@ class StateKeeping(_Base):
                 continue
             if record is None:
                 missing.append(f"{ref}: not a saved run")
-            else:
-                runs.append((record, path))
+                continue
+            if ref.startswith(f"{STATE_FOLDER}/") and record.name.endswith(SAVED_MARK):
+                record = record.renamed(record.name[:-len(SAVED_MARK)])   # the app's own copy: its own name
+            runs.append((record, path))
         self.post_message(RunsRestored(runs, missing))
 
     def on_runs_restored(self, message: RunsRestored) -> None:
@@ -122,6 +129,8 @@ class StateKeeping(_Base):
             self.notify("Runs of the last session not restored:\n" + "\n".join(message.missing[:5]),
                         severity="warning", timeout=10)
         self.state_changed()
+        if isinstance(self.screen, MenuScreen):
+            self.screen.refresh_info()
 
     # ------------------------------------------------------------------- saving
     def state_changed(self) -> None:

@@ -16,6 +16,7 @@ from textual.widgets.option_list import Option
 from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.widgets.robot_view import make_view, session_workcell, show_robot
 from scara_tui.tui.widgets.view3d import WireframeView
+from scara_tui.workspace.folder import DEMO_PROGRAM
 
 #: (mode, function key, letter, title, description) — the order of the seed's menu.
 MENU_ENTRIES = (
@@ -87,7 +88,12 @@ class MenuScreen(ScaraScreen):
         for name, value in lines:
             text.append(f"{name:<8}", style="bold")
             text.append(f"{value}\n")
-        hint = "F4, r: run the demo" if session.program else "F6: make a program"
+        if session.program is None:
+            hint = "F6: make a program"
+        elif session.restored or session.runs or session.program.name != DEMO_PROGRAM:
+            hint = f"F4, r: run {session.program.name}"
+        else:
+            hint = "F4, r: run the demo"
         text.append(f"{hint} · Ctrl+P: commands", style="dim")
         self.query_one("#menu-info", Static).update(text)
 

@@ -61,6 +61,7 @@ from scara_tui.tui.widgets.listing import ProgramListing
 from scara_tui.tui.widgets.log_pane import LogPane
 from scara_tui.tui.widgets.program_stage import ProgramStage
 from scara_tui.tui.widgets.timeline import Timeline
+from scara_tui.workspace.folder import PROGRAM_SUFFIX
 
 #: Width below which the side panel (listing + log) hides.
 NARROW_WIDTH = 72
@@ -240,6 +241,12 @@ class ProgramScreen(CommandLineControls, PlaybackControls, ScaraScreen):
         path = self.session.program
         if path is None:
             self.notify("No program: press o to pick one.", severity="warning")
+            return
+        if path.suffix != PROGRAM_SUFFIX:
+            text = (f"{path.name} is not a program: PROGRAM runs {PROGRAM_SUFFIX} files only "
+                    f"(o picks one; EDIT opens any file)")
+            self._log("error", text)
+            self.notify(text, severity="error", timeout=8)
             return
         self._load_listing()            # the file may have been edited since it was listed
         self._clear_diagnostic()
