@@ -13,7 +13,7 @@ import os
 from pathlib import Path
 from typing import Iterable
 
-from textual.app import App, SystemCommand
+from textual.app import SystemCommand
 from textual.binding import Binding
 from textual.reactive import reactive
 from textual.screen import Screen
@@ -30,6 +30,7 @@ from scara_tui.tui.screens.files import FilesScreen
 from scara_tui.tui.screens.menu import MENU_ENTRIES, MenuScreen
 from scara_tui.tui.screens.program import ProgramScreen
 from scara_tui.tui.screens.teach import TeachScreen
+from scara_tui.tui.screens.teach_recovery import points_recovery_pending
 from scara_tui.tui.screens.view import ViewScreen
 from scara_tui.tui.session import Session
 from scara_tui.tui.state_keeper import StateKeeping
@@ -111,6 +112,8 @@ class ScaraApp(StateKeeping, OrderedKeysApp):
                 self.set_keymap(keymap)
         self.switch_mode("menu")
         self.start_state()
+        if points_recovery_pending(self.session.workspace):
+            self.switch_mode("teach")          # TEACH offers the unsaved points of the last session back
         if self.session.workspace.is_empty():
             self.push_screen(
                 ConfirmScreen(f"The folder {self.session.workspace.folder} holds no programs yet.\n"

@@ -83,11 +83,10 @@ async def test_the_next_start_offers_the_points_back_naming_them(workspace):
 
     second = make_app(workspace)
     async with second.run_test(size=(80, 24)) as pilot:
-        await pilot.pause()
-        await pilot.press("f3")
-        await wait_for(pilot, lambda: isinstance(second.screen, ConfirmScreen), "the recovery offer")
+        await wait_for(pilot, lambda: isinstance(second.screen, ConfirmScreen), "the recovery offer on start")
+        assert second.current_mode == "teach"                          # no key needed: TEACH opens with it
         question = second.screen.question
-        assert "Restore the recovered points?" in question and "new: lost_pick" in question
+        assert "Restore the recovered points?" in question and "\n  new: lost_pick\n" in question
         assert "2 points" in question
         await pilot.press("y")
         await wait_for(pilot, lambda: isinstance(second.screen, TeachScreen), "TEACH again")
@@ -108,9 +107,8 @@ async def test_declining_the_offer_removes_the_recovery(workspace):
         await pilot.pause()
     second = make_app(workspace)
     async with second.run_test(size=(80, 24)) as pilot:
-        await pilot.pause()
-        await pilot.press("f3")
-        await wait_for(pilot, lambda: isinstance(second.screen, ConfirmScreen), "the recovery offer")
+        await wait_for(pilot, lambda: isinstance(second.screen, ConfirmScreen), "the recovery offer on start")
+        assert second.current_mode == "teach"                          # no key needed: TEACH opens with it
         assert recovery_files(workspace)                               # kept while the question is open
         await pilot.press("n")
         await wait_for(pilot, lambda: isinstance(second.screen, TeachScreen), "TEACH again")
@@ -130,3 +128,15 @@ async def test_teachs_recovery_and_the_editors_of_the_same_file_are_apart(worksp
     assert editor_store.load("points.yaml").text == "edited text"
     assert list(recovered_points(workspace)) == ["P1"]             # TEACH's is untouched
     assert len(list((workspace / ".scara-recovery").glob(f"*{SUFFIX}"))) == 1
+
+
+async def test_a_start_without_a_recovery_stays_on_the_menu(workspace):
+    first = make_app(workspace)
+    async with first.run_test(size=(80, 24)) as pilot:
+        await open_teach(first, pilot)
+        await pilot.press("p", "enter", "ctrl+s")
+        await pilot.pause()
+    second = make_app(workspace)
+    async with second.run_test(size=(80, 24)) as pilot:
+        await pilot.pause()
+        assert second.current_mode == "menu" and not isinstance(second.screen, ConfirmScreen)

@@ -177,7 +177,7 @@ class PointEditControls(_Base):
         if edit is None:
             self.say("Nothing to undo.")
             return
-        self.points_changed(select=_first_difference(edit.after, edit.before))
+        self.points_changed(select=first_difference(edit.after, edit.before))
         self.say(f"Undid {edit.label} (Ctrl+Y redoes).")
 
     def action_redo(self) -> None:
@@ -187,11 +187,11 @@ class PointEditControls(_Base):
         if edit is None:
             self.say("Nothing to redo.")
             return
-        self.points_changed(select=_first_difference(edit.before, edit.after))
+        self.points_changed(select=first_difference(edit.before, edit.after))
         self.say(f"Redid {edit.label}.")
 
 
-def _first_difference(old: dict[str, Point], new: dict[str, Point]) -> str | None:
+def first_difference(old: dict[str, Point], new: dict[str, Point]) -> str | None:
     """A point of ``new`` that the change touched (to highlight it), or None."""
     for name, point in new.items():
         if old.get(name) != point:

@@ -22,7 +22,9 @@ from scara_tui.teaching import PointsFile, same_point
 from scara_tui.teaching.history import EditHistory
 from scara_tui.teaching.point_book import same_tables
 from scara_tui.tui.screens.dialogs import ConfirmScreen
+from scara_tui.tui.screens.teach_edits import first_difference
 from scara_tui.workspace.files import plain_reason
+from scara_tui.workspace.folder import Workspace
 from scara_tui.workspace.recovery import POINTS_SUFFIX, Recovery, RecoveryStore
 
 if TYPE_CHECKING:
@@ -39,6 +41,16 @@ NAMES_SHOWN = 8
 def points_store(workspace_folder) -> RecoveryStore:  # type: ignore[no-untyped-def]
     """The store of TEACH's recovery files in a workspace."""
     return RecoveryStore(workspace_folder, POINTS_SUFFIX)
+
+
+def points_recovery_pending(workspace: Workspace) -> bool:
+    """True when the workspace holds TEACH's recovery of its points file (to offer on start)."""
+    store = points_store(workspace.folder)
+    try:
+        relative = store.relative_name(workspace.points_path)
+    except (ValueError, OSError):
+        return False
+    return store.load(relative) is not None
 
 
 def describe_changes(file_points: dict[str, Point], recovered: dict[str, Point]) -> str:
@@ -122,7 +134,7 @@ class PointsRecoveryControls(_Base):
             return
         changes = describe_changes(self.points.book.as_dict(), recovered)
         question = (f"Unsaved taught points for {recovery.relative} from {recovery.describe_age()} were "
-                    f"recovered ({len(recovered)} points; {changes}): TEACH was closed without saving them "
+                    f"recovered ({len(recovered)} points):\n  {changes}\nTEACH was closed without saving them "
                     "(a crash, a kill, a lost connection, or quitting without saving).")
         if recovery.base_digest is not None and recovery.base_digest != self.points.stamp.sha256:
             question += "\nThe points file has changed since then."
@@ -133,9 +145,10 @@ class PointsRecoveryControls(_Base):
             if self.points is None:
                 return
             if yes:
+                before = self.points.book.as_dict()
                 self.points.book.replace_all(recovered)
                 self.history.clear()
-                self.points_changed()
+                self.points_changed(select=first_difference(before, recovered))
                 self.say(f"Restored {len(recovered)} recovered points ({changes}); Ctrl+S saves them.", "warning")
             else:
                 self.points_store.discard(recovery.relative)

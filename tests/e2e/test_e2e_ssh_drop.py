@@ -1,0 +1,60 @@
+"""A connection dropped in the middle of teaching: the taught point, never saved, is offered
+back when the user connects again (an OpenSSH server on a loopback port, ``ssh -t`` inside an
+80 x 24 tmux, the client killed unannounced)."""
+
+from __future__ import annotations
+
+import json
+import re
+
+from e2e_flow import fill_prompt, menu, press_until
+from e2e_terminal import kill, read_pid, wait_for_file_text, wait_gone
+from test_e2e_ssh import connect, server, workspace  # noqa: F401 - the fixtures are used by name
+
+LOST_POINT = "DROPPED"
+
+
+def test_a_dropped_connection_mid_teach_offers_the_point_back(server, workspace, tmp_path):  # noqa: F811
+    points_before = (workspace / "points.yaml").read_text()
+    recovery_folder = workspace / ".scara-recovery"
+    term, client_pid_file, app_pid_file = connect(server, workspace, tmp_path, "teach-drop")
+    try:
+        menu(term)
+        term.keys("F3")
+        term.wait_for(re.compile(r"θ1\s+-?\d+\.\d°"), what="the TEACH readout")
+        press_until(term, "q", re.compile(r"θ1\+ 1°"), "a jog of θ1")
+        term.keys("p")
+        term.wait_for("Record the current pose as point", what="the record prompt")
+        fill_prompt(term, LOST_POINT)
+        term.keys("Enter")
+        term.wait_for(f"Recorded {LOST_POINT}", what="the recorded point")
+        term.wait_for("points.yaml *", what="the unsaved mark")
+        assert wait_for_file_text(recovery_folder, LOST_POINT), "no recovery file names the point"
+        client, app = read_pid(client_pid_file), read_pid(app_pid_file)
+        kill(client)                                      # the connection drops, unannounced
+        term.wait_for(re.compile(r"command exited \d+"), what="the ssh client to be gone")
+        assert wait_gone(app), "the remote application kept running after its connection dropped"
+    finally:
+        term.kill()
+
+    assert (workspace / "points.yaml").read_text() == points_before      # never saved
+    (record_file,) = recovery_folder.glob("*.points-recovery")
+    record = json.loads(record_file.read_text())
+    assert record["file"] == "points.yaml" and f"{LOST_POINT}:" in record["text"]
+
+    term, _client, _app = connect(server, workspace, tmp_path, "teach-back")
+    try:
+        term.wait_for("Restore the recovered points?", what="the recovery offer on start")
+        term.wait_for(f"new: {LOST_POINT}", what="the offer naming the point")
+        term.keys("y")                                    # restore
+        term.wait_for(re.compile(r"Restored \d+ recovered points"), what="the points restored")
+        term.wait_for(re.compile(rf"│{LOST_POINT}\s"), what="the point in TEACH's list")
+        term.wait_for("points.yaml *")
+        term.keys("C-s")
+        term.wait_for(re.compile(r"Saved \d+ points to points\.yaml"), what="the points saved")
+        term.keys("F10")
+        assert term.exit_code() == 0
+    finally:
+        term.kill()
+    assert re.search(rf"^\s+{LOST_POINT}: \{{x: ", (workspace / "points.yaml").read_text(), re.MULTILINE)
+    assert not recovery_folder.exists()
