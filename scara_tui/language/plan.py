@@ -8,7 +8,9 @@ plain value: the run service (:mod:`scara_tui.runs.simulation`) simulates it.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -184,6 +186,21 @@ class Plan:
             if seg.start <= time <= seg.end and isinstance(seg.label, int):
                 return seg.label
         return None
+
+    def event_lines(self, events: Sequence[Any]) -> list[int | None]:
+        """The source line of each of a simulation's ``events``: a payload change is its
+        PAYLOAD statement's (the engine sees it at the start of the next motion, whose line
+        its segment has); any other event the line of the segment under way."""
+        labels = self.segment_lines()
+        changes = iter(self.payload_changes)    # the engine reports them in schedule order
+        lines: list[int | None] = []
+        for event in events:
+            change = next(changes, None) if event.kind == "payload" else None
+            if change is not None:
+                lines.append(change.line)
+            else:
+                lines.append(labels[event.segment] if 0 <= event.segment < len(labels) else None)
+        return lines
 
     def segment_lines(self) -> tuple[int | None, ...]:
         """Source line of each trajectory segment (index = ``SimulationResult.segment``)."""

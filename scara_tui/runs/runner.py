@@ -175,9 +175,8 @@ def plan_messages(plan: Plan, result: Any) -> list[Message]:
     for diag in plan.warnings:
         text = diag.message + (f" ({diag.hint})" if diag.hint else "")
         timed.append((-1.0, Message("warning", text, diag.line or None)))
-    labels = plan.segment_lines()
-    for event in getattr(result, "events", ()):
-        line = labels[event.segment] if 0 <= event.segment < len(labels) else None
+    events = tuple(getattr(result, "events", ()))
+    for event, line in zip(events, plan.event_lines(events)):
         timed.append((event.time, Message("event", f"t = {event.time:.3f} s: {event.message}", line)))
     timed.sort(key=lambda item: item[0])
     return [message for _, message in timed]

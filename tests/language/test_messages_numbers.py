@@ -117,3 +117,30 @@ def test_unreachable_joint_2_message_digits_differ_too():
         match = re.search(r"= (-?[\d.]+)°, outside its limits (-?[\d.]+) \.\. (-?[\d.]+)°", text)
         assert match, text
         assert match.group(1) != match.group(3) and float(match.group(1)) > limit
+
+
+PAYLOAD_PROGRAM = """SPEED 80
+GO XY(350, 0, 200, 0)
+DELAY 0.1
+PAYLOAD 1.5
+GO XY(300, 150, 200, 0)
+PAYLOAD 0
+GO XY(350, 0, 200, 0)
+"""
+
+
+def test_payload_events_belong_to_their_payload_line_not_the_next_motion(tmp_path):
+    from scara_tui.engine.control import ControllerConfig
+    from scara_tui.runs.runner import Runner
+    from scara_tui.workspace.folder import Workspace
+
+    (tmp_path / "p.prg").write_text(PAYLOAD_PROGRAM, encoding="utf-8")
+    workspace = Workspace(tmp_path)
+    outcome = Runner(workspace).run_program(tmp_path / "p.prg", workspace.robot.home(), ControllerConfig())
+    payload_lines = [n for n, text in enumerate(PAYLOAD_PROGRAM.splitlines(), 1) if text.startswith("PAYLOAD")]
+    events = [e for e in outcome.result.events if e.kind == "payload"]
+    assert len(events) == 2
+    said = [m for m in outcome.messages if m.kind == "event" and "payload" in m.text]
+    assert [m.line for m in said] == payload_lines                          # 4 and 6, not 5 and 7
+    labels = outcome.plan.segment_lines()
+    assert [labels[e.segment] for e in events] == [n + 1 for n in payload_lines]   # the segments' own lines
