@@ -6,8 +6,9 @@ planned at a candidate height and checked continuously
 (:meth:`~scara_tui.engine.collision.CollisionWorld.check_motion`), with the allowed contacts of
 its ends: the tool and the payload may touch what the start and the target lie on, straight
 above them. The height is bisected between the higher of the start and the target and the top
-of the quill's stroke, to :data:`LIMZ_TOLERANCE`. Bisection takes an arch to clear more the
-higher its gate, which holds for whatever stands below the arch. Without a workcell only the
+of the quill's stroke, to :data:`LIMZ_TOLERANCE` (a secant of the clearances guides it,
+bisection keeps it safe). The search takes an arch to clear more the higher its gate, which
+holds for whatever stands below the arch. Without a workcell only the
 robot's own bodies count, so the lowest height is the higher of the start and the target.
 """
 
@@ -108,6 +109,10 @@ class Arch:
     check: MotionCheck
     clear: bool
 
+    def slack(self, world: CollisionWorld) -> float:
+        """The smallest clearance less its margin (m): >= 0 when the arch clears."""
+        return self.check.min_clearance - margin_of(world, self.check)
+
 
 def margin_of(world: CollisionWorld, check: MotionCheck) -> float:
     """The margin (m) a motion's smallest clearance is held to: that of the body at its minimum
@@ -162,21 +167,44 @@ def lowest_clear_arch(world: CollisionWorld, spec: JumpSpec,
     PlanningError
         When the arch cannot be planned at all (as :meth:`JumpSpec.arch`).
     """
-    low, high = spec.lowest, spec.top
-    arch = check_arch(world, spec, low)
-    if arch.clear:
-        return arch, arch
-    above = check_arch(world, spec, high)
+    below = check_arch(world, spec, spec.lowest)
+    if below.clear:
+        return below, below
+    # a first guess: as high above the lowest gate as the clearance is short of the margin
+    guess = min(spec.lowest - below.slack(world) + 0.4 * tolerance, spec.top)
+    above = check_arch(world, spec, guess)
+    if not above.clear and guess < spec.top:
+        below, above = above, check_arch(world, spec, spec.top)
     if not above.clear:
-        return None, max(arch, above, key=lambda a: a.check.min_clearance)
-    while high - low > tolerance:
-        middle = 0.5 * (low + high)
-        arch = check_arch(world, spec, middle)
+        return None, max(below, above, key=lambda a: a.check.min_clearance)
+    bias, stalls = -1.0, 0
+    while above.limz - below.limz > tolerance:
+        width = above.limz - below.limz
+        arch = check_arch(world, spec, _next_height(world, below, above, tolerance, bias if stalls < 2 else 0.0))
         if arch.clear:
-            above, high = arch, middle
+            above, bias = arch, -1.0
         else:
-            low = middle
+            below, bias = arch, 1.0
+        stalls = 0 if above.limz - below.limz <= 0.5 * width else stalls + 1
     return above, above
+
+
+def _next_height(world: CollisionWorld, below: Arch, above: Arch, tolerance: float, bias: float) -> float:
+    """The next gate height (m) to check between an arch that does not clear and one that does.
+
+    The clearance of an arch over what stands below it grows about as fast as its gate, so the
+    secant of the two arches' slacks estimates the lowest clear height; the check lands
+    0.4 ``tolerance`` above that estimate after an arch that did not clear (``bias`` 1), below
+    it after one that did (-1), so that a good estimate closes the bracket in two checks. With
+    ``bias`` 0 (the estimates stalled), or slacks that do not rise, it bisects.
+    """
+    low, high = below.limz, above.limz
+    s_low, s_high = below.slack(world), above.slack(world)
+    if bias == 0.0 or not s_high > s_low:
+        return 0.5 * (low + high)
+    root = high - s_high * (high - low) / (s_high - s_low)
+    edge = 0.05 * tolerance
+    return min(max(root + bias * 0.4 * tolerance, low + edge), high - edge)
 
 
 def body_pair(bodies: tuple[str, str]) -> str:

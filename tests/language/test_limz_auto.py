@@ -146,7 +146,10 @@ def test_auto_is_within_1_mm_of_the_lowest_safe_height_from_a_dense_scan(fractio
     plan = plan_of(PROGRAM + "JUMP T LIMZ AUTO", workcell)
     chosen = jumps(plan)[0].limz_mm
     assert _safe(world, q_start, goal, chosen / 1000.0, margin)
-    heights = np.arange(190.0, min(chosen + 1.0, TOP_MM) + 1e-9, 0.5)
+    # the scan, on a grid from the start's height: every 0.5 mm from 10 mm below the choice,
+    # every 2.5 mm further down
+    near = 190.0 + 2.5 * max(0.0, math.floor((chosen - 10.0 - 190.0) / 2.5))
+    heights = np.concatenate([np.arange(190.0, near, 2.5), np.arange(near, min(chosen + 1.0, TOP_MM) + 1e-9, 0.5)])
     truth = next(h for h in heights if _safe(world, q_start, goal, h / 1000.0, margin))
     assert abs(chosen - truth) <= 1.0
 
