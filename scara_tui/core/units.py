@@ -115,13 +115,14 @@ def position_text(pose_mm_deg: ArrayLike) -> str:
     return f"X {fixed(x)} Y {fixed(y)} Z {fixed(z)} U {fixed(u)}"
 
 
-def fixed(value: float, digits: int = 1) -> str:
-    """``value`` with ``digits`` decimals, as every message and readout shows a number: never
-    ``-0.0`` (a value that rounds to zero shows as ``0.0``, whatever its sign)."""
+def fixed(value: float, digits: int = 1, width: int = 0) -> str:
+    """``value`` with ``digits`` decimals (right-aligned in ``width`` characters), as every
+    message and readout shows a number: never ``-0.0`` (a value that rounds to zero shows as
+    ``0.0``, whatever its sign)."""
     text = f"{float(value):.{digits}f}"
     if text.startswith("-") and not text.strip("-0."):
-        return text[1:]
-    return text
+        text = text[1:]
+    return text.rjust(width)
 
 
 def distinct_digits(value: float, *others: float, digits: int = 1, most: int = 9) -> int:

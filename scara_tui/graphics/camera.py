@@ -29,6 +29,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from scara_tui.core.errors import ScaraError
+from scara_tui.core.units import fixed
 
 Projection = Literal["perspective", "orthographic"]
 PROJECTIONS: tuple[str, ...] = ("perspective", "orthographic")
@@ -111,8 +112,8 @@ class Camera:
 
     def describe(self) -> str:
         """One line such as ``θ -50.0°  φ 35.0°  ρ 2960 mm  D 3.70  perspective``."""
-        return (f"θ {math.degrees(self.theta):.1f}°  φ {math.degrees(self.phi):.1f}°  "
-                f"ρ {self.rho * 1000.0:.0f} mm  D {self.D:.2f}  {self.projection}")
+        return (f"θ {fixed(math.degrees(self.theta))}°  φ {fixed(math.degrees(self.phi))}°  "
+                f"ρ {fixed(self.rho * 1000.0, 0)} mm  D {fixed(self.D, 2)}  {self.projection}")
 
     # ------------------------------------------------------------ moves
     def with_(self, **changes: object) -> "Camera":

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from scara_tui.core.units import JOINT_NAMES, JOINT_SCALE, JOINT_SUFFIXES
+from scara_tui.core.units import JOINT_NAMES, JOINT_SCALE, JOINT_SUFFIXES, fixed
 from scara_tui.engine import Robot, UnreachableError
 from scara_tui.teaching.contact import pose_contact, travel_before_contact
 
@@ -85,14 +85,14 @@ def step_text(mode: JogMode, axis: int, step: StepSize) -> str:
 # ----------------------------------------------------------------------------- formatting
 def joint_text(axis: int, value: float) -> str:
     """A joint value as people read it: ``12.3°`` or ``100.0 mm``."""
-    return f"{value * JOINT_SCALE[axis]:.1f}{JOINT_SUFFIXES[axis]}"
+    return f"{fixed(value * JOINT_SCALE[axis])}{JOINT_SUFFIXES[axis]}"
 
 
 def world_text(axis: int, value: float) -> str:
     """A world coordinate as people read it: ``350.0 mm`` or ``90.0°``."""
     if _LINEAR_WORLD[axis]:
-        return f"{value * 1000.0:.1f} mm"
-    return f"{math.degrees(value):.1f}°"
+        return f"{fixed(value * 1000.0)} mm"
+    return f"{fixed(math.degrees(value))}°"
 
 
 def limit_fractions(robot: Robot, q: ArrayLike) -> NDArray[np.float64]:

@@ -144,3 +144,19 @@ def test_payload_events_belong_to_their_payload_line_not_the_next_motion(tmp_pat
     assert [m.line for m in said] == payload_lines                          # 4 and 6, not 5 and 7
     labels = outcome.plan.segment_lines()
     assert [labels[e.segment] for e in events] == [n + 1 for n in payload_lines]   # the segments' own lines
+
+
+def test_readouts_never_show_minus_zero():
+    from dataclasses import replace
+
+    from scara_tui.graphics.camera import Camera
+    from scara_tui.language.points import Point
+    from scara_tui.teaching.jogging import joint_text, world_text
+    from scara_tui.tui.widgets.point_list import point_line
+
+    camera = replace(Camera(), theta=-1e-9, phi=-1e-12)
+    assert "-0.0" not in camera.describe()
+    assert joint_text(0, -1e-9) == "0.0°" and joint_text(2, -1e-7) == "0.0 mm"
+    assert world_text(1, -1e-6) == "0.0 mm" and world_text(3, -1e-9) == "0.0°"
+    line = point_line("P1", Point(-0.01, -0.04, 200.0, -0.2, "right")).plain
+    assert "-0" not in line and line.split()[1:5] == ["0.0", "0.0", "200.0", "0"]

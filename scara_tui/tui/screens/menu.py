@@ -13,6 +13,7 @@ from textual.containers import Horizontal, Vertical
 from textual.widgets import Footer, Header, OptionList, Static
 from textual.widgets.option_list import Option
 
+from scara_tui.core.units import fixed
 from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.widgets.robot_view import make_view, session_workcell, show_robot
 from scara_tui.tui.widgets.view3d import WireframeView
@@ -81,8 +82,8 @@ class MenuScreen(ScaraScreen):
                       f"z {robot.z_range[0] * 1000:.0f}–{robot.z_range[1] * 1000:.0f} mm"),
             ("Folder", display_folder(session.workspace.folder)),
             ("Program", f"{program} ({len(session.workspace.programs())} in folder, {len(session.runs)} runs)"),
-            ("Tool", f"{pose[0] * 1000:.0f} {pose[1] * 1000:.0f} {pose[2] * 1000:.0f} mm "
-                     f"{math.degrees(pose[3]):.0f}° {session.hand}"),
+            ("Tool", f"{fixed(pose[0] * 1000, 0)} {fixed(pose[1] * 1000, 0)} {fixed(pose[2] * 1000, 0)} mm "
+                     f"{fixed(math.degrees(pose[3]), 0)}° {session.hand}"),
         ]
         text = Text(no_wrap=True, overflow="ellipsis")
         for name, value in lines:

@@ -20,6 +20,7 @@ from textual.binding import Binding
 from textual.containers import Grid, Horizontal
 from textual.widgets import Button, Footer, Header, Input, Label, Static
 
+from scara_tui.core.units import fixed
 from scara_tui.graphics import Camera, CameraError, Overlays, preset
 from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.screens.dialogs import OrderedInput, keep_key_order
@@ -50,7 +51,7 @@ class CameraField:
 
     def text(self, camera: Camera) -> str:
         value = self.value(camera)
-        return f"{value:.2f}" if self.key == "D" else f"{value:.1f}" if self.key != "rho" else f"{value:.0f}"
+        return fixed(value, 2 if self.key == "D" else 1 if self.key != "rho" else 0)
 
 
 FIELDS = (CameraField("theta", "θ", "°"), CameraField("phi", "φ", "°"),

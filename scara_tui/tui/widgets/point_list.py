@@ -8,6 +8,7 @@ from rich.text import Text
 from textual.widgets import OptionList
 from textual.widgets.option_list import Option
 
+from scara_tui.core.units import fixed
 from scara_tui.language.points import Point
 
 _HAND_MARK = {"right": "R", "left": "L", None: " "}
@@ -18,7 +19,7 @@ def point_line(name: str, point: Point, name_width: int = 6) -> Text:
     shown = name if len(name) <= name_width else _middle_ellipsis(name, name_width)
     text = Text(no_wrap=True, overflow="ellipsis")
     text.append(f"{shown:<{name_width}}", style="bold")
-    text.append(f"{point.x:6.1f}{point.y:7.1f}{point.z:6.1f}{point.roll:5.0f} ")
+    text.append(f"{fixed(point.x, 1, 6)}{fixed(point.y, 1, 7)}{fixed(point.z, 1, 6)}{fixed(point.roll, 0, 5)} ")
     text.append(_HAND_MARK[point.hand], style="dim")
     return text
 

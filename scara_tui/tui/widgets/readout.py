@@ -10,6 +10,7 @@ from numpy.typing import ArrayLike
 from rich.text import Text
 from textual.widget import Widget
 
+from scara_tui.core.units import fixed
 from scara_tui.engine import Robot
 from scara_tui.teaching import JOINT_AXES, limit_fractions
 from scara_tui.teaching.contact import PoseContact, pose_contact
@@ -82,7 +83,7 @@ class PoseReadout(Widget):
         fractions = limit_fractions(robot, q)
         bar_width = max(6, self.size.width - 14)
         for j, name in enumerate(JOINT_AXES):
-            value = f"{q[j] * 1000:7.1f}mm" if j == 2 else f"{math.degrees(q[j]):7.1f}° "
+            value = f"{fixed(q[j] * 1000, 1, 7)}mm" if j == 2 else f"{fixed(math.degrees(q[j]), 1, 7)}° "
             near = min(fractions[j], 1 - fractions[j]) < NEAR_LIMIT
             style = "bold red" if near else ""
             text.append(f"{name} ", style="bold")
@@ -93,13 +94,13 @@ class PoseReadout(Widget):
             text.append("\n")
         pose = robot.fk(q)
         text.append("X ", style="bold")
-        text.append(f"{pose[0] * 1000:7.1f}  ")
+        text.append(f"{fixed(pose[0] * 1000, 1, 7)}  ")
         text.append("Y ", style="bold")
-        text.append(f"{pose[1] * 1000:7.1f}  ")
+        text.append(f"{fixed(pose[1] * 1000, 1, 7)}  ")
         text.append("Z ", style="bold")
-        text.append(f"{pose[2] * 1000:6.1f} mm\n")
+        text.append(f"{fixed(pose[2] * 1000, 1, 6)} mm\n")
         text.append("R ", style="bold")
-        text.append(f"{math.degrees(pose[3]):7.1f}°  ")
+        text.append(f"{fixed(math.degrees(pose[3]), 1, 7)}°  ")
         text.append(f"{robot.hand_of(q)} hand\n")
         line, style = clearance_text(self.contact, self._margin)
         text.append(line, style=style)
