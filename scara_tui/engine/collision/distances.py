@@ -13,10 +13,11 @@ from scara_tui.engine.collision import kernel
 from scara_tui.engine.robot import Robot
 from scara_tui.engine.workcell import DEFAULT_MARGIN, Workcell, WorkcellObject
 
-#: Self-collision candidates (robot body, robot body); the others touch by construction (base
-#: and link 1 at joint 1, the links at joint 2, link 2, quill, tool and payload on the quill axis).
-SELF_CANDIDATES = (("base", "link2"), ("base", "quill"), ("base", "tool"), ("base", "payload"),
-                   ("link1", "quill"), ("link1", "tool"), ("link1", "payload"))
+#: Self-collision candidates (moving body, the body it may hit); the other pairs touch by
+#: construction (base and link 1 at joint 1, the links at joint 2, link 2, quill, tool and payload
+#: on the quill axis), and link 1 turns with joint 1 over the base column, never into it.
+SELF_CANDIDATES = (("link2", "base"), ("quill", "base"), ("tool", "base"), ("payload", "base"),
+                   ("quill", "link1"), ("tool", "link1"), ("payload", "link1"))
 #: How far (m) below the object's bottom or outside its footprint a point still lies "in" it.
 POINT_TOLERANCE = 1e-6
 #: How far (m) an object's bottom may be from another's top to stand on it.
@@ -245,7 +246,7 @@ def _geometry_vector(robot: Robot) -> NDArray[np.float64]:
     return np.array([values[k] for k in kernel.GEOMETRY_FIELDS], dtype=float)
 
 
-def _self_pair_bound(robot: Robot, a: str, b: str) -> float:
+def _self_pair_bound(robot: Robot, b: str, a: str) -> float:
     """A lower bound (m) on the distance of a self pair over the joint limits (−inf: may touch).
 
     The pairs against the base column: the column's z interval against the body's over the

@@ -247,7 +247,7 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
     ----------
     qs : (N, 4) joints; motion : (N,) index into ``carrying`` (M,) and ``allowed`` (M, C).
     c_* : the cell bodies' footprints (C, 4, 2), counts, radii, z (C, 2), bounding circles.
-    self_pairs : (S, 2) robot body indices.
+    self_pairs : (S, 2) robot body indices (the moving body, the one it may hit).
     out_d, out_rb, out_cb : (N,) the smallest distance, its robot body and cell body (or
         -1 - robot body for a self pair); +inf, -1, 0 when nothing is checked.
     out_s : (N,) the safety value: the smallest of the counted cell pairs' distances, half the
@@ -295,7 +295,7 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
         for p in range(self_pairs.shape[0]):
             a = self_pairs[p, 0]
             b = self_pairs[p, 1]
-            if b >= last:
+            if a >= last or b >= last:
                 continue
             lb = _lower_bound(centre[a], reach[a], z[a, 0], z[a, 1], centre[b], reach[b], z[b, 0], z[b, 1])
             if cull and lb > 0.0 and lb >= best_d and 0.5 * lb >= best_s:
@@ -350,7 +350,7 @@ def pair_matrix(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_
             b = self_pairs[p, 1]
             col = N_BODIES * n_cell + p
             out[i, col] = INF
-            if b >= last:
+            if a >= last or b >= last:
                 continue
             sd2 = core_distance(cores[a], counts[a], cores[b], counts[b]) - radii[a] - radii[b]
             out[i, col] = prism_distance(sd2, z[a, 0], z[a, 1], z[b, 0], z[b, 1])
