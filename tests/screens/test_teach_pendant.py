@@ -8,6 +8,7 @@ import math
 import numpy as np
 import pytest
 from screen_support import make_app, screen_text, wait_for
+from textual import events
 
 from scara_tui.language.points import Point, save_points
 from scara_tui.teaching import point_from_q
@@ -234,3 +235,19 @@ async def test_the_pendant_fits_80x24_with_the_new_row(workspace):
             assert button.region.right <= 80 and button.region.bottom <= 23
         pose = point_from_q(app.session.robot, app.session.q)
         assert pose.x == pytest.approx(app.session.robot.fk(app.session.q)[0] * 1000, abs=1e-3)
+
+
+async def test_a_typed_target_sent_in_one_burst_with_tabs(workspace):
+    """``t 30<Tab>-45<Tab>100<Tab>5<Enter>`` arriving in one write (SSH, a paste) fills each field."""
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        screen.move_duration = 0.05
+        for key in ["t", *"30", "tab", *"-45", "tab", *"100", "tab", *"5", "enter"]:
+            event = events.Key(key, key if len(key) == 1 else None)
+            event.set_sender(app)
+            app.post_message(event)
+        await wait_for(pilot, lambda: app.screen is screen and screen.history is not None and not screen.moving
+                       and not np.allclose(app.session.q, app.session.robot.home()), "the move to the typed joints")
+        np.testing.assert_allclose(app.session.q, [math.radians(30), math.radians(-45), 0.100, math.radians(5)],
+                                   atol=1e-12)
