@@ -5,12 +5,15 @@ The checks ask an engine :class:`~scara_tui.engine.collision.CollisionWorld` (th
 bodies against the workcell's and against each other). TEACH's one allowance is the grip: the
 tool may go into a cell object of role ``part`` from above (over the part's footprint, the
 world's allowed-contact rule), since a pick point lies inside the part it grips; every other
-contact stops a jog and refuses a recording. Distances are SI (m) here and mm in messages.
+contact stops a jog and refuses a recording. The base column never moves, so its distances to
+the cell are left out (a jog cannot change them); its distance to the links still counts.
+Distances are SI (m) here and mm in messages.
 
 * :func:`travel_before_contact` -- the share of a joint path the robot can travel before a
   body enters another (the jogs of :mod:`.jogging` stop there, as at a joint limit).
 * :func:`record_refusal` -- why a pose cannot be recorded as a point (a body inside another).
-* :func:`pose_contact` -- the nearest body pair of a pose and its signed distance.
+* :func:`pose_contact` -- the nearest body pair of a pose and its signed distance;
+  :func:`contact_highlight` -- the bodies a view highlights for it.
 """
 
 from __future__ import annotations
@@ -33,6 +36,8 @@ INSIDE_TOLERANCE = 1e-5
 #: Largest distance (m) any point of the robot's bodies moves between two checked samples.
 PATH_RESOLUTION = 0.0005
 _COARSE = 64
+#: The robot body that never moves: its distances to the cell are left out (a jog cannot change them).
+FIXED_BODY = "base"
 _TOUCH_MM = 0.05
 _MAX_SAMPLES = 20000
 _BISECTIONS = 40
@@ -107,14 +112,21 @@ def pose_contacts(world: CollisionWorld, q: ArrayLike, allowed: frozenset[str] |
     ``allowed`` (default :func:`grip_allowed`) names the cell objects the tool may touch.
     """
     qs = np.asarray(q, dtype=float).reshape(-1, 4)
-    clearance = world.clearance(qs, allowed=grip_allowed(world) if allowed is None else allowed)
-    return [PoseContact(float(d), *world.body_pair(int(r), int(c)))
-            for d, r, c in zip(clearance.distance, clearance.robot_body, clearance.cell_body)]
+    distance, column = _nearest(world, qs, grip_allowed(world) if allowed is None else allowed)
+    return [_contact(world, d, c) for d, c in zip(distance, column)]
 
 
 def pose_contact(world: CollisionWorld, q: ArrayLike, allowed: frozenset[str] | None = None) -> PoseContact:
     """The nearest body pair of one configuration ``q`` (4,) (SI joints); see :func:`pose_contacts`."""
     return pose_contacts(world, np.asarray(q, dtype=float).reshape(1, 4), allowed)[0]
+
+
+def contact_highlight(contact: PoseContact | None) -> frozenset[str]:
+    """The bodies to highlight for a pose's nearest pair: both when they touch or one is inside
+    the other, none otherwise (or without a contact)."""
+    if contact is None or not contact.near or contact.distance > INSIDE_TOLERANCE:
+        return frozenset()
+    return frozenset(contact.bodies)
 
 
 def record_refusal(world: CollisionWorld | None, q: ArrayLike) -> str | None:
@@ -157,14 +169,14 @@ def travel_before_contact(world: CollisionWorld, path: JointPath) -> tuple[float
     """
     allowed = grip_allowed(world)
 
-    def clearance(s: NDArray[np.float64]):  # type: ignore[no-untyped-def]
-        return world.clearance(np.asarray(path(s), dtype=float).reshape(-1, 4), allowed=allowed)
+    def clearance(s: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+        return _nearest(world, np.asarray(path(s), dtype=float).reshape(-1, 4), allowed)
 
-    start = float(clearance(np.zeros(1)).distance[0])
+    start = float(clearance(np.zeros(1))[0][0])
     floor = min(0.0, start)
     count = _sample_count(world, path)
     shares = np.linspace(0.0, 1.0, count + 1)[1:]
-    distances = np.asarray(clearance(shares).distance, dtype=float)
+    distances = clearance(shares)[0]
     bad = np.flatnonzero(distances < floor)
     if bad.size == 0:
         return 1.0, None
@@ -172,13 +184,33 @@ def travel_before_contact(world: CollisionWorld, path: JointPath) -> tuple[float
     bad_share = float(shares[bad[0]])
     for _ in range(_BISECTIONS):
         middle = 0.5 * (good_share + bad_share)
-        if float(clearance(np.array([middle])).distance[0]) < floor:
+        if float(clearance(np.array([middle]))[0][0]) < floor:
             bad_share = middle
         else:
             good_share = middle
-    found = clearance(np.array([bad_share]))
-    contact = PoseContact(float(found.distance[0]), *world.body_pair(int(found.robot_body[0]), int(found.cell_body[0])))
-    return good_share, contact
+    distance, column = clearance(np.array([bad_share]))
+    return good_share, _contact(world, float(distance[0]), int(column[0]))
+
+
+def _nearest(world: CollisionWorld, qs: NDArray[np.float64], allowed: frozenset[str]
+             ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """Per configuration (N, 4): the smallest signed distance (N,) over the pairs a jog can
+    change (every pair but the fixed base column against the cell) and its pair's column of
+    ``CollisionWorld.pair_distances`` (-1 where nothing is checked)."""
+    pairs = world.pair_distances(qs, allowed=allowed)
+    cells = len(world.cell_body_names)
+    base = world.robot_body_names.index(FIXED_BODY) * cells
+    pairs[:, base:base + cells] = np.inf
+    if pairs.shape[1] == 0:
+        return np.full(len(qs), np.inf), np.full(len(qs), -1, dtype=np.int64)
+    column = np.argmin(pairs, axis=1)
+    distance = pairs[np.arange(len(qs)), column]
+    return distance, np.where(np.isfinite(distance), column, -1)
+
+
+def _contact(world: CollisionWorld, distance: float, column: int) -> PoseContact:
+    names = world.column_pair(int(column)) if column >= 0 else ("", "")
+    return PoseContact(float(distance), *names)
 
 
 def _sample_count(world: CollisionWorld, path: JointPath) -> int:

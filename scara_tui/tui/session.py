@@ -15,6 +15,7 @@ from numpy.typing import NDArray
 from scara_tui.engine import Robot
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.runs.record import RunRecord
+from scara_tui.tui.session_cell import SessionCell
 from scara_tui.workspace.folder import Workspace
 
 
@@ -45,6 +46,9 @@ class Session:
     on_change : callable or None
         Called after the program, the runs or the controller changed (the app saves the
         workspace state file).
+    cell : SessionCell
+        The workspace's workcell and the robot's collision world in it, loaded once (again
+        when the file changes).
     """
 
     workspace: Workspace
@@ -57,8 +61,10 @@ class Session:
     run_files: dict[int, Path] = field(default_factory=dict)
     restored: bool = False
     on_change: Callable[[], None] | None = None
+    cell: SessionCell = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
+        self.cell = SessionCell(self.workspace)
         if not np.any(self.q):
             self.q = self.robot.home()
         if self.program is None:

@@ -40,6 +40,7 @@ from scara_tui.teaching import (
     step_text,
     switch_hand,
 )
+from scara_tui.teaching.contact import contact_highlight
 from scara_tui.teaching.history import EditHistory
 from scara_tui.teaching.targets import (
     JOINT_FIELDS,
@@ -200,8 +201,11 @@ class TeachScreen(PointEditControls, PointsRecoveryControls, PointsFileControls,
         """Readout, jog labels and view from ``session.q``."""
         session = self.session
         self.query_one(JogPanel).show(self.mode, self.step, session.hand, self.speed_override)
-        self.query_one(PoseReadout).show(session.robot, session.q, session.ascii_mode)
-        show_robot(self.query_one("#teach-view", WireframeView), session)
+        readout = self.query_one(PoseReadout)
+        readout.show(session.robot, session.q, session.ascii_mode, session.cell.world)
+        view = self.query_one("#teach-view", WireframeView)
+        show_robot(view, session)
+        view.set_highlight(contact_highlight(readout.contact))
 
     def refresh_points(self, select: str | None = None) -> None:
         assert self.points is not None
@@ -242,8 +246,8 @@ class TeachScreen(PointEditControls, PointsRecoveryControls, PointsFileControls,
             self.say("The robot is moving (Esc stops it).", "warning")
             return
         session = self.session
-        result = jog(session.robot, session.q, self.mode, axis, direction, self.step)
-        if result.moved:
+        result = jog(session.robot, session.q, self.mode, axis, direction, self.step, world=session.cell.world)
+        if result.moved or result.contact:
             session.set_q(result.q)
             self.refresh_robot()
         if result.message:

@@ -16,6 +16,7 @@ from textual.markup import escape
 
 from scara_tui.language.points import Point, point_name_problem
 from scara_tui.teaching import PointsFile, TeachError, point_from_q
+from scara_tui.teaching.contact import record_refusal
 from scara_tui.teaching.history import EditHistory
 from scara_tui.teaching.targets import POSE_FIELDS, pose_field_texts, pose_goal, read_point
 from scara_tui.tui.screens.dialogs import ConfirmScreen, PromptScreen
@@ -63,8 +64,17 @@ class PointEditControls(_Base):
         return result
 
     # ------------------------------------------------------------------ record, overwrite
+    def _refused_here(self) -> bool:
+        """Say why the current pose cannot be recorded (a body inside another), if it cannot."""
+        refusal = record_refusal(self.session.cell.world, self.session.q)
+        if refusal:
+            self.say(refusal, "error")
+        return refusal is not None
+
     def action_record(self) -> None:
         assert self.points is not None
+        if self._refused_here():
+            return
         default = self.points.book.default_name()
         self.app.push_screen(PromptScreen("Record the current pose as point:", default,
                                           validate=name_problem), self._record_named)
@@ -95,7 +105,7 @@ class PointEditControls(_Base):
 
     def action_overwrite(self) -> None:
         name = self._selected()
-        if name is None or self.points is None:
+        if name is None or self.points is None or self._refused_here():
             return
         point = point_from_q(self.session.robot, self.session.q)
         self.app.push_screen(

@@ -12,19 +12,16 @@ from typing import Any
 
 import numpy as np
 
-from scara_tui.engine import ScaraError
-from scara_tui.engine.workcell import Workcell, load_workcell
+from scara_tui.engine.workcell import Workcell
 from scara_tui.graphics import Camera
 from scara_tui.language.points import Point
 from scara_tui.tui.widgets.view3d import WireframeView
 
 
 def session_workcell(session: Any) -> tuple[Workcell | None, str | None]:
-    """The workspace's workcell (or the bundled one), and why none could be loaded."""
-    try:
-        return load_workcell(session.workspace.workcell_path), None
-    except ScaraError as exc:
-        return None, f"workcell not drawn: {exc}"
+    """The workspace's workcell (or the bundled one), and why none could be loaded (the
+    session's, loaded once: :class:`~scara_tui.tui.session_cell.SessionCell`)."""
+    return session.cell.workcell, session.cell.problem
 
 
 def make_view(session: Any, *, id: str | None = None, camera: Camera | None = None,
