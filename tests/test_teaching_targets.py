@@ -14,6 +14,7 @@ from scara_tui.teaching import TeachError, point_from_q
 from scara_tui.teaching.targets import (
     TargetError,
     joint_field_texts,
+    move_refusal,
     pose_field_texts,
     pose_goal,
     read_hand,
@@ -113,3 +114,28 @@ def test_a_refusal_names_the_fields_to_fix(robot):
         with pytest.raises(TargetError) as caught:
             call()
         assert caught.value.fields == fields
+
+
+# ------------------------------------------------------------------ contact (the default cell)
+@pytest.fixture(scope="module")
+def world():
+    from scara_tui.engine import load_robot
+    from scara_tui.engine.collision import CollisionWorld
+    from scara_tui.engine.workcell import load_workcell
+
+    return CollisionWorld(load_robot(), load_workcell())
+
+
+def test_a_move_into_the_feeder_or_through_it_is_refused_naming_it(robot, world):
+    home = robot.home()
+    inside = pose_goal(robot, Point(350.0, 300.0, 130.0, 0.0, "right"), home)   # feeder: z 100..160
+    assert "target is not free" in move_refusal(world, home, inside) and "feeder" in move_refusal(world, home, inside)
+    low_a = pose_goal(robot, Point(350.0, 200.0, 130.0, 0.0, "right"), home)     # 40 mm beside it ...
+    low_b = pose_goal(robot, Point(350.0, 400.0, 130.0, 0.0, "right"), home)     # ... on either side
+    assert move_refusal(world, home, low_a) is None and move_refusal(world, low_b, low_b) is None
+    refusal = move_refusal(world, low_a, low_b)
+    assert refusal is not None and "way there is not free" in refusal and "feeder" in refusal
+    high_a = pose_goal(robot, Point(350.0, 200.0, 250.0, 0.0, "right"), home)    # the same, above it
+    high_b = pose_goal(robot, Point(350.0, 400.0, 250.0, 0.0, "right"), home)
+    assert move_refusal(world, high_a, high_b) is None
+    assert move_refusal(None, low_a, low_b) is None                               # no workcell: no check

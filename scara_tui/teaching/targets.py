@@ -3,13 +3,16 @@
 What the operator types is read here (numbers in mm and degrees, a hand ``right``/``left``)
 and turned into the joints to move to, checked as a jog is checked: every joint within its
 limits and the pose reachable (outer reach, the inner dead zone, the quill's stroke), with the
-reason when it is not. Joints are SI (rad, rad, m, rad); the typed values are mm and degrees.
+reason when it is not; and, in a workcell, :func:`move_refusal` refuses a move whose target is
+inside a body or whose way there enters one. Joints are SI (rad, rad, m, rad); the typed
+values are mm and degrees.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -17,8 +20,12 @@ from numpy.typing import ArrayLike, NDArray
 from scara_tui.core.units import JOINT_NAMES, JOINT_SUFFIXES, joints_from_human, joints_to_human
 from scara_tui.engine import Robot, UnreachableError
 from scara_tui.language.points import MAX_COORDINATE_MM, MAX_ROLL_DEG, Point, format_number
+from scara_tui.teaching.contact import pose_contact, travel_before_contact
 from scara_tui.teaching.jogging import Hand
 from scara_tui.teaching.point_book import TeachError, q_for_point, rounded_point
+
+if TYPE_CHECKING:
+    from scara_tui.engine.collision import CollisionWorld
 
 #: The fields of a typed pose, with their units.
 POSE_FIELDS = (("x", "mm"), ("y", "mm"), ("z", "mm"), ("roll", "°"))
@@ -126,3 +133,24 @@ def joint_field_texts(q: ArrayLike) -> list[str]:
 def pose_field_texts(point: Point) -> list[str]:
     """A point's x, y, z, roll as the typed fields show them."""
     return [format_number(v) for v in point.coordinates()]
+
+
+def move_refusal(world: CollisionWorld | None, q_start: ArrayLike, q_goal: ArrayLike) -> str | None:
+    """Why TEACH's move from ``q_start`` to ``q_goal`` (SI, shape (4,)) must not be made, or None.
+
+    The move is the joint-space straight line TEACH animates (eased in time, the same path).
+    Refused when the target has a robot body inside a workcell object or another robot body
+    (the grip from above allowed, as for a jog), or when a body enters another on the way;
+    ``world`` None (no workcell) refuses nothing.
+    """
+    if world is None:
+        return None
+    start, goal = np.asarray(q_start, dtype=float), np.asarray(q_goal, dtype=float)
+    at_goal = pose_contact(world, goal)
+    if at_goal.inside:
+        return f"the target is not free: {at_goal.describe()}"
+    share, contact = travel_before_contact(world, lambda s: start + np.asarray(s, dtype=float)[:, None] * (goal - start))
+    if contact is None:
+        return None
+    return (f"the way there is not free: {contact.robot_body} meets {contact.other_body} "
+            f"after {share * 100:.0f} % of the move (jog around it, or go there in steps)")
