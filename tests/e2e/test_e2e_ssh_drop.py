@@ -29,6 +29,10 @@ def test_a_dropped_connection_mid_teach_offers_the_point_back(server, workspace,
         term.keys("Enter")
         term.wait_for(f"Recorded {LOST_POINT}", what="the recorded point")
         term.wait_for("points.yaml *", what="the unsaved mark")
+        term.keys("C-z")                                  # undo and redo over a real terminal
+        term.wait_for(f"Undid record {LOST_POINT}", what="the record undone")
+        term.keys("C-y")
+        term.wait_for(f"Redid record {LOST_POINT}", what="the record redone")
         assert wait_for_file_text(recovery_folder, LOST_POINT), "no recovery file names the point"
         client, app = read_pid(client_pid_file), read_pid(app_pid_file)
         kill(client)                                      # the connection drops, unannounced
