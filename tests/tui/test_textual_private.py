@@ -33,6 +33,7 @@ from scara_tui.tui.textual_private import (
     KeyHookInput,
     bind_on_instance,
     forward_event,
+    keys_typed,
     mode_screens,
     run_key_bindings,
 )
@@ -298,6 +299,19 @@ async def test_text_area_document_and_highlight_steps():
         assert area.cursor_location == (1, 1)
 
 
+def test_xterm_parser_feed_makes_the_keys_the_driver_posts():
+    """keys_typed relies on textual._xterm_parser.XTermParser().feed(text)."""
+    from textual import _xterm_parser
+
+    require(_xterm_parser.XTermParser, "feed", ["self", "data"])
+    keys = keys_typed("aZ 9\t+.\r")
+    assert all(type(key) is events.Key for key in keys)
+    assert [(key.key, key.character) for key in keys] == [
+        ("a", "a"), ("Z", "Z"), ("space", " "), ("9", "9"), ("tab", "\t"), ("plus", "+"),
+        ("full_stop", "."), ("enter", "\r")]
+    assert [key.is_printable for key in keys] == [True] * 4 + [False, True, True, False]
+
+
 def test_every_private_name_is_used_only_in_textual_private():
     """Nothing else in scara_tui touches a private Textual name (the greps of the module's docs)."""
     import re
@@ -322,7 +336,8 @@ def test_every_private_name_is_used_only_in_textual_private():
     assert not offenders, "private Textual API outside textual_private.py:\n" + "\n".join(offenders)
 
 
-@pytest.mark.parametrize("name", ["run_key_bindings", "forward_event", "mode_screens", "bind_on_instance"])
+@pytest.mark.parametrize("name", ["run_key_bindings", "forward_event", "mode_screens", "bind_on_instance",
+                                  "keys_typed"])
 def test_every_wrapper_says_what_it_relies_on(name):
     import scara_tui.tui.textual_private as module
 
