@@ -231,7 +231,7 @@ def plan_jump(run: Compilation, st: ast.Jump) -> None:
     target = run.pt(st.target, "the JUMP target")
     auto = isinstance(st.limz, ast.Auto) or (st.limz is None and run.state.limz_auto)
     given = st.limz if isinstance(st.limz, ast.Expr) else None
-    fixed = run.num(given, "LIMZ") if given is not None else run.state.limz(run.robot)
+    fixed_mm = run.num(given, "LIMZ") if given is not None else run.state.limz(run.robot)
     run.count_motion(st)
     hand = target.hand or run.hand()
     run.ik(st, "JUMP", target, hand)
@@ -239,7 +239,7 @@ def plan_jump(run: Compilation, st: ast.Jump) -> None:
     top = run.robot.z_range[1] * 1000.0
     highest = max(here.z, target.z)
     if not auto:
-        _check_fixed(run, given or st, fixed, top, highest, "the start" if here.z >= target.z else "the target")
+        _check_fixed(run, given or st, fixed_mm, top, highest, "the start" if here.z >= target.z else "the target")
     spec = JumpSpec(run.robot, run.state.q.copy(), target.pose_si(), hand, run.state.speed_pct / 100.0,
                     run.state.accel_pct / 100.0, st.line, run.state.payload[0] > 0.0)
     info = None
@@ -249,11 +249,12 @@ def plan_jump(run: Compilation, st: ast.Jump) -> None:
             message, hint = _no_clear_message(run.collision_world(), spec, best)
             raise run.fail(st.limz or st, message, hint, length=4)
         piece, limz = chosen.trajectory, chosen.limz * 1000.0
-        fixed_duration = _duration(lambda: spec.arch(fixed / 1000.0)) if highest - 1e-6 <= fixed <= top + 1e-6 else None
-        info = AutoLimz(fixed, float(piece.duration), fixed_duration, chosen.check.min_clearance * 1000.0,
+        comparable = highest - 1e-6 <= fixed_mm <= top + 1e-6
+        fixed_duration = _duration(lambda: spec.arch(fixed_mm / 1000.0)) if comparable else None
+        info = AutoLimz(fixed_mm, float(piece.duration), fixed_duration, chosen.check.min_clearance * 1000.0,
                         chosen.check.bodies)
     else:
-        piece, limz = run.planning(st, "JUMP", lambda: spec.arch(fixed / 1000.0)), fixed
+        piece, limz = run.planning(st, "JUMP", lambda: spec.arch(fixed_mm / 1000.0)), fixed_mm
     run.add_target(st, st.target, target.with_hand(hand), limz, info)  # type: ignore[arg-type]
     run.add_piece(st, piece)
 
