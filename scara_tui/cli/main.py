@@ -7,6 +7,7 @@
 from __future__ import annotations
 
 import argparse
+import difflib
 import importlib
 import os
 import sys
@@ -59,6 +60,24 @@ def _app_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _folder_problem(folder: str, modules: dict[str, object]) -> str | None:
+    """Why ``scara-tui FOLDER`` cannot open ``folder`` (a mistyped command, a missing folder, a
+    file), with the commands listed; None when it is an existing folder."""
+    if os.path.isdir(folder):
+        return None
+    if os.path.exists(folder):
+        hint = f" (to run the program: scara-tui run {folder})" if folder.endswith(".prg") else ""
+        return f"scara-tui: '{folder}' is not a folder{hint}"
+    near = difflib.get_close_matches(folder, list(modules), n=1, cutoff=0.6)
+    guess = f" (did you mean '{near[0]}'?)" if near else ""
+    lines = [f"scara-tui: '{folder}' is not a command and no folder of that name exists{guess}",
+             "  commands:"]
+    lines += [f"    {name:<8} {getattr(module, 'HELP', '')}" for name, module in modules.items()]
+    lines.append("  or: scara-tui [FOLDER] to open the application on an existing folder "
+                 "(scara-tui --help for more)")
+    return "\n".join(lines)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run ``scara-tui`` with ``argv`` (default: ``sys.argv[1:]``); returns the exit code."""
     args_list = list(sys.argv[1:] if argv is None else argv)
@@ -72,6 +91,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             print("\napplication: scara-tui [FOLDER] [--ascii] [--robot FILE]")
             return exitcodes.OK
         app_args = _app_parser().parse_args(args_list)
+        problem = _folder_problem(app_args.folder, modules)
+        if problem:
+            print(problem, file=sys.stderr)
+            return exitcodes.PROGRAM_ERROR
         from scara_tui.tui.app import run_app
 
         return int(run_app(app_args.folder, ascii_mode=app_args.ascii, robot_path=app_args.robot) or 0)
