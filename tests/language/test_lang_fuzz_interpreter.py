@@ -77,11 +77,11 @@ def _statement(draw, depth=0):
     if kind == "go":
         return f"GO {v}"
     if kind == "jump":
-        return f"JUMP {v}" + draw(st.sampled_from(["", f" LIMZ {draw(_value())}"]))
+        return f"JUMP {v}" + draw(st.sampled_from(["", f" LIMZ {draw(_value())}", " LIMZ AUTO"]))
     if kind == "home":
         return "HOME"
     if kind == "setting":
-        value = draw(st.one_of(st.integers(-10, 400).map(str), st.just(v)))
+        value = draw(st.one_of(st.integers(-10, 400).map(str), st.just(v), st.just("AUTO")))
         return f"{draw(st.sampled_from(['SPEED', 'ACCEL', 'SPEEDS', 'ACCELS', 'LIMZ']))} {value}"
     if kind == "delay":
         return f"DELAY {draw(st.one_of(st.sampled_from(['0', '0.1', '-1', '1e9']), st.just(v)))}"
@@ -191,7 +191,7 @@ os.symlink("/etc/passwd", _HOSTILE_FOLDER / "out.yaml")
 if hasattr(os, "mkfifo"):
     os.mkfifo(_HOSTILE_FOLDER / "fifo.yaml")
 
-_KEYWORDS = [*STATEMENTS, *FUNCTIONS, "HERE", "TO", "STEP", "MOD", "ON", "OFF", "LIMZ"]
+_KEYWORDS = [*STATEMENTS, *FUNCTIONS, "HERE", "TO", "STEP", "MOD", "ON", "OFF", "LIMZ", "AUTO"]
 _TOKENS = _KEYWORDS + list("+-*/^(),=:'\";") + ["/L", "/R", "P1", "PICK", "I", "NOPE", "HERE :Z(1)", '""']
 _HUGE = ["1e308", "1e309", "-1e308", "9" * 400, "1e-320", "0.0000001", "-0", "4294967296", "1e15", "360000"]
 _CONTROL = ["\x00", "\x1b[2J", "\u2028", "\u2029", "\r", "\r\n", "\x0b", "\x0c", "\x85", "\ufeff", "\t", "\x7f",
