@@ -1,86 +1,145 @@
-"""``scara-tui check PROGRAM...``: parse and plan programs without simulating them.
+"""``scara-tui check PROGRAM...``: parse and plan programs without simulating them, and check
+every planned motion against the workcell.
 
 For editors and pre-commit hooks: every syntax error of each file in one pass, then the first
-planning error (unreachable point, singular path, undefined point, runaway loop...). Exit code
-0 when every program is fine, 2 when one is not (see :mod:`scara_tui.cli.exitcodes`).
-``--json`` prints one JSON document (schema ``scara-tui/check/1``) instead of text.
+planning error (unreachable point, singular path, undefined point, runaway loop...), then the
+collisions of the plan with the cell (each a located error). Exit code 0 when every program is
+fine, 1 when one is below ``--min-clearance`` (or has a warning, with ``--fail-on-warning``),
+2 when one is wrong (see :mod:`scara_tui.cli.exitcodes`). ``--json`` prints one JSON document
+(schema ``scara-tui/check/2``) instead of text.
 """
 
 from __future__ import annotations
 
 import argparse
+from dataclasses import dataclass, field
 
 from scara_tui.cli import exitcodes
-from scara_tui.cli.options import add_input_options, limits_from
+from scara_tui.cli.clearance import clearance_text, limz_auto_text
+from scara_tui.cli.gates import Gate, clearance_gate, print_gates
+from scara_tui.cli.options import add_clearance_gate, add_input_options, check_min_clearance, limits_from, workcell_text
 from scara_tui.cli.output import Output, guarded, report_error
 from scara_tui.core.errors import ScaraError
 from scara_tui.core.json_text import json_text
 from scara_tui.language.diagnostics import Diagnostic, ProgramError
 from scara_tui.language.limits import Limits
 from scara_tui.language.plan import Plan
-from scara_tui.runs.inputs import load_program
+from scara_tui.runs.clearance import (
+    ClearanceWarning,
+    PathClearance,
+    RunClearance,
+    check_plan,
+    clearance_warnings,
+    collision_error,
+    collision_world,
+)
+from scara_tui.runs.clearance_document import contact_dict, motion_dict, path_summary
+from scara_tui.runs.inputs import LoadedProgram, load_program
 
-HELP = "parse and plan robot programs without simulating (for editors and pre-commit hooks)"
-SCHEMA = "scara-tui/check/1"
+HELP = "parse and plan robot programs and check them against the workcell, without simulating"
+SCHEMA = "scara-tui/check/2"
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("programs", nargs="+", metavar="PROGRAM", help="program file(s) (.prg)")
-    parser.add_argument("--json", action="store_true", help="print the result as JSON (schema scara-tui/check/1)")
+    parser.add_argument("--json", action="store_true", help=f"print the result as JSON (schema {SCHEMA})")
     parser.add_argument("-q", "--quiet", action="store_true", help="print nothing for programs that pass")
     add_input_options(parser)
+    add_clearance_gate(parser.add_argument_group("gates (exit code 1 when one fails)"))
 
 
 def execute(args: argparse.Namespace) -> int:
     return guarded(lambda out, err: _check(args, out, err))
 
 
+@dataclass
+class Checked:
+    """One program's check: the JSON entry, and what the text output needs."""
+
+    result: dict[str, object]
+    code: int = exitcodes.OK
+    error: ScaraError | None = None
+    plan: Plan | None = None
+    loaded: LoadedProgram | None = None
+    path: PathClearance | None = None
+    warnings: list[ClearanceWarning] = field(default_factory=list)
+    gates: list[Gate] = field(default_factory=list)
+
+
 def _check(args: argparse.Namespace, out: Output, err: Output) -> int:
+    check_min_clearance(args)
     limits = limits_from(args)
     results = []
     code = exitcodes.OK
     for program in args.programs:
-        result, error, plan = _check_one(program, args, limits)
-        results.append(result)
-        if not result["ok"]:
-            code = exitcodes.PROGRAM_ERROR
+        checked = _check_one(program, args, limits)
+        results.append(checked.result)
+        code = max(code, checked.code)
         if not args.json:
-            _print_text(out, err, result, error, plan, args.quiet)
+            _print_text(out, err, checked, args.quiet)
     if args.json:
         out.stream.write(json_text({"schema": SCHEMA, "ok": code == exitcodes.OK, "programs": results}))
     return code
 
 
-def _check_one(program: str, args: argparse.Namespace, limits: Limits
-               ) -> tuple[dict[str, object], ScaraError | None, Plan | None]:
+def _check_one(program: str, args: argparse.Namespace, limits: Limits) -> Checked:
     result: dict[str, object] = {"file": program, "ok": False, "diagnostics": [], "warnings": [],
-                                 "statements": None, "motions": None, "cycle_time_s": None}
+                                 "statements": None, "motions": None, "cycle_time_s": None, "limz_saving_s": None,
+                                 "workcell": None, "workcell_file": None, "clearance": None,
+                                 "segments": [], "collisions": [], "gates": []}
     try:
         loaded = load_program(program, args.robot, args.points, limits, workcell_file=args.workcell,
                               use_workcell=not args.no_workcell)
+        result.update(workcell=loaded.workcell.name if loaded.workcell is not None else None,
+                      workcell_file=loaded.workcell_source)
         plan = loaded.interpreter.check_program(loaded.text, program)
+        world = collision_world(plan.robot, loaded.workcell)
+        path = check_plan(plan, world, loaded.workcell)
     except ProgramError as exc:
         result["diagnostics"] = [d.to_dict() for d in exc.diagnostics]
-        return result, exc, None
+        return Checked(result, exitcodes.PROGRAM_ERROR, exc)
     except ScaraError as exc:
         result["diagnostics"] = [Diagnostic(program, 0, 0, str(exc)).to_dict()]
-        return result, exc, None
-    result.update(ok=True, statements=plan.statements, motions=plan.motions,
-                  cycle_time_s=round(plan.duration, 6),
-                  warnings=[w.to_dict() for w in plan.warnings])
-    return result, None, plan
+        return Checked(result, exitcodes.PROGRAM_ERROR, exc)
+    result.update(statements=plan.statements, motions=plan.motions, cycle_time_s=round(plan.duration, 6),
+                  limz_saving_s=round(plan.limz_saving, 6),
+                  warnings=[w.to_dict() for w in plan.warnings], clearance=path_summary(path),
+                  segments=[motion_dict(m) for m in path.motions],
+                  collisions=[contact_dict(c) for c in path.contacts])
+    collided = collision_error(plan, path, world)
+    if collided is not None:
+        result["diagnostics"] = [d.to_dict() for d in collided.diagnostics]
+        return Checked(result, exitcodes.PROGRAM_ERROR, collided, plan, loaded, path)
+    margin = loaded.workcell.margin if loaded.workcell is not None else 0.0
+    warnings = clearance_warnings(RunClearance(result["workcell"], margin, path))  # type: ignore[arg-type]
+    gates = clearance_gate(args, (path,))
+    result["warnings"] = list(result["warnings"]) + [  # type: ignore[call-overload]
+        Diagnostic(program, w.line or 0, 0, w.text, severity="warning").to_dict() for w in warnings]
+    result["gates"] = [g.to_dict() for g in gates]
+    failed = any(not g.passed for g in gates) or bool(args.fail_on_warning and (warnings or plan.warnings))
+    result["ok"] = True
+    return Checked(result, exitcodes.GATE_FAILED if failed else exitcodes.OK, None, plan, loaded, path,
+                   warnings, gates)
 
 
-def _print_text(out: Output, err: Output, result: dict[str, object], error: ScaraError | None,
-                plan: Plan | None, quiet: bool) -> None:
-    if error is not None:
-        report_error(err, error)  # type: ignore[arg-type]
+def _print_text(out: Output, err: Output, checked: Checked, quiet: bool) -> None:
+    if checked.error is not None:
+        report_error(err, checked.error)  # type: ignore[arg-type]
         return
-    assert plan is not None
+    plan, result, loaded = checked.plan, checked.result, checked.loaded
+    assert plan is not None and loaded is not None
     for warning in plan.warnings:
         err.diagnostic(warning, plan.source)
-    if not quiet:
-        out.line(f"{result['file']}: " + out.style("ok", "green", "bold")
+    for note in checked.warnings:
+        err.diagnostic(Diagnostic(plan.file, note.line or 0, 0, note.text, severity="warning"), plan.source)
+    failed = checked.code != exitcodes.OK
+    if not quiet or failed:
+        verdict = out.style("FAIL", "red", "bold") if failed else out.style("ok", "green", "bold")
+        out.line(f"{result['file']}: " + verdict
                  + f" ({result['statements']} statements, {result['motions']} motions, "
-                   f"planned cycle time {float(result['cycle_time_s']):.3f} s)")
-
+                   f"planned cycle time {float(result['cycle_time_s']):.3f} s)")  # type: ignore[arg-type]
+        out.line(f"  workcell {workcell_text(loaded)}: clearance min {clearance_text(checked.path)}")
+        auto = limz_auto_text(plan)
+        if auto is not None:
+            out.line(f"  {auto}")
+    print_gates(out, checked.gates, quiet)

@@ -1,13 +1,17 @@
 """``scara-tui run PROGRAM``: plan, simulate and evaluate a robot program without a screen.
 
-Prints a readable summary (cycle time, tracking and path errors, peak efforts against the
-limits, warnings), optionally writes the full evaluation as JSON (``--report``, schema
-``scara-tui/run-report/1``, documented in docs/headless.md) and the time series as CSV
-(``--csv``), and gates CI: each ``--max-*`` bound that is exceeded fails the run.
+Every planned motion is checked against the workcell before the simulation (a collision is a
+located error and nothing is simulated), and the simulated arm after it. Prints a readable
+summary (cycle time, tracking and path errors, peak efforts against the limits, clearances,
+warnings), optionally writes the full evaluation as JSON (``--report``, schema
+``scara-tui/run-report/2``, documented in docs/headless.md) and the time series as CSV
+(``--csv``), and gates CI: each ``--max-*`` bound that is exceeded, or a clearance below
+``--min-clearance``, fails the run.
 
-Exit codes (:mod:`scara_tui.cli.exitcodes`): 0 every gate passed; 1 a gate failed; 2 the
-program, a points/robot file or an argument is wrong (or the simulation diverged);
-3 an internal error.
+Exit codes (:mod:`scara_tui.cli.exitcodes`): 0 every gate passed; 1 a gate failed (or the
+simulated arm touched a body, or a warning with ``--fail-on-warning``); 2 the program, a
+points/robot/workcell file or an argument is wrong (a planned collision, or the simulation
+diverged); 3 an internal error.
 """
 
 from __future__ import annotations
@@ -17,37 +21,39 @@ import math
 import os
 import sys
 import time as clock
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from scara_tui import __version__
 from scara_tui.cli import exitcodes
+from scara_tui.cli.clearance import limz_auto_text, print_clearance
+from scara_tui.cli.gates import clearance_gate, evaluation_gates, print_gates
 from scara_tui.cli.options import (
     ArgumentProblem,
+    add_clearance_gate,
     add_input_options,
+    check_min_clearance,
     check_output,
     in_range,
     limits_from,
     workcell_text,
 )
 from scara_tui.cli.output import Output, Progress, guarded
+from scara_tui.cli.report import SCHEMA, RunWarning, run_report
 from scara_tui.core.fileio import atomic_write_text
 from scara_tui.core.json_text import json_text
-from scara_tui.core.units import JOINT_NAMES, JOINT_SCALE, JOINT_SUFFIXES, JOINT_UNITS
+from scara_tui.core.units import JOINT_NAMES, JOINT_SCALE, JOINT_SUFFIXES
 from scara_tui.engine import ControllerConfig
 from scara_tui.engine.evaluate import Evaluation
 from scara_tui.engine.result import SimulationResult
 from scara_tui.language.plan import Plan
-from scara_tui.language.points import Point
+from scara_tui.runs.clearance import CollisionError, RunClearance, clearance_warnings
 from scara_tui.runs.describe import describe_controller
 from scara_tui.runs.inputs import LoadedProgram, load_program
 from scara_tui.runs.runner import run_plan
 from scara_tui.runs.saved import record_document
 
 HELP = "plan, simulate and evaluate a robot program headless (for CI)"
-SCHEMA = "scara-tui/run-report/1"
 #: Show a progress bar (on a terminal) when a run has more steps than this.
 PROGRESS_STEPS = 5000
 
@@ -77,33 +83,13 @@ def configure(parser: argparse.ArgumentParser) -> None:
     gates.add_argument("--max-cycle-time", type=float, metavar="S", help="longest cycle time in seconds")
     gates.add_argument("--max-torque-pct", type=float, metavar="PCT",
                        help="largest peak effort of any joint in percent of its limit")
-    gates.add_argument("--fail-on-warning", action="store_true",
-                       help="fail the run on any warning (saturation, joint limit, program warning)")
+    add_clearance_gate(gates)
     output = parser.add_argument_group("output")
-    output.add_argument("--report", metavar="FILE.json", help="write the full evaluation as JSON (scara-tui/run-report/1)")
+    output.add_argument("--report", metavar="FILE.json", help=f"write the full evaluation as JSON ({SCHEMA})")
     output.add_argument("--csv", metavar="FILE", help="write the simulated time series as CSV")
     output.add_argument("--frames", choices=("none", "ascii", "braille"), default="none",
                         help="at each DISPLAY, also print a wireframe frame of the robot (default none)")
     output.add_argument("-q", "--quiet", action="store_true", help="print only warnings, gate failures and the result line")
-
-
-@dataclass(frozen=True)
-class Gate:
-    """One CI bound and its outcome."""
-
-    name: str
-    option: str
-    limit: float
-    value: float
-    unit: str
-
-    @property
-    def passed(self) -> bool:
-        return self.value <= self.limit
-
-    def to_dict(self) -> dict[str, object]:
-        return {"name": self.name, "option": self.option, "limit": self.limit, "value": self.value,
-                "unit": self.unit, "passed": self.passed}
 
 
 def execute(args: argparse.Namespace) -> int:
@@ -137,6 +123,7 @@ def _check_arguments(args: argparse.Namespace) -> None:
     in_range("--bandwidth", args.bandwidth, 0.0, MAX_BANDWIDTH, "rad/s", low_open=True)
     in_range("--mass-error", args.mass_error, -100.0, MAX_MODEL_ERROR_PCT, "%", low_open=True)
     in_range("--inertia-error", args.inertia_error, -100.0, MAX_MODEL_ERROR_PCT, "%", low_open=True)
+    check_min_clearance(args)
     inputs = (args.program, args.robot, args.points, args.workcell, Path(args.program).parent / "points.yaml",
               Path(args.program).parent / "robot.yaml", Path(args.program).parent / "workcell.yaml")
     for option in ("report", "csv"):
@@ -159,25 +146,35 @@ def _run(args: argparse.Namespace, out: Output, err: Output) -> int:
     started = clock.perf_counter()
     try:
         outcome = run_plan(plan, loaded.name, loaded.path.resolve(), controller, dt=args.dt, limits=limits,
-                           progress=progress)
+                           progress=progress, workcell=loaded.workcell)
+    except CollisionError as exc:
+        if args.report:  # the report still says what collides, and nothing was simulated
+            warnings = _warnings(plan, None, None)
+            _write(args.report, json_text(run_report(loaded, plan, None, warnings, [], exitcodes.PROGRAM_ERROR,
+                                                     exc.clearance)))
+        raise
     finally:
         progress.close()
     elapsed = clock.perf_counter() - started
-    result, evaluation = outcome.result, outcome.evaluation
-    warnings = _warnings(plan, evaluation)
-    gates = _gates(args, evaluation)
+    result, evaluation, clearance = outcome.result, outcome.evaluation, outcome.clearance
+    warnings = _warnings(plan, evaluation, clearance)
+    paths = (clearance.planned, clearance.simulated) if clearance is not None else ()
+    gates = evaluation_gates(args, evaluation) + clearance_gate(args, paths)
     failed = [g for g in gates if not g.passed]
+    touched = len(clearance.simulated.contacts) if clearance is not None and clearance.simulated is not None else 0
     warned_fail = bool(args.fail_on_warning and warnings)
-    code = exitcodes.GATE_FAILED if failed or warned_fail else exitcodes.OK
+    code = exitcodes.GATE_FAILED if failed or warned_fail or touched else exitcodes.OK
     if not args.quiet:
         _print_events(out, plan, result, loaded, args.frames)
         out.line(f"simulated {result.t.size} samples at dt = {args.dt * 1000:g} ms in {elapsed:.2f} s "
                  f"({describe_controller(controller, complete=True)})", "dim")
         _print_summary(out, evaluation)
+        print_clearance(out, loaded.workcell, paths)
     _print_warnings(out, warnings, args.quiet)
-    _print_gates(out, gates, args.quiet)
+    print_gates(out, gates, args.quiet)
     if args.report:
-        report = run_report(loaded, plan, evaluation, warnings, gates, code)
+        planned, simulated = paths if paths else (None, None)
+        report = run_report(loaded, plan, evaluation, warnings, gates, code, planned, simulated)
         csv_name = os.path.relpath(Path(args.csv).resolve(), Path(args.report).resolve().parent) if args.csv else None
         name = f"{loaded.path.name} ({describe_controller(controller)})"
         report["run"] = record_document(outcome.record(name), csv_name)
@@ -191,6 +188,8 @@ def _run(args: argparse.Namespace, out: Output, err: Output) -> int:
     reason = ""
     if failed:
         reason = f" ({len(failed)} gate{'s' if len(failed) > 1 else ''} failed)"
+    elif touched:
+        reason = f" ({touched} collision{'s' if touched > 1 else ''} of the simulated arm)"
     elif warned_fail:
         reason = f" ({len(warnings)} warning{'s' if len(warnings) > 1 else ''} with --fail-on-warning)"
     out.line(f"{loaded.name}: {verdict}{reason}: cycle time {evaluation.cycle_time:.3f} s, "
@@ -214,6 +213,9 @@ def _print_header(out: Output, loaded: LoadedProgram, plan: Plan) -> None:
     out.line(f"workcell {workcell_text(loaded)}")
     out.line(f"plan     {plan.statements} statements, {plan.motions} motions, "
              f"planned cycle time {plan.duration:.3f} s")
+    auto = limz_auto_text(plan)
+    if auto is not None:
+        out.line(f"         {auto}")
 
 
 def _print_events(out: Output, plan: Plan, result: SimulationResult, loaded: LoadedProgram, frames: str) -> None:
@@ -259,23 +261,11 @@ def _print_summary(out: Output, ev: Evaluation) -> None:
     out.line(f"  peak effort      {efforts} of limit")
 
 
-@dataclass(frozen=True)
-class RunWarning:
-    """A warning of the run: from the program or from the simulation."""
-
-    source: str
-    message: str
-    line: int | None
-    time: float | None
-
-    def to_dict(self) -> dict[str, object]:
-        return {"source": self.source, "line": self.line, "time_s": self.time, "message": self.message}
-
-
-def _warnings(plan: Plan, ev: Evaluation) -> list[RunWarning]:
+def _warnings(plan: Plan, ev: Evaluation | None, clearance: RunClearance | None) -> list[RunWarning]:
     found = [RunWarning("program", w.message, w.line, None) for w in plan.warnings]
+    found += [RunWarning("clearance", w.text, w.line, w.time) for w in clearance_warnings(clearance)]
     lines = plan.segment_lines()
-    for event in ev.violations:
+    for event in ev.violations if ev is not None else ():
         line = lines[event.segment] if 0 <= event.segment < len(lines) else None
         found.append(RunWarning("simulation", event.message, line, event.time))
     return found
@@ -290,71 +280,3 @@ def _print_warnings(out: Output, warnings: list[RunWarning], quiet: bool) -> Non
     for w in warnings:
         where = f"line {w.line}: " if w.line else ""
         out.line(f"  {where}{w.message}", "yellow")
-
-
-def _gates(args: argparse.Namespace, ev: Evaluation) -> list[Gate]:
-    gates = []
-    if args.max_path_dev is not None:
-        gates.append(Gate("path deviation", "--max-path-dev", args.max_path_dev, ev.path_deviation_max_mm, "mm"))
-    if args.max_joint_error is not None:
-        scaled = ev.position_error_max * JOINT_SCALE
-        worst = int(np.argmax(scaled))
-        unit = JOINT_UNITS[worst]
-        gates.append(Gate(f"joint error ({JOINT_NAMES[worst]})", "--max-joint-error", args.max_joint_error,
-                          float(scaled[worst]), unit))
-    if args.max_cycle_time is not None:
-        gates.append(Gate("cycle time", "--max-cycle-time", args.max_cycle_time, ev.cycle_time, "s"))
-    if args.max_torque_pct is not None:
-        worst = int(np.argmax(ev.peak_effort_pct))
-        gates.append(Gate(f"peak effort ({JOINT_NAMES[worst]})", "--max-torque-pct", args.max_torque_pct,
-                          float(ev.peak_effort_pct[worst]), "%"))
-    return gates
-
-
-def _print_gates(out: Output, gates: list[Gate], quiet: bool) -> None:
-    if not gates:
-        return
-    shown = [g for g in gates if not quiet or not g.passed]
-    if not shown:
-        return
-    out.line("gates", "bold")
-    for g in shown:
-        verdict = out.style("pass", "green") if g.passed else out.style("FAIL", "red", "bold")
-        out.line(f"  {g.name:<22} {g.value:10.3f} {g.unit:<3} <= {g.limit:g} {g.unit}  {verdict}")
-
-
-# -------------------------------------------------------------------- report
-def _point_dict(p: Point) -> dict[str, object]:
-    return {"x_mm": p.x, "y_mm": p.y, "z_mm": p.z, "roll_deg": p.roll, "hand": p.hand}
-
-
-def run_report(loaded: LoadedProgram, plan: Plan, ev: Evaluation, warnings: list[RunWarning],
-               gates: list[Gate], exit_code: int) -> dict[str, object]:
-    """The ``--report`` document (schema ``scara-tui/run-report/1``, see docs/headless.md)."""
-    segments = []
-    if plan.trajectory is not None:
-        segments = [{"start_s": s.start, "end_s": s.end, "kind": s.kind,
-                     "line": s.label if isinstance(s.label, int) else None} for s in plan.trajectory.segments]
-    return {
-        "schema": SCHEMA,
-        "scara_tui_version": __version__,
-        "program": {"file": loaded.name, "robot": loaded.robot.name, "robot_file": loaded.robot_source,
-                    "points_file": loaded.points_source},
-        "plan": {
-            "statements": plan.statements,
-            "motions": plan.motions,
-            "cycle_time_s": plan.duration,
-            "start_payload_kg": plan.robot.payload.mass,
-            "segments": segments,
-            "payload_changes": [{"time_s": c.time, "line": c.line, "mass_kg": c.mass, "izz_kgm2": c.izz}
-                                for c in plan.payload_changes],
-            "displays": [{"time_s": d.time, "line": d.line, "motions": d.motions,
-                          "position": _point_dict(d.position)} for d in plan.displays],
-            "log": [{"time_s": e.time, "line": e.line, "text": e.text} for e in plan.log],
-        },
-        "evaluation": ev.to_dict(),
-        "warnings": [w.to_dict() for w in warnings],
-        "gates": [g.to_dict() for g in gates],
-        "passed": exit_code == exitcodes.OK,
-        "exit_code": exit_code,
-    }

@@ -124,10 +124,11 @@ def load_program(program: str, robot_file: str | None, points_file: str | None,
     workcell, workcell_source = find_workcell(path, workcell_file, use_workcell)
     if points_file is not None:
         points = load_points(points_file)
-        interp = Interpreter(robot, folder=folder, points=points, points_source=points_file, limits=limits)
+        interp = Interpreter(robot, folder=folder, points=points, points_source=points_file, limits=limits,
+                             workcell=workcell)
         points_source = points_file
     else:
-        interp = Interpreter(robot, folder=folder, limits=limits)
+        interp = Interpreter(robot, folder=folder, limits=limits, workcell=workcell)
         default = folder / DEFAULT_POINTS_FILE
         if os.path.lexists(default):
             default = resolve_inside(folder, DEFAULT_POINTS_FILE)  # never a link leading out

@@ -20,6 +20,7 @@ if TYPE_CHECKING:
     from scara_tui.engine.evaluate import Evaluation
     from scara_tui.engine.result import SimulationResult
     from scara_tui.language.diagnostics import Diagnostic
+    from scara_tui.runs.clearance import RunClearance
 
 
 @dataclass(frozen=True)
@@ -91,6 +92,10 @@ class RunRecord:
         Where the run started.
     saved_from : Path or None
         The saved run's JSON file when this record was loaded from one.
+    clearance : RunClearance or None
+        The planned and simulated paths checked against the workcell: per motion the smallest
+        clearance and its bodies, the contacts, clearance-versus-time samples (None for a run
+        saved before clearances were checked).
     """
 
     name: str
@@ -107,6 +112,7 @@ class RunRecord:
     planned_duration_s: float | None = None
     start: RunStart | None = None
     saved_from: Path | None = None
+    clearance: RunClearance | None = None
 
     @property
     def controller(self) -> ControllerConfig:

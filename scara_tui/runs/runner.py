@@ -32,11 +32,20 @@ from scara_tui.engine.control import ControllerConfig
 from scara_tui.engine.evaluate import Evaluation, evaluate
 from scara_tui.engine.result import SimulationResult
 from scara_tui.engine.robot import Robot
+from scara_tui.engine.workcell import Workcell, load_workcell
 from scara_tui.language.interpreter import Interpreter
 from scara_tui.language.limits import Limits
 from scara_tui.language.plan import Plan
 from scara_tui.language.points import DEFAULT_POINTS_FILE
 from scara_tui.language.tokens import FUNCTIONS, RESERVED, STATEMENTS
+from scara_tui.runs.clearance import (
+    RunClearance,
+    check_plan,
+    check_simulated,
+    clearance_warnings,
+    collision_error,
+    collision_world,
+)
 from scara_tui.runs.inputs import read_program
 from scara_tui.runs.playback import Marker
 from scara_tui.runs.record import RunRecord, RunStart, TimedNote
@@ -85,6 +94,8 @@ class RunOutcome:
     final_q : ndarray, shape (4,)
         Joints at the end of the plan (SI): where the robot is left.
     controller : ControllerConfig
+    clearance : RunClearance or None
+        The planned and the simulated paths checked against the workcell.
     """
 
     name: str
@@ -97,6 +108,7 @@ class RunOutcome:
     messages: tuple[Message, ...]
     final_q: NDArray[np.float64]
     controller: ControllerConfig
+    clearance: RunClearance | None = None
 
     def record(self, name: str | None = None) -> RunRecord:
         """This run as the evaluation screens and saved runs keep it (named ``name``, default
@@ -109,7 +121,7 @@ class RunOutcome:
             via_point_names=tuple(t.name for t in plan.targets), source=plan.source,
             displays=tuple(TimedNote(m.time, m.line, m.text) for m in self.markers),
             log=tuple(TimedNote(e.time, e.line, e.text) for e in plan.log),
-            planned_duration_s=plan.duration, start=start_of(plan.robot, plan.q_start))
+            planned_duration_s=plan.duration, start=start_of(plan.robot, plan.q_start), clearance=self.clearance)
 
     def summary(self) -> str:
         """One line: duration and, when evaluated, the path deviation."""
@@ -167,9 +179,12 @@ def display_text(marker: Any) -> str:
             f"t = {marker.time:.2f} s), tool at {marker.position.describe()}")
 
 
-def plan_messages(plan: Plan, result: Any) -> list[Message]:
-    """PRINT output, warnings and the simulation's events of a run, in time order."""
+def plan_messages(plan: Plan, result: Any, clearance: RunClearance | None = None) -> list[Message]:
+    """PRINT output, warnings (the plan's, clearances below the cell's margin, contacts of the
+    simulated arm) and the simulation's events of a run, in time order."""
     timed: list[tuple[float, Message]] = []
+    for warning in clearance_warnings(clearance):
+        timed.append((warning.time, Message("warning", warning.text, warning.line)))
     for entry in plan.log:
         timed.append((entry.time, Message("print", entry.text, entry.line)))
     for diag in plan.warnings:
@@ -206,6 +221,27 @@ class Runner:
         self.lock = threading.RLock()
         self.interpreter = Interpreter(workspace.robot, folder=workspace.folder)
         self._points_stamp = self._points_file_stamp()
+        self._workcell: tuple[object, Workcell] | None = None
+
+    # ----------------------------------------------------------- workcell
+    def workcell(self) -> Workcell:
+        """The workspace's cell (its ``workcell.yaml``, else the bundled one) every run is
+        checked against; read again when the file changed.
+
+        Raises
+        ------
+        ScaraError
+            The file is broken (RobotFileError, located) or leads outside the workspace.
+        """
+        path = self.workspace.workcell_file()
+        try:
+            info = os.stat(path) if path is not None else None
+        except OSError:
+            info = None
+        stamp = (path, info.st_mtime_ns, info.st_size) if info is not None else (path,)
+        if self._workcell is None or self._workcell[0] != stamp:
+            self._workcell = (stamp, load_workcell(path))
+        return self._workcell[1]
 
     # ------------------------------------------------------------- points
     def _points_file_stamp(self) -> tuple[int, int] | None:
@@ -268,11 +304,12 @@ class Runner:
         text = read_program(Path(path), Path(path).name)
         with self.lock:
             self.interpreter.q = np.asarray(q0, dtype=float)
+            self.interpreter.workcell = workcell = self.workcell()
             self._points_stamp = self._points_file_stamp()
             plan = self.interpreter.execute_program(text, file=Path(path).name)
             limits = self.interpreter.limits
         return run_plan(plan, Path(path).name, Path(path), controller, dt=self.dt, limits=limits,
-                        progress=progress, cancel=cancel)
+                        progress=progress, cancel=cancel, workcell=workcell)
 
     def execute(self, line: str, q0: ArrayLike, controller: ControllerConfig, *,
                 progress: ProgressFn | None = None, cancel: CancelFn | None = None) -> CommandOutcome:
@@ -286,21 +323,25 @@ class Runner:
         with self.lock:
             self.refresh_points()
             self.interpreter.q = np.asarray(q0, dtype=float)
+            self.interpreter.workcell = workcell = self.workcell()
             plan = self.interpreter.execute_line(line, file="<command>")
             limits = self.interpreter.limits
         if plan.trajectory is None or plan.duration <= 0.0:
             messages = plan_messages(plan, None)
             return CommandOutcome(tuple(messages), None, bool(plan.displays), plan.q_end.copy())
         run = run_plan(plan, f"command: {line.strip()}", None, controller, dt=self.dt,
-                       limits=limits, progress=progress, cancel=cancel)
+                       limits=limits, progress=progress, cancel=cancel, workcell=workcell)
         return CommandOutcome(run.messages, run, False, run.final_q)
 
 
 def run_plan(plan: Plan, name: str, program: Path | None, controller: ControllerConfig, *, dt: float = 1e-3,
              limits: Limits = Limits(), progress: ProgressFn | None = None,
-             cancel: CancelFn | None = None) -> RunOutcome:
-    """Simulate and evaluate a plan: the step PROGRAM, EVALUATE's rerun and ``scara-tui run``
-    share.
+             cancel: CancelFn | None = None, workcell: Workcell | None = None) -> RunOutcome:
+    """Check a plan against the workcell, then simulate, check and evaluate it: the step
+    PROGRAM, EVALUATE's rerun and ``scara-tui run`` share.
+
+    A planned motion that enters a body stops the run before it is simulated
+    (:class:`~scara_tui.runs.clearance.CollisionError`, located at the statement's line).
 
     Parameters
     ----------
@@ -316,28 +357,40 @@ def run_plan(plan: Plan, name: str, program: Path | None, controller: Controller
         Runaway bounds (``max_steps``).
     progress, cancel : callable, optional
         Progress in [0, 1] (planning counts as :data:`PLANNING_SHARE`); asked whether to stop.
+    workcell : Workcell or None
+        The cell every motion is checked against (None: the robot's own bodies only).
 
     Raises
     ------
+    CollisionError
+        A planned motion enters a body (a ProgramError carrying the checked path).
     ProgramError
         Nothing to simulate, too many steps, or a diverging simulation (at its line).
     RunCancelled
         When ``cancel`` returned True.
     """
+    world = collision_world(plan.robot, workcell)
+    planned = check_plan(plan, world, workcell)
+    collided = collision_error(plan, planned, world)
+    if collided is not None:
+        raise collided
     if progress is not None:
         progress(PLANNING_SHARE)
     if cancel is not None and cancel():
         raise RunCancelled("cancelled after planning")
     result = simulate_plan(plan, controller, dt=dt, limits=limits,
                            progress=_scaled(progress, PLANNING_SHARE, 1.0 - PLANNING_SHARE), cancel=cancel)
+    clearance = RunClearance(workcell.name if workcell is not None else None,
+                             float(workcell.margin) if workcell is not None else 0.0,
+                             planned, check_simulated(result, plan, world, workcell))
     evaluation = evaluate(result)
     if progress is not None:
         progress(1.0)
     markers = tuple(Marker(d.time, "display", display_text(d), d.line) for d in plan.displays)
     return RunOutcome(name=name, program=program, plan=plan, result=result, evaluation=evaluation,
                       labels=plan.segment_lines(), markers=markers,
-                      messages=tuple(plan_messages(plan, result)), final_q=plan.q_end.copy(),
-                      controller=controller)
+                      messages=tuple(plan_messages(plan, result, clearance)), final_q=plan.q_end.copy(),
+                      controller=controller, clearance=clearance)
 
 
 __all__ = ["CommandOutcome", "describe_start", "is_home", "Message", "RunCancelled", "RunOutcome", "Runner", "run_plan", "start_of"]

@@ -7,7 +7,10 @@ A saved run is two files in the workspace's ``results/`` folder::
     results/demo_1_ideal.json   the evaluation (schema scara-tui/evaluation/1) plus the
                                 record: "run": {"name", "program", "csv", "segment_lines",
                                 "warnings", "via_points_mm", "via_point_names",
-                                "planned_duration_s", "start"} (:func:`record_document`)
+                                "planned_duration_s", "start", "clearance"}
+                                (:func:`record_document`; "clearance": the planned and
+                                simulated paths checked against the workcell, see
+                                :mod:`scara_tui.runs.clearance_document`)
 
 ``scara-tui run --report R.json --csv R.csv`` writes the same pair with the same "run" block
 (the report nests the evaluation), so EVALUATE loads headless results as its own and can rerun
@@ -33,6 +36,7 @@ from scara_tui.engine.evaluate import COMPACT_CSV_STEP_S, CSV_COLUMNS, csv_strid
 from scara_tui.engine.evaluate import SCHEMA as EVALUATION_SCHEMA
 from scara_tui.engine.result import Event, SimulationResult
 from scara_tui.language.diagnostics import Diagnostic
+from scara_tui.runs.clearance_document import run_clearance_document, run_clearance_from_document
 from scara_tui.runs.evaluation_view import export_stem
 from scara_tui.runs.record import RunRecord, RunStart
 
@@ -68,6 +72,8 @@ def record_document(record: RunRecord, csv_name: str | None) -> dict[str, Any]:
     if record.start is not None:
         document["start"] = {"q": list(record.start.q), "pose_mm_deg": list(record.start.pose_mm_deg),
                              "hand": record.start.hand, "is_home": record.start.is_home}
+    if record.clearance is not None:
+        document["clearance"] = run_clearance_document(record.clearance)
     return document
 
 
@@ -297,4 +303,4 @@ def load_run(json_path: Path, workspace: Any) -> RunRecord | None:
                      via_point_names=tuple(n if isinstance(n, str) else None for n in names)
                      if isinstance(names, list) and len(names) == len(via) else (None,) * len(via),
                      planned_duration_s=_positive_float(planned), start=_start(meta),
-                     saved_from=Path(json_path))
+                     saved_from=Path(json_path), clearance=run_clearance_from_document(meta.get("clearance")))

@@ -52,7 +52,7 @@ def test_json_output(capsys, tmp_path):
     code, out, _ = check(capsys, "--json", PROGRAMS / "demo.prg", bad)
     assert code == exitcodes.PROGRAM_ERROR
     data = json.loads(out)
-    assert data["schema"] == "scara-tui/check/1" and data["ok"] is False
+    assert data["schema"] == "scara-tui/check/2" and data["ok"] is False
     demo, broken = data["programs"]
     assert demo["ok"] is True and demo["motions"] > 0 and demo["cycle_time_s"] > 0
     (diag,) = broken["diagnostics"]

@@ -34,10 +34,10 @@ def test_the_run_sample_is_the_real_output(capsys, monkeypatch):
 
 
 def test_the_check_json_sample_is_the_real_output(capsys, monkeypatch, tmp_path):
-    (tmp_path / "programs").symlink_to(ROOT / "programs")
+    (tmp_path / "good.prg").write_text("GO XY(350, 0, 200, 0)\nJUMP XY(400, -250, 142, 90) LIMZ AUTO\n")
     (tmp_path / "bad.prg").write_text("GOO P1\n")
     monkeypatch.chdir(tmp_path)
-    main(["check", "--json", "programs/demo.prg", "bad.prg"])
+    main(["check", "--json", "good.prg", "bad.prg"])
     shown = block_after(HEADLESS, "`--json` output (schema", "json")
     assert json.loads(shown) == json.loads(capsys.readouterr().out)
 

@@ -38,7 +38,7 @@ def test_every_example_runs_headless_without_warnings(capsys, tmp_path, program)
     assert code == exitcodes.OK, out + err
     assert "Traceback" not in out + err
     data = json.loads(report.read_text())
-    assert data["schema"] == "scara-tui/run-report/1"
+    assert data["schema"] == "scara-tui/run-report/2"
     assert data["warnings"] == [] and data["passed"] is True and data["exit_code"] == 0
     assert data["evaluation"]["schema"] == "scara-tui/evaluation/1"
     assert data["plan"]["cycle_time_s"] > 0
@@ -168,16 +168,17 @@ def test_a_program_without_motion_is_an_error(capsys, tmp_path):
 def test_saturation_is_a_warning_and_fails_with_fail_on_warning(capsys, tmp_path):
     text = "SPEED 100\nACCEL 100\nPAYLOAD 20, 0.1\nGO XY(300, 300, 150, 0)\nGO XY(300, -300, 150, 0)\n"
     path = _program(tmp_path, text)
-    code, out, _ = run(capsys, path)
+    # The sweep at z = 150 mm goes through the default cell's part: about the actuators, so no cell.
+    code, out, _ = run(capsys, path, "--no-workcell")
     assert code == exitcodes.OK and "warnings 3" in out and "effort clipped" in out
     assert "line 5" in out or "line 4" in out
-    code, out, _ = run(capsys, path, "--fail-on-warning")
+    code, out, _ = run(capsys, path, "--no-workcell", "--fail-on-warning")
     assert code == exitcodes.GATE_FAILED and "--fail-on-warning" in out
 
 
 def test_a_diverging_simulation_names_the_line_and_exits_two(capsys, tmp_path):
     text = "SPEED 100\nACCEL 100\nPAYLOAD 60, 0.5\nGO XY(300, 300, 150, 0)\nGO XY(300, -300, 150, 0)\n"
-    code, _, err = run(capsys, _program(tmp_path, text), "--quiet")
+    code, _, err = run(capsys, _program(tmp_path, text), "--quiet", "--no-workcell")  # as above: no cell
     assert code == exitcodes.PROGRAM_ERROR and "simulation failed" in err and "diverged" in err
     assert ":5: error" in err and "GO XY(300, -300" in err
 

@@ -207,7 +207,8 @@ async def test_at_80x24_the_header_and_footer_fit_and_export_writes_both_compare
         await pilot.press("s")                              # the summary says where runs started
         await pilot.pause()
         table = screen.query_one(SummaryTable)
-        assert [str(c) for c in table.get_row_at(table.row_count - 1)[:3]] == ["started from", "HOME", "HOME"]
+        rows = [[str(c) for c in table.get_row_at(i)[:3]] for i in range(table.row_count)]
+        assert ["started from", "HOME", "HOME"] in rows               # (the clearance rows follow it)
         await pilot.press("x")
         assert await wait_until(pilot, lambda: len(screen.exported) == 8)   # 2 x (CSV, JSON), 2 x (SVG, PNG)
         names = sorted(p.name for p in screen.exported if p.suffix in (".csv", ".json"))
