@@ -209,3 +209,20 @@ def test_the_bundled_robot_has_no_self_pair_and_a_wide_tall_base_brings_link2_in
     prisms = robot_prisms(bulky, np.array([0.0, math.radians(140), 0.0, 0.0]))
     assert folded.distance[0] == pytest.approx(min(prism_distance(prisms[a], prisms[b]) for a, b in world.self_pairs),
                                                abs=5e-5)
+
+
+@settings(max_examples=20, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), carrying=st.booleans(), allowed=st.sets(st.sampled_from(("part", "feeder", "pallet"))))
+def test_culling_changes_no_result_and_the_smallest_is_the_pair_matrix_minimum(robot, seed, carrying, allowed):
+    world = CollisionWorld(robot, load_workcell())
+    rng = np.random.default_rng(seed)
+    q = rng.uniform(robot.q_lower, robot.q_upper, (300, 4))
+    motion = np.zeros(len(q), np.int64)
+    mask = world.allowed_mask(frozenset(allowed))[None, :]
+    fast = world.evaluate(q, motion, np.array([carrying]), mask)
+    plain = world.evaluate(q, motion, np.array([carrying]), mask, cull=False)
+    for a, b in zip(fast, plain):
+        np.testing.assert_array_equal(a, b)
+    matrix = world.pair_distances(q, carrying=carrying, allowed=frozenset(allowed))
+    np.testing.assert_array_equal(fast[0], matrix.min(axis=1))
+    np.testing.assert_array_equal(fast[0], matrix[np.arange(len(q)), fast[1] * len(world.cell_body_names) + fast[2]])

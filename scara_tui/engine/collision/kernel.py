@@ -105,11 +105,42 @@ def _max_gap(owner, ko, pa, ka, pb, kb, best):  # pragma: no cover - compiled
 
 
 @njit(cache=True)
+def _point_core(px, py, core, k):  # pragma: no cover - compiled
+    """Signed distance of a point to a core, in closed form (4 vertices: a rectangle)."""
+    if k == 1:
+        return math.hypot(px - core[0, 0], py - core[0, 1])
+    if k == 2:
+        return _point_segment(px, py, core[0, 0], core[0, 1], core[1, 0], core[1, 1])
+    cx = 0.5 * (core[0, 0] + core[2, 0])
+    cy = 0.5 * (core[0, 1] + core[2, 1])
+    ux = 0.5 * (core[0, 0] - core[1, 0])
+    uy = 0.5 * (core[0, 1] - core[1, 1])
+    vx = 0.5 * (core[1, 0] - core[2, 0])
+    vy = 0.5 * (core[1, 1] - core[2, 1])
+    hx = math.hypot(ux, uy)
+    hy = math.hypot(vx, vy)
+    dx = px - cx
+    dy = py - cy
+    a = abs(dx * ux + dy * uy) / hx if hx > 0.0 else abs(dx * vy - dy * vx) / hy
+    b = abs(dx * vx + dy * vy) / hy if hy > 0.0 else abs(dx * uy - dy * ux) / hx
+    ox = a - hx
+    oy = b - hy
+    if ox > 0.0 or oy > 0.0:
+        return math.hypot(max(ox, 0.0), max(oy, 0.0))
+    return max(ox, oy)
+
+
+@njit(cache=True)
 def core_distance(pa, ka, pb, kb):  # pragma: no cover - compiled
-    """Signed distance (m) between two convex cores (1, 2 or 4 vertices (k, 2), any order).
+    """Signed distance (m) between two convex cores: 1 (a point), 2 (a segment) or 4 vertices
+    (a rectangle, in order round it), shape (k, 2).
 
     Disjoint: the Euclidean distance; overlapping: minus the penetration depth.
     """
+    if ka == 1:
+        return _point_core(pa[0, 0], pa[0, 1], pb, kb)
+    if kb == 1:
+        return _point_core(pb[0, 0], pb[0, 1], pa, ka)
     d = min(_boundary_distance(pa, ka, pb, kb), _boundary_distance(pb, kb, pa, ka))
     gap = _max_gap(pa, ka, pa, ka, pb, kb, -INF)
     gap = _max_gap(pb, kb, pa, ka, pb, kb, gap)
@@ -132,33 +163,29 @@ def prism_distance(sd2, a0, a1, b0, b1):  # pragma: no cover - compiled
 
 @njit(cache=True)
 def _rect(out, cx, cy, sx, sy, yaw):  # pragma: no cover - compiled
-    c = math.cos(yaw)
-    s = math.sin(yaw)
-    hx = 0.5 * sx
-    hy = 0.5 * sy
-    for i in range(4):
-        u = hx if i == 0 or i == 3 else -hx
-        v = hy if i < 2 else -hy
-        out[i, 0] = cx + c * u - s * v
-        out[i, 1] = cy + s * u + c * v
+    """The rectangle's corners (4, 2) into ``out``, in order round it."""
+    _rect_cs(out, cx, cy, sx, sy, math.cos(yaw), math.sin(yaw))
 
 
 @njit(cache=True)
-def place_robot(q, g, cores, counts, radii, z, centre, reach):  # pragma: no cover - compiled
+def place_robot(q, g, cores, counts, radii, z, centre, reach, carrying):  # pragma: no cover - compiled
     """Fill the robot bodies' footprints at joints ``q`` (4,) from the parameter vector ``g``.
 
     cores (6, 4, 2), counts (6,), radii (6,), z (6, 2); ``centre`` (6, 2) and ``reach`` (6,)
-    are each body's bounding circle (the radius included).
+    are each body's bounding circle (the radius included). The payload's only when ``carrying``.
     """
     l1 = g[0]
     l2 = g[1]
-    a1 = q[0]
-    a12 = q[0] + q[1]
-    ex = l1 * math.cos(a1)
-    ey = l1 * math.sin(a1)
-    wx = ex + l2 * math.cos(a12)
-    wy = ey + l2 * math.sin(a12)
-    roll = a12 - q[3]
+    c1 = math.cos(q[0])
+    s1 = math.sin(q[0])
+    c2 = math.cos(q[1])
+    s2 = math.sin(q[1])
+    c12 = c1 * c2 - s1 * s2
+    s12 = s1 * c2 + c1 * s2
+    ex = l1 * c1
+    ey = l1 * s1
+    wx = ex + l2 * c12
+    wy = ey + l2 * s12
     flange = g[2] - q[2]
     tcp = flange - g[3]
     # base
@@ -168,6 +195,9 @@ def place_robot(q, g, cores, counts, radii, z, centre, reach):  # pragma: no cov
     radii[0] = g[4]
     z[0, 0] = 0.0
     z[0, 1] = g[5]
+    centre[0, 0] = 0.0
+    centre[0, 1] = 0.0
+    reach[0] = g[4]
     # links
     cores[1, 0, 0] = 0.0
     cores[1, 0, 1] = 0.0
@@ -177,6 +207,9 @@ def place_robot(q, g, cores, counts, radii, z, centre, reach):  # pragma: no cov
     radii[1] = g[6]
     z[1, 0] = g[7]
     z[1, 1] = g[8]
+    centre[1, 0] = 0.5 * ex
+    centre[1, 1] = 0.5 * ey
+    reach[1] = 0.5 * l1 + g[6]
     cores[2, 0, 0] = ex
     cores[2, 0, 1] = ey
     cores[2, 1, 0] = wx
@@ -185,6 +218,9 @@ def place_robot(q, g, cores, counts, radii, z, centre, reach):  # pragma: no cov
     radii[2] = g[9]
     z[2, 0] = g[10]
     z[2, 1] = g[11]
+    centre[2, 0] = 0.5 * (ex + wx)
+    centre[2, 1] = 0.5 * (ey + wy)
+    reach[2] = 0.5 * l2 + g[9]
     # quill
     cores[3, 0, 0] = wx
     cores[3, 0, 1] = wy
@@ -192,26 +228,52 @@ def place_robot(q, g, cores, counts, radii, z, centre, reach):  # pragma: no cov
     radii[3] = g[12]
     z[3, 0] = flange
     z[3, 1] = flange + g[13]
-    # tool
+    centre[3, 0] = wx
+    centre[3, 1] = wy
+    reach[3] = g[12]
+    # tool and payload turn with the roll
+    turning = g[14] != 0.0 or carrying
+    cr = 1.0
+    sr = 0.0
+    if turning:
+        roll = q[0] + q[1] - q[3]
+        cr = math.cos(roll)
+        sr = math.sin(roll)
     if g[14] != 0.0:
-        _rect(cores[4], wx, wy, g[15], g[16], roll)
+        _rect_cs(cores[4], wx, wy, g[15], g[16], cr, sr)
         counts[4] = 4
         radii[4] = 0.0
+        reach[4] = 0.5 * math.hypot(g[15], g[16])
     else:
         cores[4, 0, 0] = wx
         cores[4, 0, 1] = wy
         counts[4] = 1
         radii[4] = 0.5 * g[15]
+        reach[4] = 0.5 * g[15]
     z[4, 0] = tcp
     z[4, 1] = flange
-    # payload
-    _rect(cores[5], wx, wy, g[17], g[18], roll)
+    centre[4, 0] = wx
+    centre[4, 1] = wy
+    if carrying:
+        _rect_cs(cores[5], wx, wy, g[17], g[18], cr, sr)
     counts[5] = 4
     radii[5] = 0.0
     z[5, 0] = tcp - g[19]
     z[5, 1] = tcp
-    for b in range(N_BODIES):
-        bounding(cores[b], counts[b], radii[b], centre[b], reach, b)
+    centre[5, 0] = wx
+    centre[5, 1] = wy
+    reach[5] = 0.5 * math.hypot(g[17], g[18])
+
+
+@njit(cache=True)
+def _rect_cs(out, cx, cy, sx, sy, c, s):  # pragma: no cover - compiled
+    hx = 0.5 * sx
+    hy = 0.5 * sy
+    for i in range(4):
+        u = hx if i == 0 or i == 3 else -hx
+        v = hy if i < 2 else -hy
+        out[i, 0] = cx + c * u - s * v
+        out[i, 1] = cy + s * u + c * v
 
 
 @njit(cache=True)
@@ -239,6 +301,30 @@ def _lower_bound(ca, ra, a0, a1, cb, rb, b0, b1):  # pragma: no cover - compiled
 
 
 @njit(cache=True)
+def _exceeds(ca0, ca1, ra, a0, a1, cb0, cb1, rb, b0, b1, t):  # pragma: no cover - compiled
+    """Whether the bounding-circle lower bound of a pair's distance is at least ``t`` (> 0)."""
+    g = max(a0 - b1, b0 - a1)
+    if g >= t:
+        return True
+    dx = ca0 - cb0
+    dy = ca1 - cb1
+    far = ra + rb + t
+    c2 = dx * dx + dy * dy
+    if c2 >= far * far:
+        return True
+    if g <= 0.0:
+        return False
+    h = math.sqrt(c2) - ra - rb
+    return h > 0.0 and h * h + g * g >= t * t
+
+
+@njit(cache=True)
+def _pair(cores, counts, radii, z, b, c_cores, c_counts, c_radii, c_z, c):  # pragma: no cover - compiled
+    sd2 = core_distance(cores[b], counts[b], c_cores[c], c_counts[c]) - radii[b] - c_radii[c]
+    return prism_distance(sd2, z[b, 0], z[b, 1], c_z[c, 0], c_z[c, 1])
+
+
+@njit(cache=True)
 def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, c_centre, c_reach,
              self_pairs, out_d, out_rb, out_cb, out_s, cull):  # pragma: no cover - compiled
     """Per sample: the smallest counted signed distance and its pair, and the safety value.
@@ -254,7 +340,8 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
         self pairs' (they close at twice the body speed bound) and, for an allowed contact, the
         larger of its distance's lower bound and how far the tool axis is inside the object's
         footprint (it must leave that first to become a contact).
-    cull : skip the exact distance of pairs whose bounding lower bound cannot lower anything.
+    cull : compute the exact distance only of the pairs whose bounding-circle lower bound is
+        below what they could lower (the previous sample's nearest pair of the motion first).
     """
     cores = np.zeros((N_BODIES, 4, 2))
     counts = np.zeros(N_BODIES, np.int64)
@@ -262,46 +349,63 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
     z = np.zeros((N_BODIES, 2))
     centre = np.zeros((N_BODIES, 2))
     reach = np.zeros(N_BODIES)
-    axis = np.zeros((1, 2))
     n_cell = c_counts.shape[0]
+    n_self = self_pairs.shape[0]
+    hint = np.full(carrying.shape[0], -1, np.int64)
     for i in range(qs.shape[0]):
-        place_robot(qs[i], g, cores, counts, radii, z, centre, reach)
         m = motion[i]
-        last = N_BODIES if carrying[m] else N_BODIES - 1
-        axis[0, 0] = cores[3, 0, 0]
-        axis[0, 1] = cores[3, 0, 1]
+        carried = carrying[m]
+        place_robot(qs[i], g, cores, counts, radii, z, centre, reach, carried)
+        last = N_BODIES if carried else N_BODIES - 1
+        ax = cores[3, 0, 0]
+        ay = cores[3, 0, 1]
         best_d = INF
         best_s = INF
         best_rb = -1
         best_cb = 0
+        seed = hint[m]
+        if cull and seed >= 0 and seed // n_cell < last:
+            b = seed // n_cell
+            c = seed - b * n_cell
+            if not (b >= TOOL and allowed[m, c]):
+                best_d = _pair(cores, counts, radii, z, b, c_cores, c_counts, c_radii, c_z, c)
+                best_s = best_d
+                best_rb = b
+                best_cb = c
         for b in range(last):
             for c in range(n_cell):
-                lb = _lower_bound(centre[b], reach[b], z[b, 0], z[b, 1], c_centre[c], c_reach[c],
-                                  c_z[c, 0], c_z[c, 1])
                 if b >= TOOL and allowed[m, c]:
-                    inside = c_radii[c] - core_distance(axis, 1, c_cores[c], c_counts[c])
+                    inside = c_radii[c] - _point_core(ax, ay, c_cores[c], c_counts[c])
                     if inside >= 0.0:
-                        best_s = min(best_s, max(lb, inside))
+                        if inside < best_s:
+                            lb = _lower_bound(centre[b], reach[b], z[b, 0], z[b, 1], c_centre[c], c_reach[c],
+                                              c_z[c, 0], c_z[c, 1])
+                            best_s = min(best_s, max(lb, inside))
                         continue
-                if cull and lb > 0.0 and lb >= best_d and lb >= best_s:
+                if b == best_rb and c == best_cb:
                     continue
-                sd2 = core_distance(cores[b], counts[b], c_cores[c], c_counts[c]) - radii[b] - c_radii[c]
-                d = prism_distance(sd2, z[b, 0], z[b, 1], c_z[c, 0], c_z[c, 1])
+                t = max(best_d, best_s)
+                if cull and t > 0.0 and _exceeds(centre[b, 0], centre[b, 1], reach[b], z[b, 0], z[b, 1],
+                                                 c_centre[c, 0], c_centre[c, 1], c_reach[c], c_z[c, 0], c_z[c, 1], t):
+                    continue
+                d = _pair(cores, counts, radii, z, b, c_cores, c_counts, c_radii, c_z, c)
                 best_s = min(best_s, d)
                 if d < best_d:
                     best_d = d
                     best_rb = b
                     best_cb = c
-        for p in range(self_pairs.shape[0]):
+        if best_rb >= 0:
+            hint[m] = best_rb * n_cell + best_cb
+        for p in range(n_self):
             a = self_pairs[p, 0]
             b = self_pairs[p, 1]
             if a >= last or b >= last:
                 continue
-            lb = _lower_bound(centre[a], reach[a], z[a, 0], z[a, 1], centre[b], reach[b], z[b, 0], z[b, 1])
-            if cull and lb > 0.0 and lb >= best_d and 0.5 * lb >= best_s:
+            t = max(best_d, 2.0 * best_s)
+            if cull and t > 0.0 and _exceeds(centre[a, 0], centre[a, 1], reach[a], z[a, 0], z[a, 1],
+                                             centre[b, 0], centre[b, 1], reach[b], z[b, 0], z[b, 1], t):
                 continue
-            sd2 = core_distance(cores[a], counts[a], cores[b], counts[b]) - radii[a] - radii[b]
-            d = prism_distance(sd2, z[a, 0], z[a, 1], z[b, 0], z[b, 1])
+            d = _pair(cores, counts, radii, z, a, cores, counts, radii, z, b)
             best_s = min(best_s, 0.5 * d if d > 0.0 else d)
             if d < best_d:
                 best_d = d
@@ -326,14 +430,11 @@ def pair_matrix(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_
     z = np.zeros((N_BODIES, 2))
     centre = np.zeros((N_BODIES, 2))
     reach = np.zeros(N_BODIES)
-    axis = np.zeros((1, 2))
     n_cell = c_counts.shape[0]
     for i in range(qs.shape[0]):
-        place_robot(qs[i], g, cores, counts, radii, z, centre, reach)
         m = motion[i]
+        place_robot(qs[i], g, cores, counts, radii, z, centre, reach, carrying[m])
         last = N_BODIES if carrying[m] else N_BODIES - 1
-        axis[0, 0] = cores[3, 0, 0]
-        axis[0, 1] = cores[3, 0, 1]
         for b in range(N_BODIES):
             for c in range(n_cell):
                 col = b * n_cell + c
@@ -341,7 +442,7 @@ def pair_matrix(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_
                 if b >= last:
                     continue
                 if b >= TOOL and allowed[m, c]:
-                    if c_radii[c] - core_distance(axis, 1, c_cores[c], c_counts[c]) >= 0.0:
+                    if c_radii[c] - _point_core(cores[3, 0, 0], cores[3, 0, 1], c_cores[c], c_counts[c]) >= 0.0:
                         continue
                 sd2 = core_distance(cores[b], counts[b], c_cores[c], c_counts[c]) - radii[b] - c_radii[c]
                 out[i, col] = prism_distance(sd2, z[b, 0], z[b, 1], c_z[c, 0], c_z[c, 1])
