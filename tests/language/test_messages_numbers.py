@@ -160,3 +160,30 @@ def test_readouts_never_show_minus_zero():
     assert world_text(1, -1e-6) == "0.0 mm" and world_text(3, -1e-9) == "0.0°"
     line = point_line("P1", Point(-0.01, -0.04, 200.0, -0.2, "right")).plain
     assert "-0" not in line and line.split()[1:5] == ["0.0", "0.0", "200.0", "0"]
+
+
+def test_a_move_refusal_reports_the_roll_actually_on_the_path():
+    # a line at roll 0 from end to end, refused where it folds joint 2 near the base: the path
+    # keeps roll 0 (it used to turn the tool a whole turn, so the refusal said roll=106.8°)
+    p0 = pose_from_human(np.array([326.0, -266.0, 300.0, 0.0]))
+    p1 = pose_from_human(np.array([-271.0, 253.0, 300.0, 0.0]))
+    with pytest.raises(PlanningError) as caught:
+        linear_path(ROBOT, [p0, p1], hand="right", q_start=ROBOT.ik(p0, "right"), speed=0.3, accel=2.0)
+    roll = float(re.search(r"roll=(-?[\d.]+)°", str(caught.value)).group(1))
+    assert roll == 0.0
+
+
+@given(x=st.floats(250, 450), y=st.floats(-200, 200), dx=st.floats(-80, 80), dy=st.floats(-80, 80),
+       roll=st.floats(-170, 170))
+def test_a_straight_line_keeps_the_roll_it_is_given(x, y, dx, dy, roll):
+    p0 = pose_from_human(np.array([x, y, 200.0, roll]))
+    p1 = pose_from_human(np.array([x + dx, y + dy, 200.0, roll]))
+    try:
+        path = linear_path(ROBOT, [p0, p1], hand="right", q_start=ROBOT.ik(p0, "right"), speed=0.3, accel=2.0)
+    except (PlanningError, UnreachableError):
+        return
+    sample = path.sample(np.linspace(0.0, path.duration, 50))
+    assert np.ptp(sample.pose[:, 3]) < 1e-9                             # the tool does not turn
+    assert abs(math.remainder(float(sample.pose[0, 3]) - p0[3], 2 * math.pi)) < 1e-9
+    wrapped = np.remainder(ROBOT.fk(sample.q)[:, 3] - p0[3] + math.pi, 2 * math.pi) - math.pi
+    np.testing.assert_allclose(wrapped, 0.0, atol=1e-9)

@@ -42,14 +42,15 @@ def _positive(name: str, value: object, unit: str) -> float:
     return v
 
 
-def _roll_near(theta12: float, roll: float, ref: float, lower: float, upper: float) -> float:
-    """θ4 = θ1 + θ2 − roll + 2πn nearest ``ref``, preferring values within [lower, upper]."""
-    base = theta12 - roll
-    base += 2 * math.pi * round((ref - base) / (2 * math.pi))
+def _theta4_for(theta12: float, roll: float, ref_roll: float, lower: float, upper: float) -> float:
+    """θ4 = θ1 + θ2 − roll' for the roll' ≡ ``roll`` (mod 2π) nearest ``ref_roll``: the tool turns
+    the short way (a path from roll 0 to roll 0 stays at roll 0, whatever the arm does),
+    preferring a θ4 within [lower, upper]."""
+    base = roll + 2 * math.pi * round((ref_roll - roll) / (2 * math.pi))
     candidates = [base + 2 * math.pi * n for n in (-2, -1, 0, 1, 2)]
-    inside = [c for c in candidates if lower - 1e-9 <= c <= upper + 1e-9]
+    inside = [c for c in candidates if lower - 1e-9 <= theta12 - c <= upper + 1e-9]
     pool = inside or candidates
-    return min(pool, key=lambda c: abs(c - ref))
+    return theta12 - min(pool, key=lambda c: abs(c - ref_roll))
 
 
 def linear_path(robot: "Robot", poses: ArrayLike, *, hand: str = "right",
@@ -140,15 +141,14 @@ def linear_path(robot: "Robot", poses: ArrayLike, *, hand: str = "right",
         _check_start(robot, q0, pts[0], hand, label)
         theta1_offset = 2 * math.pi * round((q0[0] - q_ik[0, 0]) / (2 * math.pi))
 
-    # Unwrap the rolls so that θ4 = θ1 + θ2 − roll moves continuously from q_start.
+    # Unwrap the rolls from q_start's so that each via point's roll is reached the short way
+    # (θ4 = θ1 + θ2 − roll then follows the arm).
     lower4, upper4 = robot.joints[3].lower, robot.joints[3].upper
-    theta4 = q0[3]
     rolls = np.empty(k_count)
     rolls[0] = q0[0] + q0[1] - q0[3]
     for k in range(1, k_count):
         theta12 = q_ik[k, 0] + theta1_offset + q_ik[k, 1]
-        theta4 = _roll_near(theta12, pts[k, 3], theta4, lower4, upper4)
-        rolls[k] = theta12 - theta4
+        rolls[k] = theta12 - _theta4_for(theta12, pts[k, 3], rolls[k - 1], lower4, upper4)
     pts[:, 3] = rolls
 
     if durations is None:  # repeated poses make no segment of their own
