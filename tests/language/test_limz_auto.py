@@ -175,3 +175,13 @@ def test_the_choice_clears_and_one_mm_lower_does_not_over_a_low_obstacle():
     assert not _safe(world, q_start, goal, (jump.limz_mm - 1.0) / 1000.0, margin)
     assert jump.auto_limz.bodies[1] == "crate"
     assert margin * 1000.0 <= jump.auto_limz.min_clearance_mm < margin * 1000.0 + 1.0
+
+
+def test_a_workcell_set_later_is_the_one_limz_auto_clears():
+    it = Interpreter(ROBOT)
+    program = PROGRAM + "JUMP T LIMZ AUTO"
+    alone = jumps(it.execute_program(program, "t.prg"))[0].limz_mm
+    it.workcell = cell(box("crate", 420.0, 0.0, 240.0, (80.0, 80.0)))
+    over = jumps(it.execute_program(program, "t.prg"))[0].limz_mm
+    it.workcell = None
+    assert jumps(it.execute_program(program, "t.prg"))[0].limz_mm == alone < 240.0 < over
