@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from collections import deque
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -294,22 +294,15 @@ def check_simulated(result: SimulationResult, plan: Plan, world: CollisionWorld,
                     ) -> PathClearance:
     """The simulated joints of ``result`` (of ``plan``) checked over the plan's motions.
 
-    Between the simulation's samples the joints are interpolated linearly.
+    Between the simulation's samples the joints are joined by straight lines (the engine's
+    ``check_sampled``, with the exact speed bound of that path).
     """
     if plan.trajectory is None or result.t.size < 2:
         return _empty()
-    t = np.asarray(result.t, dtype=float)
-    q = np.asarray(result.q, dtype=float)
-
-    def sample(times: NDArray[np.float64]) -> NDArray[np.float64]:
-        times = np.asarray(times, dtype=float)
-        return np.column_stack([np.interp(times, t, q[:, j]) for j in range(4)])
-
-    end = float(t[-1])
-    checks = [world.check_motion(sample, min(s.t0, end), min(s.t1, end), line=s.line, carrying=s.carrying,
-                                 allowed_start=s.allowed_start, allowed_end=s.allowed_end)
-              for s in motion_spans(plan, world)]
-    return _path(plan, world, cell, checks)
+    end = float(result.t[-1])
+    spans = [replace(s, t0=min(s.t0, end), t1=min(s.t1, end)) for s in motion_spans(plan, world)]
+    checked = world.check_sampled(result.t, result.q, spans)
+    return _path(plan, world, cell, checked.motions)
 
 
 def _empty() -> PathClearance:
