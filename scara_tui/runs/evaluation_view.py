@@ -28,6 +28,7 @@ from scara_tui.core.units import (
     pose_to_human,
 )
 from scara_tui.language.diagnostics import Diagnostic
+from scara_tui.runs.clearance_view import clearance_rows, contact_events
 from scara_tui.runs.record import RunRecord
 
 QUANTITIES = ("position", "velocity", "error", "effort")
@@ -61,6 +62,10 @@ class RunView:
     start : str
         Where the run started (``HOME`` or ``X 300.0 Y 200.0 Z 150.0 U 45.0 (right)``, mm/deg);
         "" when not recorded.
+    clearance : RunClearance or None
+        The planned and simulated paths checked against the workcell (shown by
+        :mod:`scara_tui.runs.clearance_view` and :mod:`scara_tui.runs.clearance_plot`); None
+        when not recorded.
     """
 
     name: str
@@ -70,6 +75,7 @@ class RunView:
     via_points_mm: NDArray[np.float64] | None = None
     warnings: tuple[Diagnostic, ...] = ()
     start: str = ""
+    clearance: Any = None
 
     @property
     def duration(self) -> float:
@@ -87,7 +93,7 @@ def run_view(record: RunRecord) -> RunView:
     via = np.asarray(record.via_points_mm, dtype=float).reshape(-1, 3) if record.via_points_mm else None
     return RunView(record.name, record.result, record.evaluation, tuple(record.segment_lines), via,
                    tuple(record.warnings),
-                   record.start.describe() if record.start is not None else "")
+                   record.start.describe() if record.start is not None else "", record.clearance)
 
 
 # ------------------------------------------------------------------- window
@@ -385,7 +391,8 @@ class SummaryRow:
 
 def summary_rows(view: RunView, ascii_only: bool = False) -> list[SummaryRow]:
     """Cycle time, per-joint max and RMS errors, max and RMS path deviation, peak effort in %
-    of the limits, how many violations (in display units) and where the run started."""
+    of the limits, how many violations (in display units), where the run started and the
+    smallest clearances (:func:`scara_tui.runs.clearance_view.clearance_rows`)."""
     ev = view.evaluation
     rows = [SummaryRow("cycle time", f"{ev.cycle_time:.3f} s", float(ev.cycle_time), "s")]
     diverged_at = getattr(ev, "diverged_at", None)
@@ -412,6 +419,7 @@ def summary_rows(view: RunView, ascii_only: bool = False) -> list[SummaryRow]:
     rows.append(SummaryRow("violations", str(len(ev.violations)), float(len(ev.violations))))
     if view.start:
         rows.append(SummaryRow("started from", view.start, math.nan))
+    rows += [SummaryRow(*row) for row in clearance_rows(view.clearance)]
     return rows
 
 
@@ -447,8 +455,8 @@ class EventRow:
 
 
 def event_rows(view: RunView) -> list[EventRow]:
-    """Every event of the run (saturations, limit hits, divergence, payload changes) and every
-    recorded warning, with its time and program line, in time order."""
+    """Every event of the run (saturations, limit hits, divergence, payload changes), every
+    recorded warning and every contact, with its time and program line, in time order."""
     rows = []
     for event in view.result.events:
         rows.append(EventRow(float(event.time), event.kind,
@@ -456,6 +464,7 @@ def event_rows(view: RunView) -> list[EventRow]:
                              view.line_of_segment(int(event.segment)), event.message))
     for warning in view.warnings:
         rows.append(EventRow(None, "warning", None, warning.line if warning.line > 0 else None, warning.message))
+    rows += [EventRow(*contact) for contact in contact_events(view.clearance)]
     return sorted(rows, key=lambda r: (-1.0 if r.time is None else r.time, r.kind))
 
 

@@ -1,4 +1,5 @@
-"""PROGRAM's playback control: the animation of the last run, its keys, timeline and status.
+"""PROGRAM's playback control: the animation of the last run, its keys, timeline and status;
+the timeline marks contacts, and a plan stopped by a collision shows its first contact.
 
 The animation is a :class:`scara_tui.runs.playback.Playback` on the screen's ``clock``
 (default :func:`time.monotonic`; tests hand a clock they move by hand), ticked by a timer at
@@ -17,6 +18,8 @@ from textual.timer import Timer
 from textual.widgets import Static
 
 from scara_tui.runs import runner as program_run
+from scara_tui.runs.clearance import PathClearance, RunClearance
+from scara_tui.runs.clearance_view import bodies_at, contact_spans
 from scara_tui.runs.playback import Marker, Playback, format_speed
 from scara_tui.runs.record import RunRecord
 from scara_tui.tui.widgets.listing import ProgramListing
@@ -47,29 +50,48 @@ class PlaybackControls(_Base):
         """Play ``outcome``'s animation from the start (pausing at each DISPLAY, as
         docs/language.md says: space plays on)."""
         self.outcome = outcome
-        self._show_run(outcome.result, outcome.labels, outcome.markers, outcome.program, play)
+        self._show_run(outcome.result, outcome.labels, outcome.markers, outcome.program, play, outcome.clearance)
 
     def show_record(self, record: RunRecord, play: bool = True) -> None:
         """Play a stored run's animation (one this screen did not run: restored, or EVALUATE's)."""
         self.outcome = None
         markers = tuple(Marker(note.time_s, "display", note.text, note.line) for note in record.displays)
-        self._show_run(record.result, record.segment_lines, markers, None, play)
+        self._show_run(record.result, record.segment_lines, markers, None, play, record.clearance)
 
     def _show_run(self, result: Any, labels: Sequence[object], markers: Sequence[Marker],
-                  program: object, play: bool) -> None:
+                  program: object, play: bool, clearance: RunClearance | None = None) -> None:
         self.playback = Playback.from_result(result, labels, markers, clock=self.clock,
                                              stop_at=("display",))
         timeline = self.query_one(Timeline)
         duration = self.playback.duration
         timeline.marks = tuple((m.time - self.playback.start) / duration
                                for m in markers if duration > 0)
-        self.query_one(ProgramStage).set_run(result)
+        spans = contact_spans(clearance.simulated if clearance is not None else None)
+        timeline.contacts = tuple((c.start - self.playback.start) / duration for c in spans if duration > 0)
+        self.query_one(ProgramStage).set_run(result, spans)
         if program is None:
             self.query_one(ProgramListing).current = None
         if play:
             self._play()
         else:
             self._show_frame()
+
+    def show_collision(self, planned: PathClearance) -> None:
+        """A plan stopped by a collision (not simulated): the robot where its first contact is
+        deepest, the bodies highlighted, the contacts marked on the timeline at their times."""
+        if not planned.contacts:
+            return
+        self._timer.pause()
+        self.playback = None
+        self.outcome = None
+        first = planned.contacts[0]
+        duration = max([m.end for m in planned.motions] + [c.time for c in planned.contacts])
+        timeline = self.query_one(Timeline)
+        timeline.marks = ()
+        timeline.contacts = tuple(c.time / duration for c in planned.contacts) if duration > 0 else (0.0,)
+        timeline.fraction = first.time / duration if duration > 0 else 0.0
+        self.query_one(ProgramStage).show_q(first.q, bodies_at(contact_spans(planned), first.time))
+        self._update_status()
 
     # ------------------------------------------------------------------ play
     def _play(self) -> None:

@@ -1,5 +1,6 @@
 """The PROGRAM screen's 3D stage: the wireframe view of a run at the playback cursor, with the
-desired and actual tool traces, and the tool position in the frame's subtitle.
+desired and actual tool traces, the tool position in the frame's subtitle, and the bodies in
+contact highlighted while a contact lasts.
 
 Wraps the graphics helper's :class:`~scara_tui.tui.widgets.view3d.WireframeView`.
 """
@@ -18,6 +19,7 @@ from scara_tui.core.errors import ScaraError
 from scara_tui.core.units import pose_to_human, position_text
 from scara_tui.engine.robot import Robot
 from scara_tui.engine.workcell import load_workcell
+from scara_tui.runs.clearance_view import ContactSpan, bodies_at
 from scara_tui.tui.widgets.view3d import WireframeView
 
 
@@ -47,6 +49,8 @@ class ProgramStage(Container):
         self.q: NDArray[np.float64] = robot.home()
         self.trace_desired: NDArray[np.float64] = np.zeros((0, 3))
         self.trace_actual: NDArray[np.float64] = np.zeros((0, 3))
+        self.contacts: tuple[ContactSpan, ...] = ()
+        self.highlight: frozenset[str] = frozenset()
 
     def compose(self) -> ComposeResult:
         try:
@@ -69,15 +73,17 @@ class ProgramStage(Container):
         self.ascii_mode = flag
         self._draw()
 
-    def set_run(self, result: Any) -> None:
-        """The run whose samples :meth:`show_index` shows."""
+    def set_run(self, result: Any, contacts: tuple[ContactSpan, ...] = ()) -> None:
+        """The run whose samples :meth:`show_index` shows, and its contacts (highlighted while they last)."""
         self.result = result
+        self.contacts = tuple(contacts)
 
-    def show_q(self, q: ArrayLike) -> None:
-        """The robot at joints ``q`` (SI), without traces."""
+    def show_q(self, q: ArrayLike, highlight: frozenset[str] = frozenset()) -> None:
+        """The robot at joints ``q`` (SI), without traces, ``highlight`` (body names) highlighted."""
         self.q = np.asarray(q, dtype=float).copy()
         self.trace_desired = np.zeros((0, 3))
         self.trace_actual = np.zeros((0, 3))
+        self.highlight = frozenset(highlight)
         self._draw()
 
     def show_index(self, index: int, trace: ArrayLike) -> None:
@@ -97,6 +103,7 @@ class ProgramStage(Container):
         self.q = np.asarray(result.q[index], dtype=float)
         self.trace_desired = np.asarray(result.x_d[idx, :3], dtype=float)
         self.trace_actual = np.asarray(result.x[idx, :3], dtype=float)
+        self.highlight = bodies_at(self.contacts, float(result.t[index]))
         self._draw()
 
     # -------------------------------------------------------------- drawing
@@ -107,6 +114,7 @@ class ProgramStage(Container):
         view = self.view
         view.set_ascii(self.ascii_mode)
         view.set_configuration(self.q)
+        view.set_highlight(self.highlight)
         if len(self.trace_actual):
             view.set_trace(self.trace_desired, self.trace_actual)
         else:
