@@ -26,6 +26,7 @@ from scara_tui.language.limits import Limits
 from scara_tui.language.plan import Plan
 from scara_tui.runs.clearance import (
     ClearanceWarning,
+    CollisionError,
     PathClearance,
     RunClearance,
     check_plan,
@@ -125,6 +126,10 @@ def _check_one(program: str, args: argparse.Namespace, limits: Limits) -> Checke
 def _print_text(out: Output, err: Output, checked: Checked, quiet: bool) -> None:
     if checked.error is not None:
         report_error(err, checked.error)  # type: ignore[arg-type]
+        if isinstance(checked.error, CollisionError) and checked.loaded is not None:
+            count = len(checked.error.diagnostics)
+            out.line(f"{checked.result['file']}: " + out.style("FAIL", "red", "bold")
+                     + f": {count} collision{'s' if count > 1 else ''} with the workcell {workcell_text(checked.loaded)}")
         return
     plan, result, loaded = checked.plan, checked.result, checked.loaded
     assert plan is not None and loaded is not None

@@ -52,6 +52,8 @@ def test_check_refuses_the_program_at_the_move_naming_the_feeder(capsys, folder)
     assert "30.0 mm deep" in head and "Z 130.0" in head
     assert "3 | MOVE XY(350, 420, 130, 0)" in err
     assert "Traceback" not in err
+    assert out == (f"{folder / 'feeder.prg'}: FAIL: 2 collisions with the workcell Default pick-and-place cell "
+                   "(bundled default cell)\n")
 
 
 def test_run_stops_before_simulating_and_still_writes_the_report(capsys, folder, monkeypatch):
@@ -198,3 +200,37 @@ def test_the_documented_check_lines_are_the_real_output(capsys, monkeypatch):
     code, out, _ = cli(capsys, "check", "programs/pick_place.prg", "programs/collision.prg")
     assert code == exitcodes.OK
     assert out == sample_after("prints nothing for programs that pass. Each program's lines say")
+
+
+BLOCK = """format: scara-workcell/1
+name: One block
+objects:
+  - name: block
+    shape: box
+    position_mm: [400, 0, 0]
+    size_mm: [50, 50, 119]
+"""
+
+
+def test_a_contact_of_the_simulated_arm_fails_the_run_the_plan_clears(capsys, tmp_path):
+    """1 mm over a block, without gravity compensation: the quill sags by g / ω² (computed torque,
+    Kp = ω²), 9.81 / 80² m = 1.533 mm, so the simulated tool goes 0.533 mm into the block."""
+    cell = tmp_path / "block.yaml"
+    cell.write_text(BLOCK, encoding="utf-8")
+    program = tmp_path / "sag.prg"
+    program.write_text("SPEEDS 200\nGO XY(400, -150, 120, 0)\nMOVE XY(400, 150, 120, 0)\n", encoding="utf-8")
+    report = tmp_path / "sag.json"
+    code, out, err = cli(capsys, "run", program, "--workcell", cell, "--report", report)
+    assert code == exitcodes.OK, out + err                          # gravity compensated: no contact
+    assert "clearance 1.0 mm between the tool and block" in out     # ... but below the margin
+    code, out, err = cli(capsys, "run", program, "--workcell", cell, "--no-gravity-comp", "--report", report)
+    assert code == exitcodes.GATE_FAILED, out + err
+    assert "FAIL (1 collision of the simulated arm)" in out
+    data = json.loads(report.read_text(encoding="utf-8"))
+    sag_mm = 9.81 / 80.0 ** 2 * 1000.0
+    assert data["clearance"]["planned"]["min_clearance_mm"] == pytest.approx(1.0, abs=1e-3)
+    assert data["clearance"]["simulated"]["min_clearance_mm"] == pytest.approx(1.0 - sag_mm, abs=0.01)
+    (contact,) = data["collisions"]
+    assert contact["path"] == "simulated" and contact["bodies"] == ["tool", "block"] and contact["line"] == 3
+    assert contact["depth_mm"] == pytest.approx(sag_mm - 1.0, abs=0.01)
+    assert any(w["source"] == "clearance" and "simulated arm" in w["message"] for w in data["warnings"])
