@@ -225,3 +225,33 @@ def test_check_plan_of_a_plan_without_motion_is_empty(workspace):
     plan = Interpreter(workspace.robot).execute_program("PRINT 1\n", file="p.prg")
     world = collision_world(workspace.robot, None)
     assert check_plan(plan, world, None).motions == ()
+
+
+def test_an_old_report_loads_and_a_colliding_plan_s_report_is_no_run(workspace, capsys):
+    from scara_tui.cli.main import main
+
+    results = workspace.results_folder
+    results.mkdir(exist_ok=True)
+    report, series = results / "old.json", results / "old.csv"
+    assert main(["run", str(workspace.folder / "demo.prg"), "-q", "--report", str(report), "--csv", str(series)]) == 0
+    capsys.readouterr()
+    document = json.loads(report.read_text(encoding="utf-8"))
+    # as run-report/1 wrote it: no clearance anywhere
+    document["schema"] = "scara-tui/run-report/1"
+    for key in ("clearance", "collisions"):
+        del document[key]
+    del document["run"]["clearance"]
+    for segment in document["plan"]["segments"]:
+        for key in [k for k in segment if k not in ("start_s", "end_s", "kind", "line")]:
+            del segment[key]
+    report.write_text(json.dumps(document), encoding="utf-8")
+    old = load_run(report, workspace)
+    assert old is not None and old.clearance is None and old.evaluation.cycle_time > 0
+    # a plan that collides is not simulated: its report is no run to load, and no error either
+    program = workspace.folder / "into_feeder.prg"
+    program.write_text("GO XY(350, 180, 130, 0)\nMOVE XY(350, 420, 130, 0)\n", encoding="utf-8")
+    collided = results / "collided.json"
+    assert main(["run", str(program), "-q", "--report", str(collided)]) == 2
+    capsys.readouterr()
+    assert json.loads(collided.read_text(encoding="utf-8"))["collisions"]
+    assert load_run(collided, workspace) is None
