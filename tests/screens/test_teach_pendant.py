@@ -251,3 +251,45 @@ async def test_a_typed_target_sent_in_one_burst_with_tabs(workspace):
                        and not np.allclose(app.session.q, app.session.robot.home()), "the move to the typed joints")
         np.testing.assert_allclose(app.session.q, [math.radians(30), math.radians(-45), 0.100, math.radians(5)],
                                    atol=1e-12)
+
+
+# ------------------------------------------------------------------ contact (the bundled cell)
+async def test_a_typed_pose_inside_the_feeder_is_refused_naming_it(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        before = app.session.q.copy()
+        await pilot.press("m", "t")
+        dialog = app.screen
+        await fill(pilot, dialog, ["350", "300", "130", "0", "r"])         # feeder: z 100..160 mm
+        assert app.screen is dialog
+        error = str(dialog.query_one("#target-error").render())
+        assert "target is not free" in error and "feeder" in error
+        await pilot.press("escape")
+        await pilot.pause()
+        assert app.screen is screen and not screen.moving
+        np.testing.assert_array_equal(app.session.q, before)
+
+
+async def test_going_to_a_point_through_the_feeder_is_refused(workspace):
+    save_points(workspace / "points.yaml", {"beyond": Point(350.0, 400.0, 130.0, 0.0, "right")})
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        robot = app.session.robot
+        beside = robot.ik(np.array([0.350, 0.200, 0.130, 0.0]), "right", robot.home())   # 40 mm from it
+        app.session.set_q(beside)
+        screen.refresh_robot()
+        await pilot.press("g")
+        await pilot.pause()
+        assert not screen.moving
+        assert "Not moving to beyond: the way there is not free" in message(screen) and "feeder" in message(screen)
+        np.testing.assert_array_equal(app.session.q, beside)
+        await pilot.press("m", "5", "e", "e")             # world Z+ 100 mm: above the feeder
+        screen.move_duration = 0.05
+        lifted = app.session.q.copy()
+        assert robot.fk(lifted)[2] > 0.2
+        await pilot.press("t")
+        await fill(pilot, app.screen, ["350", "400", "230", "0", "r"])     # over the top: free
+        await arrive(pilot, screen)
+        np.testing.assert_allclose(robot.fk(app.session.q)[:3], [0.350, 0.400, 0.230], atol=1e-9)

@@ -45,7 +45,9 @@ from scara_tui.teaching.history import EditHistory
 from scara_tui.teaching.targets import (
     JOINT_FIELDS,
     POSE_FIELDS,
+    TargetError,
     joint_field_texts,
+    move_refusal,
     pose_field_texts,
     pose_goal,
     read_joints,
@@ -291,16 +293,23 @@ class TeachScreen(PointEditControls, PointsRecoveryControls, PointsFileControls,
         """Frames (at 30 frames/s) a move takes: ``move_duration`` s at 100 %, longer at a lower override."""
         return max(1, math.ceil(self.move_duration * 100.0 / self.speed_override / _FRAME - 1e-9))
 
-    def start_move(self, q_goal: NDArray[np.float64], label: str) -> None:
+    def start_move(self, q_goal: NDArray[np.float64], label: str, checked: bool = False) -> bool:
         """Move the robot to ``q_goal`` in :attr:`move_frames` frames, without blocking.
 
         Progress counts frames, not wall time, so every frame of the move is shown even when
-        the machine is busy.
+        the machine is busy. A move whose target is inside a body, or whose way there enters
+        one, is refused saying so (unless the caller ``checked`` it); returns whether it started.
         """
+        if not checked:
+            refusal = move_refusal(self.session.cell.world, self.session.q, q_goal)
+            if refusal:
+                self.say(f"Not moving to {label}: {refusal}", "error")
+                return False
         self.action_stop(quiet=True)
         self._move = (self.session.q.copy(), np.asarray(q_goal, dtype=float), 0, label)
         self._move_timer = self.set_interval(_FRAME, self._move_tick)
         self.say(f"Moving to {label} at {self.speed_override} %…")
+        return True
 
     def _move_tick(self) -> None:
         if self._move is None:
@@ -360,20 +369,27 @@ class TeachScreen(PointEditControls, PointsRecoveryControls, PointsFileControls,
         if self.moving:
             self.say("The robot is moving (Esc stops it).", "warning")
             return
-        robot, q = self.session.robot, self.session.q.copy()
+        robot, q, world = self.session.robot, self.session.q.copy(), self.session.cell.world
+
+        def free(q_goal: NDArray[np.float64]) -> NDArray[np.float64]:
+            refusal = move_refusal(world, q, q_goal)
+            if refusal:
+                raise TargetError(refusal)
+            return q_goal
+
         if self.mode == "joint":
             dialog = TargetScreen("Go to the typed joints (joint mode; m: world):", JOINT_FIELDS,
-                                  joint_field_texts(q), lambda texts: read_joints(robot, texts))
+                                  joint_field_texts(q), lambda texts: free(read_joints(robot, texts)))
         else:
             here = point_from_q(robot, q)
             dialog = TargetScreen("Go to the typed pose (world mode; m: joints):", POSE_FIELDS,
                                   pose_field_texts(here),
-                                  lambda texts: pose_goal(robot, read_point(texts[:4], texts[4]), q),
+                                  lambda texts: free(pose_goal(robot, read_point(texts[:4], texts[4]), q)),
                                   hand=here.hand or "")
 
         def typed(q_goal: NDArray[np.float64] | None) -> None:
             if q_goal is not None:
-                self.start_move(q_goal, "the typed " + ("joints" if self.mode == "joint" else "pose"))
+                self.start_move(q_goal, "the typed " + ("joints" if self.mode == "joint" else "pose"), checked=True)
 
         self.app.push_screen(dialog, typed)
 
