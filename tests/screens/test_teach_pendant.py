@@ -125,6 +125,9 @@ async def test_a_points_coordinates_are_edited_by_typing_and_undone(workspace):
         await pilot.press("c")
         await fill(pilot, app.screen, ["5", "0", "180", "15", "l"])    # in the dead zone: refused
         assert "dead zone" in str(app.screen.query_one("#target-error").render())
+        await fill(pilot, app.screen, ["350", "300", "130", "0", "r"])  # inside the bundled cell's feeder
+        error = str(app.screen.query_one("#target-error").render())
+        assert "inside feeder" in error and "cannot be inside a body" in error
         await pilot.press("escape")
         await pilot.press("ctrl+z")
         await pilot.pause()

@@ -18,7 +18,7 @@ from scara_tui.language.points import Point, point_name_problem
 from scara_tui.teaching import PointsFile, TeachError, point_from_q
 from scara_tui.teaching.contact import record_refusal
 from scara_tui.teaching.history import EditHistory
-from scara_tui.teaching.targets import POSE_FIELDS, pose_field_texts, pose_goal, read_point
+from scara_tui.teaching.targets import POSE_FIELDS, TargetError, pose_field_texts, pose_goal, read_point
 from scara_tui.tui.screens.dialogs import ConfirmScreen, PromptScreen
 from scara_tui.tui.screens.teach_goto import TargetScreen
 
@@ -120,11 +120,13 @@ class PointEditControls(_Base):
         if name is None or self.points is None:
             return
         old = self.points.book[name]
-        robot, q = self.session.robot, self.session.q
+        robot, q, world = self.session.robot, self.session.q, self.session.cell.world
 
         def resolve(texts: list[str]) -> Point:
             point = read_point(texts[:4], texts[4], note=old.note)
-            pose_goal(robot, point, q)            # refused when the robot could not reach it
+            refusal = record_refusal(world, pose_goal(robot, point, q))   # unreachable, or inside a body
+            if refusal:
+                raise TargetError(refusal)
             return point
 
         def typed(point: Point | None) -> None:
