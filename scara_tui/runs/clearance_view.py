@@ -1,6 +1,7 @@
 """What the screens show of a run's clearance (no Textual here): the smallest clearance per
 motion for EVALUATE's summary, the contacts for its events table, and how long each contact
-lasts, for PROGRAM's highlight of the bodies in contact during playback.
+lasts, for PROGRAM's highlight of the bodies in contact during playback; and EDIT's F8 check of
+a plan against the cell (:func:`plan_diagnostics`).
 
 The data is a run record's :class:`~scara_tui.runs.clearance.RunClearance` (SI); values become
 millimetres here, once. The rows are plain tuples that :mod:`scara_tui.runs.evaluation_view`
@@ -18,6 +19,11 @@ from typing import Any
 import numpy as np
 
 from scara_tui.core.units import MM_PER_M
+from scara_tui.engine.collision import CollisionWorld
+from scara_tui.engine.workcell import Workcell
+from scara_tui.language.diagnostics import Diagnostic
+from scara_tui.language.plan import Plan
+from scara_tui.runs.clearance import RunClearance, check_plan, clearance_warnings, collision_error
 
 #: Most per-motion rows in the summary.
 MAX_MOTION_ROWS = 200
@@ -97,6 +103,19 @@ def contact_events(clearance: Any) -> list[Event]:
     return [(float(c.time), "contact", None, c.line, f"planned: {c.describe()}") for c in clearance.planned.contacts]
 
 
+def plan_diagnostics(plan: Plan, world: CollisionWorld, cell: Workcell | None) -> list[Diagnostic]:
+    """EDIT's F8 check of a plan against the cell, as ``scara-tui check`` makes it: each
+    collision a located error at its statement (with the bodies, time, depth, pose and the
+    hint), each motion whose clearance is below the cell's margin a warning at its line."""
+    path = check_plan(plan, world, cell)
+    collided = collision_error(plan, path, world)
+    if collided is not None:
+        return list(collided.diagnostics)
+    margin = cell.margin if cell is not None else 0.0
+    warnings = clearance_warnings(RunClearance(cell.name if cell is not None else None, margin, path))
+    return [Diagnostic(plan.file, w.line or 0, 0, w.text, severity="warning") for w in warnings]
+
+
 @dataclass(frozen=True)
 class ContactSpan:
     """When a contact lasts on a checked path: from its first instant ``start`` to ``end`` (s),
@@ -132,4 +151,4 @@ def bodies_at(spans: Sequence[ContactSpan], time: float) -> frozenset[str]:
 
 
 __all__ = ["MAX_MOTION_ROWS", "ContactSpan", "all_contacts", "bodies_at", "clearance_rows", "contact_events",
-           "contact_spans", "mm_text"]
+           "contact_spans", "mm_text", "plan_diagnostics"]
