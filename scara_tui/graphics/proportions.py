@@ -1,5 +1,5 @@
-"""The sizes of the robot's drawn bodies, derived from its dimensions (what the scene draws and
-what the framing makes room for)."""
+"""The sizes of the robot's drawn bodies: its collision bodies (``Robot.bodies``), so what is
+drawn is what is checked, and what the framing makes room for."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from scara_tui.engine.robot import Robot
 
 @dataclass(frozen=True)
 class RobotProportions:
-    """Sizes of the robot's drawn bodies (m), derived from its dimensions."""
+    """Sizes of the robot's drawn bodies (m), taken from its collision bodies."""
 
     base_radius: float
     link_thickness: float
@@ -22,10 +22,7 @@ class RobotProportions:
 
     @classmethod
     def of(cls, robot: Robot) -> "RobotProportions":
-        l1, l2, d1 = robot.link1, robot.link2, robot.base_height
-        stroke = robot.joints[2].upper
-        scale = min(l1, l2)
-        thickness = max(0.08 * d1, 0.02)
-        return cls(base_radius=0.25 * scale, link_thickness=thickness, link1_radius=0.17 * scale,
-                   link2_radius=0.13 * scale, quill_radius=0.05 * scale,
-                   quill_length=stroke + 2 * thickness + 0.04 * scale, flange_radius=0.10 * scale)
+        b = robot.bodies
+        return cls(base_radius=b.base_radius, link_thickness=b.link1_z[1] - b.link1_z[0],
+                   link1_radius=b.link1_radius, link2_radius=b.link2_radius, quill_radius=b.quill_radius,
+                   quill_length=b.quill_length, flange_radius=b.tool_radius)

@@ -1,11 +1,11 @@
 """The scene: the robot at a configuration, the floor grid and axes, the workcell, overlays.
 
-The robot is drawn from its model's own dimensions (link lengths, base height, stroke, tool
-length). Bodies are outlined, not single lines: a base column, link 1 and link 2 as slabs
-with rounded ends, the quill as a thin shaft that slides with d3, and the tool with a flange
-mark pointing along the tool's x axis so the roll can be seen. The bodies' thicknesses are
-proportions of the link lengths chosen for looks; they are not part of the kinematic model.
-The kinematic points (joint axes, flange, tool centre point) are exact.
+The robot is drawn as its collision bodies (``Robot.bodies``, :mod:`scara_tui.engine.bodies`),
+so what is drawn is what is checked: the base column, link 1 and link 2 as stadium slabs at
+their heights, the quill as a shaft that slides with d3, and the tool from the flange down to
+the tool centre point (a cylinder, or a box turning with the roll), with a mark along the
+tool's x axis so the roll can be seen. The kinematic points (joint axes, flange, tool centre
+point) are exact.
 """
 
 from __future__ import annotations
@@ -79,29 +79,29 @@ class RobotDrawing:
     def __init__(self, robot: Robot) -> None:
         self.robot = robot
         self.proportions = p = RobotProportions.of(robot)
-        d1, t = robot.base_height, p.link_thickness
-        self._base = shapes.merge([
-            shapes.cylinder(p.base_radius, d1, Layer.ROBOT, n=24, verticals=4),
-            shapes.box((2.6 * p.base_radius, 2.6 * p.base_radius, 0.04 * d1), Layer.ROBOT),
-        ])
+        d1, bodies = robot.base_height, robot.bodies
+        # the links' frames are at joint 1's height d1: their slabs' heights relative to it
+        z1 = (bodies.link1_z[0] - d1, bodies.link1_z[1] - d1)
+        z2 = (bodies.link2_z[0] - d1, bodies.link2_z[1] - d1)
+        self._base = shapes.cylinder(p.base_radius, bodies.base_height, Layer.ROBOT, n=24, verticals=4)
         self._link1 = shapes.prism(
-            shapes.stadium_outline(robot.link1, p.link1_radius, p.link2_radius * 1.1), 0.0, t, Layer.ROBOT,
+            shapes.stadium_outline(robot.link1, p.link1_radius, p.link1_radius), *z1, Layer.ROBOT,
             verticals=_stadium_verticals(10))
         self._link2 = shapes.prism(
-            shapes.stadium_outline(robot.link2, p.link2_radius, p.quill_radius * 2.2), t, 2 * t, Layer.ROBOT,
+            shapes.stadium_outline(robot.link2, p.link2_radius, p.link2_radius), *z2, Layer.ROBOT,
             verticals=_stadium_verticals(10))
         self._quill = shapes.cylinder(p.quill_radius, p.quill_length, Layer.ROBOT, n=12, verticals=4)
-        self._tool = shapes.merge(_tool_shapes(robot.tool_length, p))
+        self._tool = shapes.merge(_tool_shapes(robot, p))
         # coarse bodies (the silhouettes are added per azimuth)
         self._base_coarse = shapes.merge([shapes.circle(p.base_radius, Layer.ROBOT, n=16, z=0.0),
-                                          shapes.circle(p.base_radius, Layer.ROBOT, n=16, z=d1)])
+                                          shapes.circle(p.base_radius, Layer.ROBOT, n=16, z=bodies.base_height)])
         self._link1_coarse = _flat_outline(
-            shapes.stadium_outline(robot.link1, p.link1_radius, p.link2_radius * 1.1, n=5), 0.5 * t)
+            shapes.stadium_outline(robot.link1, p.link1_radius, p.link1_radius, n=5), sum(z1) / 2)
         self._link2_coarse = shapes.merge([
-            _flat_outline(shapes.stadium_outline(robot.link2, p.link2_radius, p.quill_radius * 2.2, n=5), 1.5 * t),
-            shapes.circle(0.45 * p.link2_radius, Layer.ROBOT, n=8, z=2 * t),
+            _flat_outline(shapes.stadium_outline(robot.link2, p.link2_radius, p.link2_radius, n=5), sum(z2) / 2),
+            shapes.circle(0.45 * p.link2_radius, Layer.ROBOT, n=8, z=z2[1]),
         ])
-        self._tool_coarse = shapes.merge(_tool_shapes(robot.tool_length, p, coarse_mark=robot.link2))
+        self._tool_coarse = shapes.merge(_tool_shapes(robot, p, coarse_mark=robot.link2))
 
     def parts(self, q: ArrayLike, detail: Detail = FULL_DETAIL) -> dict[str, Geometry]:
         """The robot's bodies at joints ``q`` (4,) (rad, rad, m, rad), in world coordinates."""
@@ -116,7 +116,7 @@ class RobotDrawing:
             quill_axis = quill_frame[:3, 3]
             return {
                 "base": shapes.merge([self._base_coarse, _silhouettes(np.zeros(3), side * p.base_radius,
-                                                                      self.robot.base_height)]),
+                                                                      self.robot.bodies.base_height)]),
                 "link1": self._link1_coarse.transformed(link1_frame),
                 "link2": self._link2_coarse.transformed(link2_frame),
                 "quill": _silhouettes(quill_axis, side * p.quill_radius, p.quill_length),
@@ -133,7 +133,7 @@ class RobotDrawing:
     def joint_axes(self, q: ArrayLike, layer: int = Layer.JOINT_AXES) -> Geometry:
         """Vertical lines along joint 1's, joint 2's and the quill's axes."""
         frames = self.robot.link_frames(np.asarray(q, dtype=float))
-        top = self.robot.base_height + 3 * self.proportions.link_thickness
+        top = self.robot.bodies.link2_z[1] + self.proportions.link_thickness
         pts = []
         for f in (frames[0], frames[1], frames[2]):
             x, y = f[0, 3], f[1, 3]
@@ -158,32 +158,33 @@ def _stadium_verticals(n: int) -> list[int]:
     return [0, n - 1, n, 2 * n - 1, n // 2, n + n // 2]
 
 
-def _tool_shapes(d4: float, p: RobotProportions, coarse_mark: float | None = None) -> tuple[Geometry, Geometry]:
-    """The tool in the TCP frame (its z axis points down, so the flange is at z = -d4).
+def _tool_shapes(robot: Robot, p: RobotProportions, coarse_mark: float | None = None) -> tuple[Geometry, Geometry]:
+    """The tool body in the TCP frame (its z axis points down, so the flange is at z = -d4): a
+    cylinder, or a box along the tool's axes, from the flange to the TCP; and the roll mark.
 
-    ``coarse_mark``: draw the coarse tool (a flat flange ring) with a roll mark 0.4 times this
-    length (m), so it shows beyond link 2's outline in a small picture.
+    ``coarse_mark``: draw the coarse tool (its outline at the TCP only) with a roll mark 0.4
+    times this length (m), so it shows beyond link 2's outline in a small picture.
     """
+    d4, bodies = robot.tool_length, robot.bodies
     r = p.flange_radius
-    if coarse_mark is None:
-        disc = shapes.cylinder(r, 0.012, Layer.ROBOT, n=12, verticals=4)
+    if bodies.tool_shape == "box":
+        sx, sy = bodies.tool_size
+        outline = np.array([(sx / 2, sy / 2), (-sx / 2, sy / 2), (-sx / 2, -sy / 2), (sx / 2, -sy / 2)])
+        reach = sx / 2
     else:
-        disc = shapes.circle(r, Layer.ROBOT, n=8)
-    disc = disc.transformed(shapes.translation(0.0, 0.0, -d4))
-    grip = min(0.035, 0.6 * d4)
-    jaw = 0.6 * r
-    pts = np.array([
-        (0.0, 0.0, -d4), (0.0, 0.0, -grip),              # stem
-        (-jaw, 0.0, -grip), (jaw, 0.0, -grip),          # cross bar along the tool's x
-        (-jaw, 0.0, 0.0), (jaw, 0.0, 0.0),              # finger tips at the TCP's height
-    ])
-    tool = shapes.merge([disc, Geometry.from_edges(pts, [[0, 1], [2, 3], [2, 4], [3, 5]], Layer.ROBOT)])
-    # The roll mark: an arrow on the flange along +x, beyond the disc.
+        outline = shapes.circle_points(r, 12 if coarse_mark is None else 8)[:, :2]
+        reach = r
+    if coarse_mark is None:
+        tool = shapes.prism(outline, -d4, 0.0, Layer.ROBOT, verticals=list(range(0, len(outline), 3)))
+    else:
+        tool = _flat_outline(outline, 0.0)
+    # The roll mark: an arrow on the flange along +x, beyond the body.
     z = -d4 + 0.006
     if coarse_mark is None:
-        mark_pts = np.array([(0.0, 0.0, z), (r * 1.9, 0.0, z), (r * 1.5, r * 0.3, z), (r * 1.5, -r * 0.3, z)])
+        mark_pts = np.array([(0.0, 0.0, z), (reach * 1.9, 0.0, z), (reach * 1.5, reach * 0.3, z),
+                             (reach * 1.5, -reach * 0.3, z)])
     else:
-        tip = max(1.9 * r, 0.4 * coarse_mark)
+        tip = max(1.9 * reach, 0.4 * coarse_mark)
         head = 0.08 * tip
         mark_pts = np.array([(0.0, 0.0, z), (tip, 0.0, z), (tip - 2 * head, head, z), (tip - 2 * head, -head, z)])
     mark = Geometry.from_edges(mark_pts, [[0, 1], [1, 2], [1, 3]], Layer.TOOL)
