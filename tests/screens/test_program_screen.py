@@ -117,7 +117,10 @@ async def test_running_a_program_stores_the_run_shows_progress_and_highlights_li
         await pilot.press("home", "right_square_bracket", "space")
         assert screen.playback.speed == 2.0 and screen.playback.playing
         seen = []
-        while screen.playback.playing:
+        while screen.playback.playing or not screen.playback.at_end:
+            if not screen.playback.playing:
+                assert screen.playback.stopped_at.kind == "display"     # paused at DISPLAY: play on
+                await pilot.press("space")
             await pilot.pause(0.05)
             if listing.current is not None and (not seen or seen[-1] != listing.current):
                 seen.append(listing.current)
