@@ -22,6 +22,7 @@ from textual.widgets import Button, Footer, Header, Input, Label, Static
 
 from scara_tui.core.units import fixed
 from scara_tui.graphics import Camera, CameraError, Overlays, preset
+from scara_tui.teaching.contact import contact_highlight, pose_contact
 from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.screens.dialogs import OrderedInput, keep_key_order
 from scara_tui.tui.widgets.robot_view import (
@@ -141,13 +142,13 @@ class ViewScreen(ScaraScreen):
             button.can_focus = False
         self.query_one("#view-quad").display = False
         self._apply_overlays()
-        self.refresh_robot()
         self.set_focus(self.active_view)
         self._show_camera(self.active_view.camera)
         if self._workcell_problem:
             self.say(self._workcell_problem, "warning")
         else:
             self.say("←→ orbit  ↑↓ raise eye  +/- zoom  PgUp/PgDn dolly  e types the numbers")
+        self.refresh_robot()
 
     # ------------------------------------------------------------------ views
     @property
@@ -160,8 +161,13 @@ class ViewScreen(ScaraScreen):
         return self.query_one(f"#{self._active_id}", WireframeView)
 
     def refresh_robot(self) -> None:
+        """Every view at ``session.q``, the bodies in contact there highlighted (and said)."""
+        contact = pose_contact(self.session.cell.world, self.session.q)
         for view in self.views:
             show_robot(view, self.session)
+            view.set_highlight(contact_highlight(contact))
+        if contact.inside:
+            self.say(f"In contact: {contact.describe()}", "error")
 
     def on_screen_resume(self) -> None:
         self.refresh_robot()
