@@ -278,6 +278,13 @@ def source_suffix(name: str) -> str:
     return f".{rest}" if dot and stem and rest else ""
 
 
+def _keeping_suffix(source: Path, new_name: str) -> str:
+    """``new_name`` with the suffix of the file ``source`` added when it has none of its own."""
+    if source.is_dir() or "." in new_name:
+        return new_name
+    return new_name + source_suffix(source.name)
+
+
 def copy_file(workspace: Workspace, relative: str, new_name: str) -> Path:
     """Copy a file (or a folder with its contents) beside itself under a new name.
 
@@ -289,9 +296,7 @@ def copy_file(workspace: Workspace, relative: str, new_name: str) -> Path:
         raise WorkspaceError(f"{relative}: it does not exist (any more)")
     if not source.is_dir() and not source.is_file():
         raise WorkspaceError(f"cannot copy {relative}: it is not a regular file (a device, a FIFO or a socket)")
-    new_name = check_name(new_name)
-    if not source.is_dir() and "." not in new_name:
-        new_name += source_suffix(source.name)
+    new_name = _keeping_suffix(source, check_name(new_name))
     _target_relative, target = _target(workspace, parent_folder(relative), new_name)
     try:
         # Both paths passed Workspace.resolve; links inside a copied folder are copied as
@@ -315,10 +320,15 @@ def _copy_regular(source: str, target: str) -> str:
 
 
 def rename_file(workspace: Workspace, relative: str, new_name: str) -> Path:
-    """Rename a file or folder in place (same folder)."""
+    """Rename a file or folder in place (same folder).
+
+    A file renamed to a name without a suffix keeps its suffix, as a copy does (``cell_b``
+    for ``cell_a.prg`` is ``cell_b.prg``).
+    """
     source = _inside(workspace, relative)
     if not (source.exists() or source.is_symlink()):
         raise WorkspaceError(f"{relative}: it does not exist (any more)")
+    new_name = _keeping_suffix(source, check_name(new_name))
     _target_relative, target = _target(workspace, parent_folder(relative), new_name)
     try:
         os.rename(source, target)
