@@ -100,6 +100,7 @@ class EvaluateScreen(ComparisonControls, ExportControls, ScaraScreen):
         Binding("left", "pan(-0.25)", "Earlier", show=False, id="evaluate.pan_left"),
         Binding("right", "pan(0.25)", "Later", show=False, id="evaluate.pan_right"),
         Binding("0", "reset_zoom", "All time", show=False, id="evaluate.reset_zoom"),
+        Binding("escape", "back", "Back", show=False, id="evaluate.back"),
         Binding("z", "time_range", "Range", show=False, id="evaluate.range"),
         Binding("r", "pick_run", "Run", show=False, id="evaluate.pick_run"),
         Binding("b", "pick_compare", "Compare", id="evaluate.pick_compare"),
@@ -317,6 +318,18 @@ class EvaluateScreen(ComparisonControls, ExportControls, ScaraScreen):
         if self.window is not None:
             self.window = self.window.reset()
             self.refresh_all()
+
+    def action_back(self) -> None:
+        """Esc: back out one step — of a zoom (plots over time), then of a comparison, then of
+        the summary or world view and of a layout of several plots; the screen stays."""
+        if self.window is not None and not self.window.is_full and self.view != "summary":
+            self.action_reset_zoom()
+        elif self.compare is not None:
+            self.set_compare(None)
+        elif self.view != "joints":
+            self.action_view("joints")
+        elif self.layout_mode != "single":
+            self.action_layout(self.layout_mode)
 
     def action_time_range(self) -> None:
         if self.window is None:

@@ -61,7 +61,10 @@ class FilesScreen(ScaraScreen):
         Binding("d,delete", "delete", "Delete", id="files.delete"),
         Binding("x", "run", "Run", id="files.run"),
         Binding("s,space", "show", "Show", id="files.show"),
-        Binding("backspace,u", "up", "Up", show=False, id="files.up"),
+        Binding("backspace,u,escape", "up", "Up", show=False, id="files.up"),
+        # priority: the list's own Home/End scroll it sideways; here they choose an entry
+        Binding("home", "first", "First", show=False, priority=True, id="files.first"),
+        Binding("end", "last", "Last", show=False, priority=True, id="files.last"),
         Binding("ctrl+r", "refresh", "Refresh", show=False, id="files.refresh"),
     ]
 
@@ -193,11 +196,19 @@ class FilesScreen(ScaraScreen):
         self.app.open_mode("edit")
 
     def action_up(self) -> None:
+        """Up one folder (u, Backspace, Esc); at the top there is nothing to back out of."""
         if not self.folder:
+            self.notify("This is the workspace's top folder (F1: the menu).", timeout=3)
             return
         left = self.folder
         self.folder = parent_folder(self.folder)
         self.refresh_list(keep=left)
+
+    def action_first(self) -> None:
+        self.table.move_cursor(row=0)
+
+    def action_last(self) -> None:
+        self.table.move_cursor(row=max(0, len(self.entries) - 1))
 
     def action_refresh(self) -> None:
         self.refresh_list(keep=self.selected.relative if self.selected else None)
@@ -256,7 +267,8 @@ class FilesScreen(ScaraScreen):
 
             self._apply(rename, lambda new: f"Renamed {entry.relative} to {new}")
 
-        self.app.push_screen(PromptScreen(f"Rename {entry.relative} to:", entry.name), answered)
+        keeps = "" if entry.is_folder else " (its suffix is kept when the name has none)"
+        self.app.push_screen(PromptScreen(f"Rename {entry.relative} to{keeps}:", entry.name), answered)
 
     def action_delete(self) -> None:
         entry = self._usable_selection()
