@@ -234,3 +234,28 @@ def test_a_contact_of_the_simulated_arm_fails_the_run_the_plan_clears(capsys, tm
     assert contact["path"] == "simulated" and contact["bodies"] == ["tool", "block"] and contact["line"] == 3
     assert contact["depth_mm"] == pytest.approx(sag_mm - 1.0, abs=0.01)
     assert any(w["source"] == "clearance" and "simulated arm" in w["message"] for w in data["warnings"])
+
+
+def test_the_report_gives_every_jump_s_height_and_what_limz_auto_saved(capsys, tmp_path):
+    program = Path(__file__).resolve().parents[2] / "programs" / "collision.prg"
+    report = tmp_path / "auto.json"
+    code, out, err = cli(capsys, "run", program, "--report", report)
+    assert code == exitcodes.OK, out + err
+    data = json.loads(report.read_text(encoding="utf-8"))
+    jumps = [s for s in data["plan"]["segments"] if s["kind"] == "jump"]
+    auto = [s for s in jumps if s["limz_auto"]]
+    assert jumps and auto and all(s["limz_mm"] is not None for s in jumps)
+    assert all("limz_mm" not in s for s in data["plan"]["segments"] if s["kind"] != "jump")
+    for s in auto:
+        # never above the fixed gate it replaces, so never slower
+        assert s["limz_mm"] <= s["fixed_limz_mm"] + 1e-9 and s["limz_saving_s"] >= 0.0
+    assert data["plan"]["limz_saving_s"] == pytest.approx(sum(s["limz_saving_s"] for s in auto))
+    assert data["plan"]["limz_saving_s"] > 0
+    line = next(line for line in out.splitlines() if "LIMZ AUTO" in line)
+    assert line.strip().startswith(f"LIMZ AUTO {len(auto)} JUMPs at ")
+    assert f"{data['plan']['limz_saving_s']:.3f} s faster than at their fixed LIMZ" in line
+    code, out, err = cli(capsys, "check", "--json", program)
+    (checked,) = json.loads(out)["programs"]
+    assert [s["limz_mm"] for s in checked["segments"] if s["kind"] == "jump"] == pytest.approx(
+        [s["limz_mm"] for s in jumps])
+    assert checked["limz_saving_s"] == pytest.approx(data["plan"]["limz_saving_s"], abs=1e-6)
