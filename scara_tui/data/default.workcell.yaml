@@ -13,8 +13,12 @@
 #   yaw_deg      turn about the vertical (default 0)
 #   box:         size_mm [x, y, z]; grid [rows, columns] of pockets on the top face (optional)
 #   cylinder:    radius_mm, height_mm
+#   margin_mm    this object's safety margin (default the cell's margin_mm below)
+# keep_out: an optional list of zones (box or cylinder, the same keys without role and grid)
+# that no robot body may enter. Every key: docs/workcell-file.md.
 format: scara-workcell/1
 name: Default pick-and-place cell
+margin_mm: 5                     # a robot body nearer than this to an object is a clearance warning
 
 objects:
   - name: table
