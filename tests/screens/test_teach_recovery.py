@@ -10,6 +10,7 @@ from screen_support import make_app, wait_for
 from scara_tui.language.points import Point, load_points, load_points_text, save_points
 from scara_tui.tui.screens.dialogs import ConfirmScreen
 from scara_tui.tui.screens.teach import TeachScreen
+from scara_tui.tui.screens.teach_recovery import NAMES_SHOWN, describe_changes
 from scara_tui.workspace.recovery import POINTS_SUFFIX, SUFFIX, RecoveryStore
 
 
@@ -140,3 +141,25 @@ async def test_a_start_without_a_recovery_stays_on_the_menu(workspace):
     async with second.run_test(size=(80, 24)) as pilot:
         await pilot.pause()
         assert second.current_mode == "menu" and not isinstance(second.screen, ConfirmScreen)
+
+
+def test_the_offer_says_what_is_new_changed_and_deleted():
+    a, b, c = Point(1.0, 0.0, 0.0), Point(2.0, 0.0, 0.0), Point(3.0, 0.0, 0.0)
+    assert describe_changes({"P1": a, "P2": b}, {"p1": c, "P3": a}) == "new: P3; changed: p1; deleted: P2"
+    many = {f"N{i}": a for i in range(NAMES_SHOWN + 3)}
+    assert describe_changes({}, many).endswith(f"N{NAMES_SHOWN - 1} and 3 more")
+    assert describe_changes({"P1": a, "P2": b}, {"P2": b, "P1": a}) == "the same points in another order"
+
+
+async def test_a_recovery_that_cannot_be_written_is_said_once(workspace):
+    (workspace / ".scara-recovery").write_text("a file where the folder should be")
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        await pilot.press("p", "enter")
+        await pilot.pause()
+        await pilot.press("q", "p", "enter")
+        await pilot.pause()
+        warnings = [n.message for n in app._notifications if "recovery file" in n.message]
+        assert len(warnings) == 1 and "TEACH" in warnings[0]
+        assert screen.points.book.names() == ["P1", "P2"]          # teaching goes on
