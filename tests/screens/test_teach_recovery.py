@@ -93,7 +93,9 @@ async def test_the_next_start_offers_the_points_back_naming_them(workspace):
         await wait_for(pilot, lambda: isinstance(second.screen, TeachScreen), "TEACH again")
         screen = second.screen
         assert screen.points.book.as_dict() == taught and screen.points.book.modified
-        assert "lost_pick" in [option.id for option in screen.query_one("#teach-points")._options]
+        points = screen.query_one("#teach-points")
+        assert [points.get_option_at_index(i).id for i in range(points.option_count)] == ["P1", "lost_pick"]
+        assert points.highlighted_option.id == "lost_pick"             # the recovered point is shown
         await pilot.press("ctrl+s")
         await pilot.pause()
     assert list(load_points(workspace / "points.yaml")) == ["P1", "lost_pick"]
