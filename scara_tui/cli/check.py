@@ -128,8 +128,9 @@ def _print_text(out: Output, err: Output, checked: Checked, quiet: bool) -> None
         report_error(err, checked.error)  # type: ignore[arg-type]
         if isinstance(checked.error, CollisionError) and checked.loaded is not None:
             count = len(checked.error.diagnostics)
+            collisions = f"{count} collision{'s' if count > 1 else ''}"
             out.line(f"{checked.result['file']}: " + out.style("FAIL", "red", "bold")
-                     + f": {count} collision{'s' if count > 1 else ''} with the workcell {workcell_text(checked.loaded)}")
+                     + f": {collisions} with the workcell {workcell_text(checked.loaded)}")
         return
     plan, result, loaded = checked.plan, checked.result, checked.loaded
     assert plan is not None and loaded is not None

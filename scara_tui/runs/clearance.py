@@ -111,11 +111,11 @@ class ContactNote:
     pose_mm_deg: tuple[float, ...]
 
     def describe(self) -> str:
-        """``the tool enters feeder at t = 1.234 s and goes 30.0 mm deep, at X 350.0 Y 245.3 Z 130.0
+        """``the tool enters the feeder at t = 1.234 s and goes 30.0 mm deep, at X 350.0 Y 245.3 Z 130.0
         U 0.0`` (the pose at the deepest)."""
         robot_body, cell_body = self.bodies
-        return (f"the {robot_body} enters {cell_body} at t = {self.time:.3f} s and goes {self.depth * MM_PER_M:.1f} mm "
-                f"deep, at {position_text(self.pose_mm_deg)}")
+        return (f"the {robot_body} enters the {cell_body} at t = {self.time:.3f} s and goes "
+                f"{self.depth * MM_PER_M:.1f} mm deep, at {position_text(self.pose_mm_deg)}")
 
 
 @dataclass(frozen=True, eq=False)
@@ -216,7 +216,7 @@ def clearance_warnings(clearance: RunClearance | None) -> list[ClearanceWarning]
 
 def _below_margin_text(motion: MotionClearance) -> str:
     robot_body, cell_body = motion.bodies
-    return (f"clearance {motion.min_clearance * MM_PER_M:.1f} mm between the {robot_body} and {cell_body} "
+    return (f"clearance {motion.min_clearance * MM_PER_M:.1f} mm between the {robot_body} and the {cell_body} "
             f"at t = {motion.time:.3f} s is less than the margin of {motion.margin * MM_PER_M:g} mm")
 
 
@@ -438,5 +438,6 @@ def _statement_at(lines: Sequence[str], line: int) -> tuple[int, int]:
     return len(text) - len(stripped) + 1, len(word)
 
 
-__all__ = ["ClearanceWarning", "CollisionError", "ContactNote", "MotionClearance", "PathClearance", "RunClearance", "check_plan",
-           "check_simulated", "clearance_warnings", "collision_error", "collision_hint", "collision_world", "jump_targets", "motion_spans"]
+__all__ = ["ClearanceWarning", "CollisionError", "ContactNote", "MotionClearance", "PathClearance", "RunClearance",
+           "check_plan", "check_simulated", "clearance_warnings", "collision_error", "collision_hint", "collision_world",
+           "jump_targets", "motion_spans"]

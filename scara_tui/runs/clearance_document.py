@@ -32,7 +32,8 @@ def motion_dict(motion: MotionClearance) -> dict[str, Any]:
     near = math.isfinite(motion.min_clearance)
     return {"line": motion.line, "kind": motion.kind, "start_s": motion.start, "end_s": motion.end,
             "min_clearance_mm": _mm(motion.min_clearance), "bodies": list(motion.bodies) if near else None,
-            "clearance_time_s": motion.time if near else None, "margin_mm": _mm(motion.margin), "limz_mm": _mm(motion.limz)}
+            "clearance_time_s": motion.time if near else None, "margin_mm": _mm(motion.margin),
+            "limz_mm": _mm(motion.limz)}
 
 
 def contact_dict(contact: ContactNote) -> dict[str, Any]:
@@ -104,11 +105,12 @@ def _motion(item: Any) -> MotionClearance | None:
     start, end = _float(item.get("start_s")), _float(item.get("end_s"))
     if start is None or end is None:
         return None
+    clearance = _float(item.get("min_clearance_mm"), MM_PER_M, math.inf)
+    time = _float(item.get("clearance_time_s"), default=start)
+    margin = _float(item.get("margin_mm"), MM_PER_M, 0.0)
     return MotionClearance(line=_line(item.get("line")), kind=str(item.get("kind") or ""), start=start, end=end,
-                           min_clearance=_float(item.get("min_clearance_mm"), MM_PER_M, math.inf),  # type: ignore[arg-type]
-                           bodies=_bodies(item.get("bodies")), time=_float(item.get("clearance_time_s"), default=start),  # type: ignore[arg-type]
-                           margin=_float(item.get("margin_mm"), MM_PER_M, 0.0),  # type: ignore[arg-type]
-                           limz=_float(item.get("limz_mm"), MM_PER_M))
+                           min_clearance=clearance, bodies=_bodies(item.get("bodies")), time=time,  # type: ignore[arg-type]
+                           margin=margin, limz=_float(item.get("limz_mm"), MM_PER_M))  # type: ignore[arg-type]
 
 
 def _contact(item: Any) -> ContactNote | None:

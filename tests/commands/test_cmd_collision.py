@@ -48,7 +48,7 @@ def test_check_refuses_the_program_at_the_move_naming_the_feeder(capsys, folder)
     code, out, err = cli(capsys, "check", folder / "feeder.prg")
     assert code == exitcodes.PROGRAM_ERROR, out + err
     head = err.splitlines()[0]
-    assert head.startswith(f"{folder / 'feeder.prg'}:3:1: error: collision: the tool enters feeder at t = ")
+    assert head.startswith(f"{folder / 'feeder.prg'}:3:1: error: collision: the tool enters the feeder at t = ")
     assert "30.0 mm deep" in head and "Z 130.0" in head
     assert "3 | MOVE XY(350, 420, 130, 0)" in err
     assert "Traceback" not in err
@@ -66,7 +66,7 @@ def test_run_stops_before_simulating_and_still_writes_the_report(capsys, folder,
     report = folder / "r.json"
     code, out, err = cli(capsys, "run", folder / "feeder.prg", "--report", report)
     assert code == exitcodes.PROGRAM_ERROR, out + err
-    assert f"{folder / 'feeder.prg'}:3:1: error: collision: the tool enters feeder" in err
+    assert f"{folder / 'feeder.prg'}:3:1: error: collision: the tool enters the feeder" in err
     data = json.loads(report.read_text(encoding="utf-8"))
     assert data["schema"] == "scara-tui/run-report/2"
     assert data["evaluation"] is None and data["exit_code"] == 2 and data["passed"] is False
@@ -222,7 +222,7 @@ def test_a_contact_of_the_simulated_arm_fails_the_run_the_plan_clears(capsys, tm
     report = tmp_path / "sag.json"
     code, out, err = cli(capsys, "run", program, "--workcell", cell, "--report", report)
     assert code == exitcodes.OK, out + err                          # gravity compensated: no contact
-    assert "clearance 1.0 mm between the tool and block" in out     # ... but below the margin
+    assert "clearance 1.0 mm between the tool and the block" in out     # ... but below the margin
     code, out, err = cli(capsys, "run", program, "--workcell", cell, "--no-gravity-comp", "--report", report)
     assert code == exitcodes.GATE_FAILED, out + err
     assert "FAIL (1 collision of the simulated arm)" in out

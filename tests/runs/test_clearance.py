@@ -71,7 +71,8 @@ def test_pick_and_place_is_clear_although_the_tool_touches_the_part(pick_place):
     clearance = pick_place.clearance
     assert clearance is not None and clearance.workcell == "Default pick-and-place cell"
     assert clearance.planned.contacts == () and clearance.simulated.contacts == ()
-    assert len(clearance.planned.motions) == len(clearance.simulated.motions) == len(pick_place.plan.trajectory.segments)
+    segments = pick_place.plan.trajectory.segments
+    assert len(clearance.planned.motions) == len(clearance.simulated.motions) == len(segments)
     assert clearance.planned.min_clearance > 0 and clearance.simulated.min_clearance > 0
 
 
@@ -98,7 +99,7 @@ def test_a_colliding_program_is_refused_before_it_is_simulated(workspace, monkey
         Runner(workspace).run_program(program, workspace.robot.home(), ControllerConfig())
     first = caught.value.first
     assert (first.file, first.line, first.column, first.length) == ("into_feeder.prg", 2, 1, 4)
-    assert "the tool enters feeder" in first.message and "mm deep" in first.message
+    assert "the tool enters the feeder" in first.message and "mm deep" in first.message
     assert any(c.bodies == ("tool", "feeder") for c in caught.value.clearance.contacts)
 
 
