@@ -98,8 +98,8 @@ def edit_program_and_save(term: Tmux) -> None:
 def program_run_and_play(term: Tmux) -> None:
     term.keys("F4")
     term.wait_for(PROGRAM_LINE, what="the PROGRAM listing with the new line")
-    press_until(term, "r", re.compile(r"run demo\.prg|stored as run"), "the run started")
-    term.wait_for(re.compile(r"stored as run #\d"), timeout=60, what="the run stored")
+    press_until(term, "r", re.compile(r"run demo\.prg|stored as "), "the run started")
+    term.wait_for(re.compile(r"stored as demo\.prg #\d"), timeout=60, what="the run stored")
     term.keys("End")                                           # playback to the end ...
     term.wait_for(re.compile(r"(\d+\.\d\d)/\1s"), what="playback at the end")
     term.keys("Home", "space")                                 # ... then play from the start
