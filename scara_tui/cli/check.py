@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 from dataclasses import dataclass, field
+from typing import Any
 
 from scara_tui.cli import exitcodes
 from scara_tui.cli.clearance import clearance_text, limz_auto_text
@@ -104,9 +105,9 @@ def _check_one(program: str, args: argparse.Namespace, limits: Limits) -> Checke
         return Checked(result, exitcodes.PROGRAM_ERROR, exc)
     result.update(statements=plan.statements, motions=plan.motions, cycle_time_s=round(plan.duration, 6),
                   limz_saving_s=round(plan.limz_saving, 6),
-                  warnings=[w.to_dict() for w in plan.warnings], clearance=path_summary(path),
-                  segments=[motion_dict(m) for m in path.motions],
-                  collisions=[contact_dict(c) for c in path.contacts])
+                  warnings=[w.to_dict() for w in plan.warnings], clearance=_rounded(path_summary(path)),
+                  segments=_rounded([motion_dict(m) for m in path.motions]),
+                  collisions=_rounded([contact_dict(c) for c in path.contacts]))
     collided = collision_error(plan, path, world)
     if collided is not None:
         result["diagnostics"] = [d.to_dict() for d in collided.diagnostics]
@@ -121,6 +122,18 @@ def _check_one(program: str, args: argparse.Namespace, limits: Limits) -> Checke
     result["ok"] = True
     return Checked(result, exitcodes.GATE_FAILED if failed else exitcodes.OK, None, plan, loaded, path,
                    warnings, gates)
+
+
+def _rounded(value: Any) -> Any:
+    """Every float in ``value`` to 6 decimals (µs, nm, µrad: below any meaning, and the same on
+    every machine), as ``cycle_time_s`` is."""
+    if isinstance(value, float):
+        return round(value, 6)
+    if isinstance(value, dict):
+        return {key: _rounded(item) for key, item in value.items()}
+    if isinstance(value, list):
+        return [_rounded(item) for item in value]
+    return value
 
 
 def _print_text(out: Output, err: Output, checked: Checked, quiet: bool) -> None:
