@@ -121,14 +121,14 @@ def test_the_menu_shows_the_folder_under_home_with_a_tilde(tmp_path, monkeypatch
 
 
 async def test_workspace_keymap_remaps_a_binding_by_id(workspace):
-    (workspace / "keymap.yaml").write_text('app.view: "f12"\n', encoding="utf-8")
+    (workspace / "keymap.yaml").write_text('app.view: "f11"\n', encoding="utf-8")   # F12 is full text
     app = make_app(workspace)
     async with app.run_test(size=(80, 24)) as pilot:
         await pilot.pause()
         await pilot.press("f2")          # no longer bound to VIEW
         await pilot.pause()
         assert app.current_mode == "menu"
-        await pilot.press("f12")
+        await pilot.press("f11")
         await pilot.pause()
         assert app.current_mode == "view"
 

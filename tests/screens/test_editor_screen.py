@@ -136,10 +136,10 @@ async def test_at_80x24_the_problem_list_stays_small_and_the_cursor_line_in_view
                 area.insert(long_errors, area.document.end)
         assert len(editor.diagnostics) >= 9
         assert problems.size.height <= 6 and area.size.height >= 10
-        # one screen line per problem, cut with an ellipsis
+        # each problem wrapped whole, never cut (the list scrolls; tests/screens/test_fit_80x24.py)
         shown = screen_text(app).splitlines()
-        problem_lines = [line for line in shown if "error " in line and "MOVVX" in line]
-        assert problem_lines and all("…" in line for line in problem_lines), problem_lines
+        problem_lines = [line for line in shown if "MOVVX" in line]
+        assert problem_lines and not any("…" in line for line in problem_lines), problem_lines
 
 
 async def test_check_of_a_clean_program_hides_the_list(workspace):

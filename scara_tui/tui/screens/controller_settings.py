@@ -89,7 +89,7 @@ class ControllerSettingsScreen(ModalScreen[ControllerConfig | None]):
     ControllerSettingsScreen .number-row Label { width: 22; padding-left: 1; }
     ControllerSettingsScreen .number-row Input { width: 12; }
     ControllerSettingsScreen .unit { width: 8; padding-left: 1; }
-    ControllerSettingsScreen #settings-error { color: $error; height: auto; }
+    ControllerSettingsScreen #settings-error { color: $error; width: 100%; height: auto; }
     ControllerSettingsScreen #settings-buttons { height: auto; align-horizontal: right; margin-top: 1; }
     ControllerSettingsScreen Button { margin-left: 1; }
     """

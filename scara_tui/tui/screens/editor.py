@@ -123,6 +123,11 @@ class EditorScreen(FindControls, RecoveryControls, ScaraScreen):
         """True when the buffer differs from the file."""
         return self.path is not None and self.text_area.text != self.saved_text
 
+    def full_texts(self) -> list[tuple[str, str]]:
+        """F12: every problem of the last check in full."""
+        problems = self.query_one("#edit-problems", DiagnosticsList).full_text(self.session.ascii_mode)
+        return [(f"problems in {self.relative}", problems)] if problems else []
+
     def unsaved_changes(self) -> list[str]:
         """For the application's quit guard."""
         return [f"{self.relative} (EDIT)"] if self.dirty else []

@@ -39,7 +39,7 @@ from scara_tui.tui.screens.evaluate_compare import ComparisonControls
 from scara_tui.tui.screens.evaluate_export import ExportControls
 from scara_tui.tui.screens.picker import RunPickerScreen
 from scara_tui.tui.widgets.plots import EvaluationPlot
-from scara_tui.tui.widgets.summary_table import EventsTable, SummaryTable
+from scara_tui.tui.widgets.summary_table import EventsTable, SummaryTable, summary_text
 
 VIEWS = ("joints", "world", "summary")
 #: Joint view layouts: one plot; the four joints of one quantity; the four quantities of one joint.
@@ -418,6 +418,11 @@ class EvaluateScreen(ComparisonControls, ExportControls, ScaraScreen):
             self.app.action_hide_help_panel()
         else:
             self.app.action_show_help_panel()
+
+    def full_texts(self) -> list[tuple[str, str]]:
+        """F12: the summary's every row in full (A and B with a comparison)."""
+        text = summary_text(self.run, self.compare, self.session.ascii_mode)
+        return [("summary", text)] if text else []
 
     # --------------------------------------------------------------- palette
     def palette_commands(self) -> Iterable[SystemCommand]:

@@ -37,6 +37,9 @@ from scara_tui.workspace.files import (
 )
 from scara_tui.workspace.recovery import RecoveryStore
 
+#: The file list's width in cells (``#files-left`` in files.tcss): the name column gets what
+#: the kind, size and date leave.
+LIST_WIDTH = 56
 #: Kinds the editor opens.
 EDITABLE = {"program", "points", "robot", "workcell", "text", "result", "other"}
 
@@ -88,13 +91,8 @@ class FilesScreen(ScaraScreen):
         return self.query_one("#files-table", DataTable)
 
     def on_mount(self) -> None:
-        table = self.table
-        table.add_column("Name", key="name", width=18)
-        table.add_column("Kind", key="kind", width=12)
-        table.add_column("Size", key="size", width=7)
-        table.add_column("Modified", key="modified", width=11)
         self.refresh_list()
-        table.focus()
+        self.table.focus()
 
     def on_screen_resume(self) -> None:
         self.refresh_list(keep=self.selected.relative if self.selected else None)
@@ -119,7 +117,13 @@ class FilesScreen(ScaraScreen):
             self.folder = ""
             self.entries = list_folder(workspace, "")
         table = self.table
-        table.clear()
+        table.clear(columns=True)
+        kind_width = max([4, *(len(e.kind) for e in self.entries)])
+        name_width = LIST_WIDTH - 2 * 4 - kind_width - 7 - 11      # what the other columns leave
+        table.add_column("Name", key="name", width=name_width)
+        table.add_column("Kind", key="kind", width=kind_width)
+        table.add_column("Size", key="size", width=7)
+        table.add_column("Modified", key="modified", width=11)
         current = self.session.program
         recovered = {r.relative for r in RecoveryStore(workspace.folder).pending()}
         for entry in self.entries:
@@ -131,8 +135,9 @@ class FilesScreen(ScaraScreen):
             if entry.relative in recovered:
                 name = "! " + name
                 style = "bold yellow"
-            table.add_row(Text(name, style=style), entry.kind, format_size(entry.size),
-                          format_time(entry.modified), key=entry.relative)
+            # a long name folds onto more lines of its row: never cut
+            table.add_row(Text(name, style=style, overflow="fold"), entry.kind, format_size(entry.size),
+                          format_time(entry.modified), key=entry.relative, height=None if len(name) > name_width else 1)
         where = f"{workspace.name}/{self.folder + '/' if self.folder else ''}"
         legend = "  ! = unsaved work recovered, open to restore" if recovered & {
             e.relative for e in self.entries} else ""
@@ -351,6 +356,14 @@ class FilesScreen(ScaraScreen):
         self.session.add_run(record)
         self.app.open_mode("evaluate")
         return True
+
+    def full_texts(self) -> list[tuple[str, str]]:
+        """F12: the highlighted entry's whole name and details."""
+        entry = self.selected
+        if entry is None:
+            return []
+        return [("the highlighted entry", f"{entry.relative}\n{entry.kind}, {format_size(entry.size)}, "
+                                          f"modified {format_time(entry.modified)}")]
 
     def palette_commands(self) -> Iterable[SystemCommand]:
         yield SystemCommand("Files: new file", "create a program or text file (n)", self.action_new)

@@ -424,6 +424,15 @@ class ProgramScreen(CommandLineControls, PlaybackControls, ScaraScreen):
 
         self.set_controller(replace(self.controller, **{field: not getattr(self.controller, field)}))
 
+    def full_texts(self) -> list[tuple[str, str]]:
+        """F12: the last command's diagnostic and the log's last entries in full."""
+        texts = []
+        box = self.query_one("#program-diagnostic", Static)
+        if box.has_class("-shown"):
+            texts.append(("the last command", str(box.content)))
+        log = self.query_one(LogPane).full_text()
+        return texts + ([("log, newest last", log)] if log else [])
+
     def palette_commands(self) -> Iterable[SystemCommand]:
         yield SystemCommand("Run program (r)", "plan, simulate and animate the program from the "
                             "robot's current pose", self.action_run)

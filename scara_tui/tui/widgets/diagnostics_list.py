@@ -46,6 +46,10 @@ class DiagnosticsList(OptionList):
         if self.diagnostics:
             self.highlighted = 0
 
+    def full_text(self, ascii_only: bool = False) -> str:
+        """Every problem listed, one a line, with its hint (for F12's full-text panel)."""
+        return "\n".join(diagnostic_label(d, ascii_only).plain.strip() for d in self.diagnostics)
+
     def on_option_list_option_selected(self, event: OptionList.OptionSelected) -> None:
         event.stop()
         self.post_message(self.Jump(self.diagnostics[int(event.option.id or 0)]))

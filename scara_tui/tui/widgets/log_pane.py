@@ -55,6 +55,10 @@ class LogPane(RichLog):
         self.entries.clear()
         self.clear()
 
+    def full_text(self, last: int = 30) -> str:
+        """The ``last`` entries, one a line, oldest first (for F12's full-text panel)."""
+        return "\n".join(text for _kind, text in self.entries[-last:])
+
     def texts(self, kind: str | None = None) -> list[str]:
         """Logged texts (of one kind, or all)."""
         return [text for k, text in self.entries if kind is None or k == kind]

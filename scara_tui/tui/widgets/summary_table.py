@@ -9,6 +9,18 @@ from textual.widgets import DataTable
 from scara_tui.runs.evaluation_view import EventRow, RunView, comparison_rows, event_rows, summary_rows
 
 
+def summary_text(run: RunView | None, compare: RunView | None = None, ascii_only: bool = False) -> str:
+    """The summary's every row in full, one a line (``figure: A | B | B - A`` with a
+    comparison), for F12's full-text panel; "" without a run."""
+    if run is None:
+        return ""
+    if compare is None:
+        return "\n".join(f"{row.label}: {row.text}" for row in summary_rows(run, ascii_only))
+    lines = [f"A: {run.name}", f"B: {compare.name}"]
+    lines += [f"{label}: A {a} | B {b} | B - A {delta}" for label, a, b, delta in comparison_rows(run, compare, ascii_only)]
+    return "\n".join(lines)
+
+
 class SummaryTable(DataTable):
     """Cycle time, errors, path deviation, peak efforts, violations; A and B side by side."""
 
