@@ -59,14 +59,14 @@ _NEAR_BASE = f"the straight line needs a joint beyond its limit on the way (it p
 def unreachable_hint(error: UnreachableError) -> str | None:
     """The hint for a target that cannot be reached, from ``error.reason`` and what the error
     says would help (``radial_mm``, ``other_hand``): never advice that cannot help."""
-    radial = getattr(error, "radial_mm", None)
+    radial = error.radial_mm
     if radial is not None and abs(radial) > 0.0:
         way = "away from the base axis" if radial > 0 else "closer to the base axis"
         by = format_number(math.ceil(abs(radial) * 10.0) / 10.0)
         neither = "neither hand nor roll can reach it: " if error.reason == "joint_limit" else ""
         return f"{neither}move the point {way} by at least {by} mm"
     if error.reason == "joint_limit" and error.joint == 0:
-        if getattr(error, "other_hand", None) is False:
+        if error.other_hand is False:
             return ("neither hand reaches it within joint 1's limits (roll cannot help): move the point "
                     "round the base, away from behind it")
         return "use the other hand (/L or /R): roll cannot help joint 1"

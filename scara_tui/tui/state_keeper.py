@@ -55,6 +55,9 @@ class StateKeeping(_Base):
     """Restore the workspace state on start; save it when the session changes."""
 
     session: Session
+    #: True until the state is restored (changes made before are not the session's yet).
+    _restoring: bool = True
+    controller_draft: dict[str, Any] | None = None
 
     def start_state(self) -> None:
         """Read the state file and restore it (call once, from the app's ``on_mount``)."""
@@ -135,7 +138,7 @@ class StateKeeping(_Base):
     # ------------------------------------------------------------------- saving
     def state_changed(self) -> None:
         """The session changed: copy new runs, write the state file."""
-        if getattr(self, "_restoring", True):
+        if self._restoring:
             return
         self._copy_next_run()
         self.write_state()
@@ -175,7 +178,7 @@ class StateKeeping(_Base):
         if draft == self.controller_draft:
             return
         self.controller_draft = draft
-        if not getattr(self, "_restoring", True):
+        if not self._restoring:
             self.write_state()
 
     def _draft_answered(self, yes: bool | None) -> None:
