@@ -139,6 +139,11 @@ def test_a_sampled_path_and_a_sample_function_check_like_the_plan(robot):
     assert single.min_clearance == pytest.approx(planned.motions[0].min_clearance,
                                                  abs=2 * CLEARANCE_TOLERANCE + 0.05 * single.min_clearance)
     assert planned.min_clearance == min(m.min_clearance for m in planned.motions)
+    # a repeated time (two recorded pieces joined in mid-motion) is a jump, not an infinite speed
+    k = int(np.searchsorted(t, (cut + move.duration) / 2))
+    qs = move.sample_joints(t).q
+    joined = world.check_sampled(np.insert(t, k, t[k]), np.insert(qs, k, qs[k] + 1e-4, axis=0), spans)
+    assert sum(len(m.times) for m in joined.motions) <= 2 * sum(len(m.times) for m in sampled.motions)
 
 
 def test_motions_within_the_margin_are_warnings(robot):

@@ -205,7 +205,9 @@ def check_sampled(world: DistanceWorld, times: ArrayLike, q: ArrayLike, spans: S
     """
     t = np.asarray(times, dtype=float).ravel()
     qs = np.asarray(q, dtype=float).reshape(-1, 4)
-    rate = np.abs(np.diff(qs, axis=0)) / np.maximum(np.diff(t), 1e-300)[:, None]
+    step = np.diff(t)
+    # a repeated time (a join) is a jump of the joined path, not a speed: left out
+    rate = np.where(step[:, None] > 0.0, np.abs(np.diff(qs, axis=0)) / np.where(step > 0.0, step, 1.0)[:, None], 0.0)
     qd_bound = np.zeros((len(spans), 4))
     for i, s in enumerate(spans):
         lo = max(int(np.searchsorted(t, s.t0, "right")) - 1, 0)
