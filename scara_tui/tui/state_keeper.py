@@ -65,7 +65,7 @@ class StateKeeping(_Base):
         self._state_error_shown = False
         self._copying: RunRecord | None = None
         self._uncopyable: set[int] = set()
-        self.controller_draft: dict[str, Any] | None = None
+        self.controller_draft = None
         folder = self.session.workspace.folder
         state, notice = load_state(folder)
         if notice:
