@@ -14,16 +14,52 @@ device never read; and only a regular file (or a new one) is written.
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 import stat
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
+from scara_tui.core.errors import RobotFileError
 from scara_tui.core.fileio import UnreadableFile, read_bounded
 from scara_tui.core.paths import PathOutside, resolve_inside
-from scara_tui.language.points import MAX_POINTS_BYTES, Point, load_points, save_points
+from scara_tui.language.points import FORMAT, MAX_POINTS_BYTES, Point, load_points, points_from_mapping, save_points
 from scara_tui.teaching.merging import MergeResult, merge_points
 from scara_tui.teaching.point_book import PointBook, TeachError
+
+
+# ----------------------------------------------------------------------------- as JSON
+def points_to_json(points: Mapping[str, Point]) -> str:
+    """A table of points as one JSON document with the points file's structure (format and
+    ``points: {name: {x, y, z, roll, hand, note}}``), for recovery files: written on every
+    change, so fast for large tables (the YAML writer checks each name with the YAML parser).
+    """
+    table = {}
+    for name, point in points.items():
+        entry: dict[str, object] = {"x": point.x, "y": point.y, "z": point.z, "roll": point.roll}
+        if point.hand is not None:
+            entry["hand"] = point.hand
+        if point.note:
+            entry["note"] = point.note
+        table[name] = entry
+    return json.dumps({"format": FORMAT, "points": table})
+
+
+def points_from_json(text: str, path: str = "<points>") -> dict[str, Point]:
+    """The points of :func:`points_to_json`'s text, checked as a points file is.
+
+    Raises
+    ------
+    RobotFileError
+        For text that is not JSON, or points a points file could not hold (the message names
+        ``path`` and the key).
+    """
+    try:
+        data = json.loads(text)
+    except ValueError as exc:
+        raise RobotFileError(path, "", f"not a JSON points table: {exc}") from None
+    return points_from_mapping(data, path)
 
 
 # ----------------------------------------------------------------------------- the file

@@ -11,6 +11,8 @@ from e2e_flow import fill_prompt, menu, press_until
 from e2e_terminal import kill, read_pid, wait_for_file_text, wait_gone
 from test_e2e_ssh import connect, server, workspace  # noqa: F401 - the fixtures are used by name
 
+from scara_tui.teaching.points_file import points_from_json
+
 LOST_POINT = "DROPPED"
 
 
@@ -44,7 +46,7 @@ def test_a_dropped_connection_mid_teach_offers_the_point_back(server, workspace,
     assert (workspace / "points.yaml").read_text() == points_before      # never saved
     (record_file,) = recovery_folder.glob("*.points-recovery")
     record = json.loads(record_file.read_text())
-    assert record["file"] == "points.yaml" and f"{LOST_POINT}:" in record["text"]
+    assert record["file"] == "points.yaml" and LOST_POINT in points_from_json(record["text"])
 
     term, _client, _app = connect(server, workspace, tmp_path, "teach-back")
     try:

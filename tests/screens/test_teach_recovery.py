@@ -7,7 +7,8 @@ import json
 
 from screen_support import make_app, wait_for
 
-from scara_tui.language.points import Point, load_points, load_points_text, save_points
+from scara_tui.language.points import Point, load_points, save_points
+from scara_tui.teaching.points_file import points_from_json
 from scara_tui.tui.screens.dialogs import ConfirmScreen
 from scara_tui.tui.screens.teach import TeachScreen
 from scara_tui.tui.screens.teach_recovery import NAMES_SHOWN, describe_changes
@@ -30,7 +31,7 @@ def recovered_points(workspace) -> dict[str, Point]:
     (path,) = recovery_files(workspace)
     record = json.loads(path.read_text())
     assert record["file"] == "points.yaml"
-    return load_points_text(record["text"])
+    return points_from_json(record["text"])
 
 
 async def test_every_change_is_written_and_a_save_removes_the_file(workspace):

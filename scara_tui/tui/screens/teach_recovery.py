@@ -1,7 +1,8 @@
 """TEACH's recovery: unsaved taught points survive a crash, a kill or a dropped SSH connection.
 
 On every change to a book that differs from the points file (record, overwrite, rename,
-delete, an edit, undo, redo, a merge) the whole table is written, atomically, to a recovery
+delete, an edit, undo, redo, a merge) the whole table is written (as JSON:
+:func:`~scara_tui.teaching.points_file.points_to_json`), atomically, to a recovery
 file in the workspace's ``.scara-recovery/`` folder (:class:`~scara_tui.workspace.recovery.RecoveryStore`
 with TEACH's own suffix, so it never meets the editor's recovery of the same file). Nothing
 is left to flush when the connection drops. A book back at the file's content (saved,
@@ -17,10 +18,11 @@ from typing import TYPE_CHECKING
 from textual.markup import escape
 
 from scara_tui.engine import ScaraError
-from scara_tui.language.points import Point, load_points_text, points_to_text
+from scara_tui.language.points import Point
 from scara_tui.teaching import PointsFile, same_point
 from scara_tui.teaching.history import EditHistory
 from scara_tui.teaching.point_book import same_tables
+from scara_tui.teaching.points_file import points_from_json, points_to_json
 from scara_tui.tui.screens.dialogs import ConfirmScreen
 from scara_tui.tui.screens.teach_edits import first_difference
 from scara_tui.workspace.files import plain_reason
@@ -113,7 +115,7 @@ class PointsRecoveryControls(_Base):
             store.discard(relative)
             return
         try:
-            store.save(relative, points_to_text(self.points.book.as_dict()), self.points.stamp.sha256 or None)
+            store.save(relative, points_to_json(self.points.book.as_dict()), self.points.stamp.sha256 or None)
         except (OSError, ScaraError, ValueError) as exc:
             if not self._recovery_warned:
                 self._recovery_warned = True
@@ -158,7 +160,7 @@ class PointsRecoveryControls(_Base):
 
     def _recovered_points(self, recovery: Recovery) -> dict[str, Point] | None:
         try:
-            return load_points_text(recovery.text, str(recovery.path))
+            return points_from_json(recovery.text, str(recovery.path))
         except ScaraError as exc:
             self.notify(f"TEACH's recovery file cannot be read and was left alone: {plain_reason(exc)}",
                         severity="warning", timeout=10)
