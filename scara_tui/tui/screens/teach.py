@@ -74,7 +74,7 @@ from scara_tui.tui.widgets.view3d import WireframeView
 #: Height of the message line under the jog panel; a longer warning is also shown in full as a toast.
 MESSAGE_LINES = 2
 
-#: Duration (s) of an animated move to a taught point or to the other hand.
+#: Duration (s) of an animated move to a taught point, a typed target or the other hand at 100 %.
 MOVE_DURATION = 0.5
 _FRAME = 1.0 / 30.0
 #: The speed override's settings (%), slow to full: a move at p % takes 100/p times as long.
@@ -105,7 +105,7 @@ class TeachScreen(PointEditControls, PointsRecoveryControls, PointsFileControls,
         Binding("h", "switch_hand", "Hand", id="teach.hand"),
         Binding("p", "record", "Record", id="teach.record"),
         Binding("g", "goto", "Go to", id="teach.goto"),
-        Binding("t", "type_target", "Type pose", id="teach.type_target"),
+        Binding("t", "type_target", "Type pose", show=False, id="teach.type_target"),   # on the jog panel
         Binding("v", "speed", "Speed", show=False, id="teach.speed"),
         Binding("o", "overwrite", "Overwrite", id="teach.overwrite"),
         Binding("c", "edit_point", "Edit point", show=False, id="teach.edit_point"),
