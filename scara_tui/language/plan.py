@@ -119,6 +119,22 @@ class PayloadChange:
     izz: float
 
 
+def event_lines(events: Sequence[Any], segment_lines: Sequence[int | None],
+                payload_lines: Sequence[int] = ()) -> list[int | None]:
+    """The source line of each engine event: a payload change is its PAYLOAD statement's
+    (``payload_lines``, one per change in schedule order, the order the engine reports them;
+    the engine sees a change at the start of the next motion, whose line its segment has);
+    any other event the line of the segment under way (``segment_lines``)."""
+    changes = iter(payload_lines)
+    lines: list[int | None] = []
+    for event in events:
+        line = next(changes, None) if event.kind == "payload" else None
+        if line is None:
+            line = segment_lines[event.segment] if 0 <= event.segment < len(segment_lines) else None
+        lines.append(line)
+    return lines
+
+
 @dataclass(frozen=True, eq=False)
 class Plan:
     """A compiled program (or command line), ready to simulate.
@@ -188,19 +204,8 @@ class Plan:
         return None
 
     def event_lines(self, events: Sequence[Any]) -> list[int | None]:
-        """The source line of each of a simulation's ``events``: a payload change is its
-        PAYLOAD statement's (the engine sees it at the start of the next motion, whose line
-        its segment has); any other event the line of the segment under way."""
-        labels = self.segment_lines()
-        changes = iter(self.payload_changes)    # the engine reports them in schedule order
-        lines: list[int | None] = []
-        for event in events:
-            change = next(changes, None) if event.kind == "payload" else None
-            if change is not None:
-                lines.append(change.line)
-            else:
-                lines.append(labels[event.segment] if 0 <= event.segment < len(labels) else None)
-        return lines
+        """The source line of each of a simulation's ``events`` (see :func:`event_lines`)."""
+        return event_lines(events, self.segment_lines(), tuple(c.line for c in self.payload_changes))
 
     def segment_lines(self) -> tuple[int | None, ...]:
         """Source line of each trajectory segment (index = ``SimulationResult.segment``)."""

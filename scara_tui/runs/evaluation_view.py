@@ -28,6 +28,7 @@ from scara_tui.core.units import (
     pose_to_human,
 )
 from scara_tui.language.diagnostics import Diagnostic
+from scara_tui.language.plan import event_lines
 from scara_tui.runs.clearance_view import clearance_rows, contact_events
 from scara_tui.runs.record import RunRecord
 
@@ -55,6 +56,8 @@ class RunView:
     evaluation : Evaluation
     segment_lines : tuple of (int or None)
         Program line of each trajectory segment (``result.segment`` indexes it).
+    payload_lines : tuple of int
+        Program line of each payload change, in schedule order (when recorded).
     via_points_mm : ndarray (K, 3) or None
         Taught points the path goes through (mm), when the producer recorded them.
     warnings : tuple of Diagnostic
@@ -76,6 +79,7 @@ class RunView:
     warnings: tuple[Diagnostic, ...] = ()
     start: str = ""
     clearance: Any = None
+    payload_lines: tuple[int, ...] = ()
 
     @property
     def duration(self) -> float:
@@ -93,7 +97,8 @@ def run_view(record: RunRecord) -> RunView:
     via = np.asarray(record.via_points_mm, dtype=float).reshape(-1, 3) if record.via_points_mm else None
     return RunView(record.name, record.result, record.evaluation, tuple(record.segment_lines), via,
                    tuple(record.warnings),
-                   record.start.describe() if record.start is not None else "", record.clearance)
+                   record.start.describe() if record.start is not None else "", record.clearance,
+                   tuple(record.payload_lines))
 
 
 # ------------------------------------------------------------------- window
@@ -458,10 +463,10 @@ def event_rows(view: RunView) -> list[EventRow]:
     """Every event of the run (saturations, limit hits, divergence, payload changes), every
     recorded warning and every contact, with its time and program line, in time order."""
     rows = []
-    for event in view.result.events:
+    events = tuple(view.result.events)
+    for event, line in zip(events, event_lines(events, view.segment_lines, view.payload_lines)):
         rows.append(EventRow(float(event.time), event.kind,
-                             None if event.joint is None else int(event.joint) + 1,
-                             view.line_of_segment(int(event.segment)), event.message))
+                             None if event.joint is None else int(event.joint) + 1, line, event.message))
     for warning in view.warnings:
         rows.append(EventRow(None, "warning", None, warning.line if warning.line > 0 else None, warning.message))
     rows += [EventRow(*contact) for contact in contact_events(view.clearance)]

@@ -76,6 +76,8 @@ class RunRecord:
         The engine's evaluation of ``result``.
     segment_lines : tuple
         Program line of each trajectory segment (``result.segment`` indexes it); None where unknown.
+    payload_lines : tuple of int
+        Program line of each payload change (its PAYLOAD), in schedule order.
     warnings : tuple of Diagnostic
         The plan's warnings.
     via_points_mm : tuple of (x, y, z)
@@ -103,6 +105,7 @@ class RunRecord:
     result: SimulationResult
     evaluation: Evaluation
     segment_lines: tuple[int | None, ...] = ()
+    payload_lines: tuple[int, ...] = ()
     warnings: tuple[Diagnostic, ...] = ()
     via_points_mm: tuple[tuple[float, float, float], ...] = ()
     via_point_names: tuple[str | None, ...] = ()

@@ -116,7 +116,8 @@ class RunOutcome:
         plan = self.plan
         return RunRecord(
             name=name or self.name, program=self.program, result=self.result, evaluation=self.evaluation,
-            segment_lines=tuple(self.labels), warnings=tuple(plan.warnings),
+            segment_lines=tuple(self.labels), payload_lines=tuple(c.line for c in plan.payload_changes),
+            warnings=tuple(plan.warnings),
             via_points_mm=tuple((t.position.x, t.position.y, t.position.z) for t in plan.targets),
             via_point_names=tuple(t.name for t in plan.targets), source=plan.source,
             displays=tuple(TimedNote(m.time, m.line, m.text) for m in self.markers),

@@ -6,7 +6,7 @@ A saved run is two files in the workspace's ``results/`` folder::
     results/demo_1_ideal.csv    the time series (Evaluation.write_csv: mm, degrees, N·m, N)
     results/demo_1_ideal.json   the evaluation (schema scara-tui/evaluation/1) plus the
                                 record: "run": {"name", "program", "csv", "segment_lines",
-                                "warnings", "via_points_mm", "via_point_names",
+                                "payload_lines", "warnings", "via_points_mm", "via_point_names",
                                 "planned_duration_s", "start", "clearance"}
                                 (:func:`record_document`; "clearance": the planned and
                                 simulated paths checked against the workcell, see
@@ -64,6 +64,7 @@ def record_document(record: RunRecord, csv_name: str | None) -> dict[str, Any]:
         "program": record.program.name if record.program is not None else None,
         "csv": csv_name,
         "segment_lines": list(record.segment_lines),
+        "payload_lines": list(record.payload_lines),
         "warnings": [w.to_dict() for w in record.warnings],
         "via_points_mm": [list(p) for p in record.via_points_mm],
         "via_point_names": list(record.via_point_names),
@@ -155,6 +156,11 @@ def _diagnostics(items: Any) -> tuple[Diagnostic, ...]:
                                 item.get("hint") if isinstance(item.get("hint"), str) else None,
                                 "warning" if item.get("severity") != "error" else "error"))
     return tuple(found)
+
+
+def _int_list(items: Any) -> tuple[int, ...]:
+    """The whole numbers of a JSON list (anything else: none)."""
+    return tuple(v for v in items if type(v) is int) if isinstance(items, list) else ()
 
 
 def _start(meta: dict[str, Any]) -> RunStart | None:
@@ -299,6 +305,7 @@ def load_run(json_path: Path, workspace: Any) -> RunRecord | None:
     return RunRecord(name=f"{name} [saved]", program=workspace.folder / program if isinstance(program, str) else None,
                      result=result, evaluation=evaluate(result),
                      segment_lines=tuple(v if isinstance(v, int) else None for v in lines),
+                     payload_lines=_int_list(meta.get("payload_lines")),
                      warnings=_diagnostics(meta.get("warnings")), via_points_mm=via,  # type: ignore[arg-type]
                      via_point_names=tuple(n if isinstance(n, str) else None for n in names)
                      if isinstance(names, list) and len(names) == len(via) else (None,) * len(via),

@@ -144,6 +144,15 @@ def test_payload_events_belong_to_their_payload_line_not_the_next_motion(tmp_pat
     assert [m.line for m in said] == payload_lines                          # 4 and 6, not 5 and 7
     labels = outcome.plan.segment_lines()
     assert [labels[e.segment] for e in events] == [n + 1 for n in payload_lines]   # the segments' own lines
+    # EVALUATE's events table says the same, for the run and for it saved and read back
+    from scara_tui.runs.evaluation_view import event_rows, run_view
+    from scara_tui.runs.saved import export_run, load_run
+
+    record = outcome.record()
+    _csv, saved = export_run(record, tmp_path / "results")
+    for shown in (record, load_run(saved, workspace)):
+        rows = [row for row in event_rows(run_view(shown)) if row.kind == "payload"]
+        assert [row.line for row in rows] == payload_lines
 
 
 def test_readouts_never_show_minus_zero():
