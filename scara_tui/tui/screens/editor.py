@@ -23,8 +23,11 @@ from textual.widgets import Footer, Header, Input, Label, Static, TextArea
 
 from scara_tui.core.errors import ScaraError
 from scara_tui.core.fileio import atomic_write_text
+from scara_tui.engine.collision import CollisionWorld
+from scara_tui.engine.workcell import Workcell
 from scara_tui.language.diagnostics import Diagnostic
 from scara_tui.runs.check import check_text
+from scara_tui.runs.clearance_view import plan_diagnostics
 from scara_tui.tui.messages import CheckFinished, RunProgram
 from scara_tui.tui.screens.base import ScaraScreen
 from scara_tui.tui.screens.dialogs import ConfirmScreen, PromptScreen
@@ -313,18 +316,21 @@ class EditorScreen(FindControls, RecoveryControls, ScaraScreen):
         self.checking = True
         self.query_one("#edit-status", Static).update(Text(f"checking {self.relative} …"))
         self._check_worker(self.session.workspace, self.text_area.text, self.relative or self.path.name,
-                           np.array(self.session.q), then_run)
+                           np.array(self.session.q), then_run, self.session.cell.workcell,
+                           self.session.cell.world)
 
     @work(thread=True, exclusive=True, group="edit-check")
     def _check_worker(self, workspace: Workspace, text: str, name: str, q0: np.ndarray,
-                      then_run: bool) -> None:
-        """Check ``text`` (in a thread); posts :class:`CheckFinished` (no DOM access here)."""
+                      then_run: bool, workcell: Workcell | None, world: CollisionWorld) -> None:
+        """Check ``text`` (in a thread); posts :class:`CheckFinished` (no DOM access here).
+        A program's plan is checked against the session's workcell too (collisions are errors)."""
 
         def deep_check(source: str, file_name: str) -> list[Diagnostic]:
             from scara_tui.language.interpreter import Interpreter
 
-            plan = Interpreter(workspace.robot, folder=workspace.folder, q=q0).check_program(source, file_name)
-            return list(plan.warnings)
+            plan = Interpreter(workspace.robot, folder=workspace.folder, q=q0, workcell=workcell
+                               ).check_program(source, file_name)
+            return list(plan.warnings) + plan_diagnostics(plan, world, workcell)
 
         try:
             diagnostics = check_text(text, name, deep_check)

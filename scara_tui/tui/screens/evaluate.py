@@ -1,5 +1,6 @@
 """EVALUATE: the results of a simulated run (seed §6.3) — joint space (Fig. 11), world
-coordinates (Fig. 12), a summary with every warning and limit hit, and a comparison with the
+coordinates (Fig. 12), the clearance to the workcell over time (k: planned and simulated, the
+margin line), a summary with every warning and limit hit, and a comparison with the
 same program run under a changed controller model (:mod:`~scara_tui.tui.screens.evaluate_compare`,
 a thread worker that posts messages); export to results/ in
 :mod:`~scara_tui.tui.screens.evaluate_export`.
@@ -18,6 +19,7 @@ from textual.containers import Grid, Horizontal, Vertical
 from textual.widgets import ContentSwitcher, Footer, Header, ProgressBar, Static
 
 from scara_tui.core.errors import ScaraError
+from scara_tui.runs.clearance_plot import NO_CLEARANCE, clearance_plot
 from scara_tui.runs.evaluation_view import (
     QUANTITIES,
     RunView,
@@ -41,7 +43,7 @@ from scara_tui.tui.screens.picker import RunPickerScreen
 from scara_tui.tui.widgets.plots import EvaluationPlot
 from scara_tui.tui.widgets.summary_table import EventsTable, SummaryTable, summary_text
 
-VIEWS = ("joints", "world", "summary")
+VIEWS = ("joints", "world", "clearance", "summary")
 #: Joint view layouts: one plot; the four joints of one quantity; the four quantities of one joint.
 LAYOUTS = ("single", "joints", "quantities")
 
@@ -83,6 +85,7 @@ class EvaluateScreen(ComparisonControls, ExportControls, ScaraScreen):
     BINDINGS = [
         Binding("j", "view('joints')", "Joints", id="evaluate.joints"),
         Binding("w", "view('world')", "World", id="evaluate.world"),
+        Binding("k", "view('clearance')", "Clearance", show=False, id="evaluate.clearance"),
         Binding("s", "view('summary')", "Summary", id="evaluate.summary"),
         Binding("1", "joint(0)", "θ1", show=False, id="evaluate.joint1"),
         Binding("2", "joint(1)", "θ2", show=False, id="evaluate.joint2"),
@@ -139,6 +142,8 @@ class EvaluateScreen(ComparisonControls, ExportControls, ScaraScreen):
                 with Vertical(id="eval-world-right"):
                     yield EvaluationPlot(id="world-height")
                     yield EvaluationPlot(id="world-deviation")
+            with Vertical(id="eval-clearance"):
+                yield EvaluationPlot(id="clearance-plot")
             with Vertical(id="eval-summary"):
                 yield SummaryTable(id="eval-summary-table")
                 yield EventsTable(id="eval-events")
@@ -234,6 +239,8 @@ class EvaluateScreen(ComparisonControls, ExportControls, ScaraScreen):
                 path_plot(run, window, compare, self._workcell(), robot.reach * 1000.0))
             self.query_one("#world-height", EvaluationPlot).show(height_plot(run, window, compare))
             self.query_one("#world-deviation", EvaluationPlot).show(deviation_plot(run, window, compare))
+        elif self.view == "clearance":
+            self.query_one("#clearance-plot", EvaluationPlot).show(clearance_plot(run, window, compare), NO_CLEARANCE)
 
     def _draw_tables(self, run: RunView | None) -> None:
         if self.view != "summary":
@@ -428,6 +435,8 @@ class EvaluateScreen(ComparisonControls, ExportControls, ScaraScreen):
     def palette_commands(self) -> Iterable[SystemCommand]:
         yield SystemCommand("Evaluate: joint plots", "desired vs actual per joint (j)", lambda: self.action_view("joints"))
         yield SystemCommand("Evaluate: world plots", "path from above, height, deviation (w)", lambda: self.action_view("world"))
+        yield SystemCommand("Evaluate: clearance", "the nearest body over time, planned and simulated, the margin (k)",
+                            lambda: self.action_view("clearance"))
         yield SystemCommand("Evaluate: summary", "figures, warnings and limit hits (s)", lambda: self.action_view("summary"))
         yield SystemCommand("Evaluate: compare with a changed controller", "run again and overlay (c)",
                             self.action_compare_controller)

@@ -41,6 +41,7 @@ from scara_tui.core.errors import ScaraError
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.language.diagnostics import ProgramError
 from scara_tui.runs import runner as program_run
+from scara_tui.runs.clearance import CollisionError
 from scara_tui.runs.describe import describe_controller
 from scara_tui.runs.inputs import read_program
 from scara_tui.runs.playback import FRAME_RATE, Playback
@@ -342,6 +343,8 @@ class ProgramScreen(CommandLineControls, PlaybackControls, ScaraScreen):
             first = exc.first
             if first.line:
                 self.query_one(ProgramListing).current = first.line
+            if isinstance(exc, CollisionError):
+                self.show_collision(exc.clearance)
             self.notify(f"{first.location()}: {first.message}", severity="error", timeout=8)
         elif isinstance(exc, ScaraError):
             self._log("error", str(exc))
