@@ -18,7 +18,6 @@ from textual.binding import Binding
 from textual.containers import Grid, Horizontal, Vertical
 from textual.widgets import ContentSwitcher, Footer, Header, ProgressBar, Static
 
-from scara_tui.core.errors import ScaraError
 from scara_tui.runs.clearance_plot import NO_CLEARANCE, clearance_plot
 from scara_tui.runs.evaluation_view import (
     QUANTITIES,
@@ -250,14 +249,8 @@ class EvaluateScreen(ComparisonControls, ExportControls, ScaraScreen):
         self.query_one(EventsTable).show(run)
 
     def _workcell(self):
-        try:
-            from scara_tui.engine.workcell import load_workcell
-        except ImportError:
-            return None
-        try:
-            return load_workcell(self.session.workspace.workcell_path)
-        except ScaraError:
-            return None
+        """The session's workcell (loaded once; None when its file is broken)."""
+        return self.session.cell.workcell
 
     def _update_status(self) -> None:
         status = self.query_one("#eval-status", Static)
