@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 
 from screen_support import make_app, wait_for
+from textual import events
 
 from scara_tui.language.points import Point, load_points, save_points
 from scara_tui.teaching.points_file import points_from_json
@@ -166,3 +167,16 @@ async def test_a_recovery_that_cannot_be_written_is_said_once(workspace):
         warnings = [n.message for n in app._notifications if "recovery file" in n.message]
         assert len(warnings) == 1 and "TEACH" in warnings[0]
         assert screen.points.book.names() == ["P1", "P2"]          # teaching goes on
+
+
+async def test_a_point_recorded_in_the_burst_that_opens_teach_is_written_too(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.pause()
+        for key in ("f3", "p", "enter"):                  # one write: TEACH is built while they wait
+            event = events.Key(key, key if len(key) == 1 else None)
+            event.set_sender(app)
+            app.post_message(event)
+        await wait_for(pilot, lambda: isinstance(app.screen, TeachScreen) and app.screen.points is not None
+                       and app.screen.points.book.names() == ["P1"], "P1 recorded")
+        assert list(recovered_points(workspace)) == ["P1"]

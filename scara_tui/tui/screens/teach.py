@@ -169,7 +169,7 @@ class TeachScreen(PointEditControls, PointsRecoveryControls, PointsFileControls,
         self.set_focus(self.query_one(PointList))
         self.refresh_robot()
         self.refresh_points()
-        self.call_after_refresh(self.offer_points_recovery)
+        self.offer_points_recovery()       # before any key can change the book
         if self.load_problem:
             self.say(f"Could not read the points: {self.load_problem}", "error")
         elif self._workcell_problem:

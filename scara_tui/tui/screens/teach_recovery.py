@@ -133,6 +133,7 @@ class PointsRecoveryControls(_Base):
             if recovery is not None and recovered is not None:
                 self.points_store.discard(recovery.relative)       # nothing in it that the file lacks
             self._recovery_ready = True
+            self.autosave_points()
             return
         changes = describe_changes(self.points.book.as_dict(), recovered)
         question = (f"Unsaved taught points for {recovery.relative} from {recovery.describe_age()} were "
