@@ -309,7 +309,7 @@ def figure_png(plots: Sequence[PlotData], title: str, columns: int = 1, dpi: int
         axes.set_xlim(x0, x1)
         axes.set_ylim(y0, y1)
         if plot.equal_aspect:
-            axes.set_aspect("equal", adjustable="datalim")
+            axes.set_aspect("equal", adjustable="box")     # the ranges are squared already
         axes.set_title(plot.title, fontsize=10)
         axes.set_xlabel(plot.x_label)
         axes.set_ylabel(axis_title(plot))

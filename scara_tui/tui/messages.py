@@ -96,6 +96,17 @@ class ComparisonFailed(Message, bubble=False):
     reason: str
 
 
+# ------------------------------------------------------------------- EVALUATE's export
+@dataclass
+class ExportFinished(Message, bubble=False):
+    """EVALUATE's export worker wrote ``written`` (the data files, then the figures), could not
+    write what ``problems`` say (plain words each), and sums it up in ``summary``."""
+
+    written: list[Path]
+    problems: list[str]
+    summary: str
+
+
 # ------------------------------------------------------------- the workspace state (app)
 @dataclass
 class RunsRestored(Message, bubble=False):
@@ -132,6 +143,7 @@ __all__ = [
     "CommandFinished",
     "ComparisonFailed",
     "ComparisonFinished",
+    "ExportFinished",
     "RunCancelled",
     "RunCopied",
     "RunFailed",
