@@ -68,7 +68,7 @@ def main() -> None:
     print(f"plan: {len(spans)} motions, {trajectory.duration:.1f} s, {len(world.robot_body_names)} robot bodies, "
           f"{len(world.cell_body_names)} cell bodies; contacts {len(check.contacts)}, "
           f"min clearance {check.min_clearance * 1000:.1f} mm")
-    elapsed = best_of(lambda: world.check_trajectory(trajectory, spans), 3, time.process_time)
+    elapsed = best_of(lambda: world.check_trajectory(trajectory, spans), 7, time.process_time)
     print(f"check_trajectory (adaptive, continuous)  {elapsed * 1000:8.1f} ms  {samples} samples "
           f"({samples / len(spans):.0f} per motion)")
 
@@ -76,8 +76,9 @@ def main() -> None:
     q = trajectory.sample_joints(times).q
     sampling = best_of(lambda: trajectory.sample_joints(times), 3, time.process_time)
     print(f"  of which sampling the plan             {sampling * 1000:8.1f} ms")
-    motion = np.zeros(len(q), np.int64)
-    carrying, allowed = np.array([True]), np.zeros((1, len(world.cell_body_names)), bool)
+    motion = np.repeat(np.arange(len(spans)), [len(m.times) for m in check.motions])
+    carrying = np.array([s.carrying for s in spans])
+    allowed = np.array([world.allowed_mask(s.allowed_start | s.allowed_end) for s in spans])
     culled = best_of(lambda: world.evaluate(q, motion, carrying, allowed), 3, time.process_time)
     plain = best_of(lambda: world.evaluate(q, motion, carrying, allowed, cull=False), 3, time.process_time)
     matrix = best_of(lambda: world.pair_distances(q, carrying=True), 3, time.process_time)

@@ -39,7 +39,7 @@ TOOL, PAYLOAD = 4, 5
 INF = math.inf
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _point_segment(px, py, ax, ay, bx, by):  # pragma: no cover - compiled
     dx = bx - ax
     dy = by - ay
@@ -104,7 +104,7 @@ def _max_gap(owner, ko, pa, ka, pb, kb, best):  # pragma: no cover - compiled
     return best
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _point_core(px, py, core, k):  # pragma: no cover - compiled
     """Signed distance of a point to a core, in closed form (4 vertices: a rectangle)."""
     if k == 1:
@@ -152,7 +152,7 @@ def core_distance(pa, ka, pb, kb):  # pragma: no cover - compiled
     return d
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def prism_distance(sd2, a0, a1, b0, b1):  # pragma: no cover - compiled
     """Signed distance of two vertical prisms from their 2-D signed distance and z intervals."""
     g = max(a0 - b1, b0 - a1)
@@ -265,7 +265,7 @@ def place_robot(q, g, cores, counts, radii, z, centre, reach, carrying):  # prag
     reach[5] = 0.5 * math.hypot(g[17], g[18])
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _rect_cs(out, cx, cy, sx, sy, c, s):  # pragma: no cover - compiled
     hx = 0.5 * sx
     hy = 0.5 * sy
@@ -294,13 +294,13 @@ def bounding(core, k, r, centre, reach, b):  # pragma: no cover - compiled
     reach[b] = far + r
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _lower_bound(ca, ra, a0, a1, cb, rb, b0, b1):  # pragma: no cover - compiled
     horizontal = math.hypot(ca[0] - cb[0], ca[1] - cb[1]) - ra - rb
     return prism_distance(max(horizontal, 0.0), a0, a1, b0, b1)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _exceeds(ca0, ca1, ra, a0, a1, cb0, cb1, rb, b0, b1, t):  # pragma: no cover - compiled
     """Whether the bounding-circle lower bound of a pair's distance is at least ``t`` (> 0)."""
     g = max(a0 - b1, b0 - a1)
@@ -318,7 +318,7 @@ def _exceeds(ca0, ca1, ra, a0, a1, cb0, cb1, rb, b0, b1, t):  # pragma: no cover
     return h > 0.0 and h * h + g * g >= t * t
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _pair(cores, counts, radii, z, b, c_cores, c_counts, c_radii, c_z, c):  # pragma: no cover - compiled
     sd2 = core_distance(cores[b], counts[b], c_cores[c], c_counts[c]) - radii[b] - c_radii[c]
     return prism_distance(sd2, z[b, 0], z[b, 1], c_z[c, 0], c_z[c, 1])

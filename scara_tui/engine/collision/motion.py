@@ -14,7 +14,8 @@ splits intervals in half until
   larger, of the motion's smallest sampled clearance: the reported minimum is the true one to
   that tolerance;
 * at a contact's start, the interval is shorter than 2 · :data:`DEPTH_TOLERANCE` / V (its first
-  instant), and inside a contact short enough for its depth to be found within 10 %.
+  instant); inside a contact the bodies move less than :data:`CONTACT_RESOLUTION` or half the
+  depth between samples, and the deepest instant is then refined locally.
 
 All motions of a plan are refined together, one vectorised kernel call per halving.
 """
@@ -37,8 +38,9 @@ CLEARANCE_TOLERANCE = 5e-4
 #: ... or this share of it, when larger.
 RELATIVE_TOLERANCE = 0.05
 #: Inside a contact, samples are refined until the bodies move less than this (m) or half the
-#: depth between them, and the deepest is then refined locally.
+#: depth between them; the deepest is then refined locally, :data:`DEEPEST_ZOOMS` times 16 samples.
 CONTACT_RESOLUTION = 1e-3
+DEEPEST_ZOOMS = 2
 #: First sampling step (s) of every motion, refined from there.
 FIRST_STEP = 0.2
 #: Share of the joints' speed limits a plan may exceed (the planner's own tolerance is far below).
@@ -241,27 +243,40 @@ def _grid(spans: Sequence[MotionSpan]) -> tuple[NDArray[np.float64], NDArray[np.
 
 
 class _Samples:
-    """The growing sample store of a check: time, motion, joints (and rates), the kernel's outputs."""
+    """The growing sample store of a check: time, motion, joints, the kernel's outputs, |q̇|.
+
+    Columns live in buffers that double when full, so adding a batch copies only the batch.
+    """
+
+    _SHAPES = ((), (), (4,), (), (), (), (), (4,))
+    _TYPES = (float, np.int64, float, float, np.int64, np.int64, float, float)
 
     def __init__(self, world: DistanceWorld, carrying: NDArray[np.bool_], allowed: NDArray[np.bool_]) -> None:
         self.world, self.carrying, self.allowed = world, carrying, allowed
-        self.parts: list[tuple[NDArray, ...]] = []
+        self.columns = [np.empty((1024, *shape), dtype) for shape, dtype in zip(self._SHAPES, self._TYPES)]
         self.size = 0
 
     def add(self, t: NDArray[np.float64], motion: NDArray[np.int64], q: NDArray[np.float64],
             qd: NDArray[np.float64]) -> NDArray[np.int64]:
+        """Evaluate and store a batch; returns the new samples' indices."""
         q = np.ascontiguousarray(q, dtype=float).reshape(-1, 4)
         d, rb, cb, s = self.world.evaluate(q, motion, self.carrying, self.allowed)
-        self.parts.append((t, motion, q, d, rb, cb, s, np.abs(qd).reshape(-1, 4)))
-        index = np.arange(self.size, self.size + len(t), dtype=np.int64)
-        self.size += len(t)
-        return index
+        n = len(t)
+        if self.size + n > len(self.columns[0]):
+            capacity = max(2 * len(self.columns[0]), self.size + n)
+            grown = [np.empty((capacity, *c.shape[1:]), c.dtype) for c in self.columns]
+            for new, old in zip(grown, self.columns):
+                new[:self.size] = old[:self.size]
+            self.columns = grown
+        rows = slice(self.size, self.size + n)
+        for column, values in zip(self.columns, (t, motion, q, d, rb, cb, s, np.abs(qd).reshape(-1, 4))):
+            column[rows] = values
+        self.size += n
+        return np.arange(rows.start, rows.stop, dtype=np.int64)
 
     def arrays(self) -> tuple[NDArray, ...]:
-        """(t, motion, q, d, robot body, cell body, s, |q̇|) of every sample, in the order added."""
-        columns = tuple(np.concatenate(column) for column in zip(*self.parts))
-        self.parts = [columns]
-        return columns
+        """(t, motion, q, d, robot body, cell body, s, |q̇|) of every sample, in the order added (views)."""
+        return tuple(c[:self.size] for c in self.columns)
 
 
 def _check(world: DistanceWorld, sample: Sampler, spans: Sequence[MotionSpan], qd_bound: NDArray[np.float64], *,
@@ -293,7 +308,7 @@ def _check(world: DistanceWorld, sample: Sampler, spans: Sequence[MotionSpan], q
     ia = np.flatnonzero(motion[1:] == motion[:-1]).astype(np.int64)
     ib = ia + 1
     running = np.full(n_motions, np.inf)
-    np.minimum.at(running, motion, store.parts[0][3])
+    np.minimum.at(running, motion, store.arrays()[3])
     for _ in range(_MAX_HALVINGS):
         if not len(ia):
             break
@@ -319,16 +334,17 @@ def _check(world: DistanceWorld, sample: Sampler, spans: Sequence[MotionSpan], q
         ia, ib, m = ia[split], ib[split], m[split]
         mid_t = 0.5 * (tt[ia] + tt[ib])
         new = store.add(mid_t, m, *take(mid_t))
-        np.minimum.at(running, m, store.parts[-1][3])
+        np.minimum.at(running, m, store.arrays()[3][new])
         ia, ib = np.concatenate([ia, new]), np.concatenate([new, ib])
-    return _collect(world, spans, store)
+    return _collect(world, spans, store, sample)
 
 
-def _collect(world: DistanceWorld, spans: Sequence[MotionSpan], store: _Samples) -> PathCheck:
+def _collect(world: DistanceWorld, spans: Sequence[MotionSpan], store: _Samples, sample: Sampler) -> PathCheck:
     t, motion, q, d, rb, cb, _, _ = store.arrays()
     order = np.lexsort((t, motion))
     t, motion, q, d, rb, cb = t[order], motion[order], q[order], d[order], rb[order], cb[order]
     bounds = np.searchsorted(motion, np.arange(len(spans) + 1))
+    nearest = np.lexsort((d, motion))[np.minimum(bounds[:-1], len(d) - 1)] if len(d) else bounds[:-1]
     checks = []
     for i, span in enumerate(spans):
         lo, hi = bounds[i], bounds[i + 1]
@@ -336,19 +352,22 @@ def _collect(world: DistanceWorld, spans: Sequence[MotionSpan], store: _Samples)
             checks.append(MotionCheck(span.line, span.t0, span.t1, np.inf, ("", ""), span.t0, np.zeros(4), (),
                                       np.zeros(0), np.zeros(0)))
             continue
-        k = lo + int(np.argmin(d[lo:hi]))
-        contacts = _contacts(world, span, t[lo:hi], q[lo:hi], d[lo:hi]) if d[k] < 0.0 else ()
+        k = int(nearest[i])
+        contacts = _contacts(world, span, sample, t[lo:hi], q[lo:hi], d[lo:hi]) if d[k] < 0.0 else ()
         checks.append(MotionCheck(span.line, span.t0, span.t1, float(d[k]), world.body_pair(int(rb[k]), int(cb[k])),
-                                  float(t[k]), q[k].copy(), contacts, t[lo:hi].copy(), d[lo:hi].copy()))
+                                  float(t[k]), q[k], contacts, t[lo:hi], d[lo:hi]))
     contacts = tuple(sorted((c for m in checks for c in m.contacts), key=lambda c: c.time))
     smallest = min((m.min_clearance for m in checks), default=np.inf)
     return PathCheck(tuple(checks), contacts, float(smallest), world.margin_for)
 
 
-def _contacts(world: DistanceWorld, span: MotionSpan, t: NDArray, q: NDArray, d: NDArray) -> tuple[Contact, ...]:
-    """Each pair's runs of consecutive samples inside a body, as contacts."""
+def _contacts(world: DistanceWorld, span: MotionSpan, sample: Sampler, t: NDArray, q: NDArray,
+              d: NDArray) -> tuple[Contact, ...]:
+    """Each pair's runs of consecutive samples inside a body, as contacts; the deepest of each
+    refined between its neighbouring samples."""
     inside = np.flatnonzero(d < 0.0)
-    pairs = world.pair_distances(q[inside], carrying=span.carrying, allowed=span.allowed_start | span.allowed_end)
+    allowed = span.allowed_start | span.allowed_end
+    pairs = world.pair_distances(q[inside], carrying=span.carrying, allowed=allowed)
     full = np.full((len(t), pairs.shape[1]), np.inf)
     full[inside] = pairs
     found = []
@@ -357,6 +376,16 @@ def _contacts(world: DistanceWorld, span: MotionSpan, t: NDArray, q: NDArray, d:
         edges = np.diff(np.concatenate([[False], neg, [False]]).astype(np.int8))
         for start, stop in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)):
             k = start + int(np.argmin(full[start:stop, column]))
-            found.append(Contact(span.line, float(t[start]), world.column_pair(int(column)),
-                                 float(-full[k, column]), q[k].copy()))
+            depth, qk = -full[k, column], q[k]
+            lo, hi = t[max(k - 1, 0)], t[min(k + 1, len(t) - 1)]
+            for _ in range(DEEPEST_ZOOMS):
+                tt = np.linspace(lo, hi, 17)
+                qq = np.asarray(sample(tt), dtype=float).reshape(-1, 4)
+                values = world.pair_distances(qq, carrying=span.carrying, allowed=allowed)[:, column]
+                j = int(np.argmin(values))
+                if -values[j] > depth:
+                    depth, qk = float(-values[j]), qq[j]
+                step = (hi - lo) / 16
+                lo, hi = tt[j] - step, tt[j] + step
+            found.append(Contact(span.line, float(t[start]), world.column_pair(int(column)), float(depth), qk))
     return tuple(sorted(found, key=lambda c: c.time))
