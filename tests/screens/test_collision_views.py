@@ -35,7 +35,7 @@ def outcome(tmp_path_factory):
     return Runner(workspace).run_program(folder / "moves.prg", workspace.robot.home(), ControllerConfig())
 
 
-def _plate_across(outcome):
+def plate_across(outcome):
     """The default cell plus a 2 mm plate standing across the tool's path half way through the run."""
     result = outcome.result
     middle = int(np.searchsorted(result.t, 0.5 * result.t[-1]))
@@ -60,7 +60,7 @@ def test_the_run_is_clear_in_the_default_cell(outcome):
 
 
 def test_a_plate_across_the_path_is_a_contact_that_lasts_and_is_highlighted(outcome):
-    cell, when = _plate_across(outcome)
+    cell, when = plate_across(outcome)
     world = collision_world(outcome.plan.robot, cell)
     planned = check_plan(outcome.plan, world, cell)
     simulated = check_simulated(outcome.result, outcome.plan, world, cell)

@@ -4,6 +4,7 @@ two bodies highlighted; a clear program afterwards clears both."""
 
 from __future__ import annotations
 
+import dataclasses
 import shutil
 
 import numpy as np
@@ -87,3 +88,37 @@ async def test_the_contact_is_told_apart_in_ascii(tmp_path):
         frame = screen.query_one(ProgramStage).view.frame
         highlighted = frame.layers == Layer.HIGHLIGHT
         assert highlighted.any() and set(frame.codes[highlighted].tolist()) == {ord("#")}
+
+
+async def test_playback_highlights_the_bodies_while_a_simulated_contact_lasts(tmp_path):
+    from test_collision_views import PROGRAM, plate_across
+
+    from scara_tui.runs.clearance import RunClearance, check_plan, check_simulated, collision_world
+
+    app = _app(tmp_path)
+    (app.session.workspace.folder / "moves.prg").write_text(PROGRAM, encoding="utf-8")
+    app.session.program = app.session.workspace.folder / "moves.prg"
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.press("f4")
+        await wait_for(pilot, lambda: type(app.screen).__name__ == "ProgramScreen", "PROGRAM")
+        screen = app.screen
+        await _run(pilot, screen)
+        outcome = screen.outcome
+        assert outcome is not None and not outcome.clearance.simulated.contacts
+        # the same run checked in a cell with a plate across its path: a contact of the arm
+        cell, when = plate_across(outcome)
+        world = collision_world(outcome.plan.robot, cell)
+        clearance = RunClearance(cell.name, cell.margin, check_plan(outcome.plan, world, cell),
+                                 check_simulated(outcome.result, outcome.plan, world, cell))
+        screen.show_record(dataclasses.replace(app.session.runs[-1], clearance=clearance), play=False)
+        timeline = screen.query_one(Timeline)
+        assert timeline.contacts and CONTACT_MARKS[0] in timeline.render().plain
+        stage = screen.query_one(ProgramStage)
+        screen.seek(0.0)
+        assert stage.view.scene.highlight == frozenset()
+        screen.seek(when)
+        assert "plate" in stage.view.scene.highlight and "tool" in stage.view.scene.highlight
+        await pilot.pause()
+        assert Layer.HIGHLIGHT in stage.view.frame.layers
+        screen.seek(float(outcome.result.t[-1]))
+        assert stage.view.scene.highlight == frozenset()
