@@ -221,8 +221,9 @@ def test_culling_changes_no_result_and_the_smallest_is_the_pair_matrix_minimum(r
     mask = world.allowed_mask(frozenset(allowed))[None, :]
     fast = world.evaluate(q, motion, np.array([carrying]), mask)
     plain = world.evaluate(q, motion, np.array([carrying]), mask, cull=False)
-    for a, b in zip(fast, plain):
-        np.testing.assert_array_equal(a, b)
+    # the same distances and safety values (the pair may differ only where two pairs tie)
+    np.testing.assert_array_equal(fast[0], plain[0])
+    np.testing.assert_array_equal(fast[3], plain[3])
     matrix = world.pair_distances(q, carrying=carrying, allowed=frozenset(allowed))
     np.testing.assert_array_equal(fast[0], matrix.min(axis=1))
     np.testing.assert_array_equal(fast[0], matrix[np.arange(len(q)), fast[1] * len(world.cell_body_names) + fast[2]])

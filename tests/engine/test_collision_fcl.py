@@ -96,8 +96,9 @@ def test_every_robot_body_against_boxes_and_cylinders_agrees_with_fcl(robot, dat
     got = world.pair_distances(q, carrying=True)[0, BODY_NAMES.index(body)]
     other = _fcl_object(obj)
     if got > 1e-4:
-        # fcl's cylinders are polytopes to GJK: agreement to a tenth of a millimetre
-        assert _fcl_distance(parts, other) == pytest.approx(got, abs=1e-4)
+        # fcl's GJK converges on cylinders to about 0.1 mm in aligned cases (where the support-
+        # function oracle of test_collision_distances agrees with us to 0.002 mm)
+        assert _fcl_distance(parts, other) == pytest.approx(got, abs=3e-4)
         assert not _collides(parts, other)
     elif got < -1e-4:
         assert _collides(parts, other)
