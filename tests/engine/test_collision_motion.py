@@ -157,3 +157,13 @@ def test_motions_within_the_margin_are_warnings(robot):
     assert motion.bodies == ("tool", "shelf")
     assert check.below_margin() == (motion,)
     assert check.warnings(lambda name: 0.002) == ()
+
+
+def test_nothing_to_check_no_motion_and_a_standstill_are_answers_not_errors(robot):
+    move = joint_move(robot, robot.home(), robot.home() + 0.1)
+    empty = CollisionWorld(robot, None).check_trajectory(move, _span(move))
+    assert empty.min_clearance == np.inf and empty.motions[0].bodies == ("", "") and empty.below_margin() == ()
+    world = CollisionWorld(robot, load_workcell())
+    assert world.check_trajectory(move, []).motions == ()
+    (still,) = world.check_trajectory(move, [MotionSpan(3, 0.2, 0.2)]).motions
+    assert still.min_clearance == world.clearance(move.sample_joints([0.2]).q).distance[0]

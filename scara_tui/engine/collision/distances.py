@@ -151,7 +151,7 @@ class DistanceWorld:
         rb, cb = np.empty(n, np.int64), np.empty(n, np.int64)
         kernel.evaluate(np.ascontiguousarray(qs, dtype=float), np.ascontiguousarray(motion, dtype=np.int64),
                         self._geometry, np.ascontiguousarray(carrying, dtype=np.bool_),
-                        np.ascontiguousarray(allowed, dtype=np.bool_).reshape(len(carrying), -1),
+                        np.ascontiguousarray(allowed, dtype=np.bool_).reshape(len(carrying), len(self.cell_body_names)),
                         self._cores, self._counts, self._radii, self._z, self._centre, self._reach,
                         self._self, d, rb, cb, s, cull)
         return d, rb, cb, s

@@ -324,8 +324,10 @@ def _check(world: DistanceWorld, sample: Sampler, spans: Sequence[MotionSpan], q
         free = ~in_a & ~in_b
         missed = (v * dt - sa - sb) / 2.0
         low = (np.minimum(da, 1e300) + np.minimum(db, 1e300) - v * dt) / 2.0
-        tolerance = np.maximum(CLEARANCE_TOLERANCE, RELATIVE_TOLERANCE * running[m])
-        split = free & ((missed > DEPTH_TOLERANCE) | (low < running[m] - tolerance))
+        # the accuracy of the minimum: moot while nothing is checked (+inf)
+        near = np.minimum(running[m], 1e300)
+        floor = np.where(near < 1e300, near - np.maximum(CLEARANCE_TOLERANCE, RELATIVE_TOLERANCE * near), -np.inf)
+        split = free & ((missed > DEPTH_TOLERANCE) | (low < floor))
         split |= (in_a ^ in_b) & (v * dt > 2.0 * DEPTH_TOLERANCE)
         split |= in_a & in_b & (v * dt > np.maximum(CONTACT_RESOLUTION, 0.5 * np.maximum(-da, -db)))
         split &= dt > _SHORTEST
