@@ -277,6 +277,24 @@ class Autosaver:
             self.store.discard(relative)
 
 
+def process_running(pid: int) -> bool:
+    """True while process ``pid`` runs on this machine (a zombie, exited but not yet reaped,
+    counts as gone): whether a recovery's session may still be writing it."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    except (OSError, OverflowError, ValueError):
+        return False
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except (OSError, IndexError):
+        return True
+    return state != "Z"
+
+
 # ------------------------------------------------------------------ signals
 _flushers: list[Callable[[], object]] = []
 _previous: dict[int, object] = {}

@@ -46,7 +46,7 @@ def test_a_dropped_connection_mid_teach_offers_the_point_back(server, workspace,
     assert (workspace / "points.yaml").read_text() == points_before      # never saved
     (record_file,) = recovery_folder.glob("*.points-recovery")
     record = json.loads(record_file.read_text())
-    assert record["file"] == "points.yaml" and LOST_POINT in points_from_json(record["text"])
+    assert record["file"].startswith("points.yaml@") and LOST_POINT in points_from_json(record["text"])
 
     term, _client, _app = connect(server, workspace, tmp_path, "teach-back")
     try:

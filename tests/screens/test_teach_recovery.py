@@ -31,7 +31,7 @@ def recovery_files(workspace):
 def recovered_points(workspace) -> dict[str, Point]:
     (path,) = recovery_files(workspace)
     record = json.loads(path.read_text())
-    assert record["file"] == "points.yaml"
+    assert record["file"].startswith("points.yaml@")       # this session's own file
     return points_from_json(record["text"])
 
 
@@ -180,3 +180,75 @@ async def test_a_point_recorded_in_the_burst_that_opens_teach_is_written_too(wor
         await wait_for(pilot, lambda: isinstance(app.screen, TeachScreen) and app.screen.points is not None
                        and app.screen.points.book.names() == ["P1"], "P1 recorded")
         assert list(recovered_points(workspace)) == ["P1"]
+
+
+# ------------------------------------------------------------------ two sessions, one workspace
+async def test_two_sessions_keep_their_own_recovery_and_one_save_leaves_the_other(workspace):
+    alice, bob = make_app(workspace), make_app(workspace)
+    async with alice.run_test(size=(80, 24)) as pa, bob.run_test(size=(80, 24)) as pb:
+        screen_a = await open_teach(alice, pa)
+        screen_b = await open_teach(bob, pb)
+        assert not isinstance(bob.screen, ConfirmScreen)      # Alice's session is alive: nothing offered
+        await pa.press("p", "home", "ctrl+k", *"alice", "enter")
+        await pa.pause()
+        await pb.press("5", "q", "p", "home", "ctrl+k", *"bob", "enter")
+        await pb.pause()
+        assert len(recovery_files(workspace)) == 2
+        await pa.press("ctrl+s")
+        await pa.pause()
+        (left,) = recovery_files(workspace)                    # Alice's went with her save ...
+        assert list(points_from_json(json.loads(left.read_text())["text"])) == ["bob"]   # ... Bob's stays
+        assert screen_a.points.book.names() == ["alice"] and screen_b.points.book.names() == ["bob"]
+
+
+async def test_two_dropped_sessions_are_offered_in_turn_and_merged(workspace):
+    save_points(workspace / "points.yaml", {"P1": Point(350.0, 0.0, 200.0, 0.0, "right")})
+    alice, bob = make_app(workspace), make_app(workspace)
+    async with alice.run_test(size=(80, 24)) as pa, bob.run_test(size=(80, 24)) as pb:
+        await open_teach(alice, pa)
+        await open_teach(bob, pb)
+        await pa.press("p", "home", "ctrl+k", *"alice", "enter")
+        await pa.pause()
+        await pb.press("5", "q", "o", "y")                     # Bob moves P1 ...
+        await pb.pause()
+        await pb.press("p", "home", "ctrl+k", *"bob", "enter")  # ... and teaches his own point
+        await pb.pause()
+        bobs_p1 = bob.screen.points.book["P1"]
+    assert len(recovery_files(workspace)) == 2                  # both gone without saving
+
+    carol = make_app(workspace)
+    async with carol.run_test(size=(80, 24)) as pilot:
+        await wait_for(pilot, lambda: isinstance(carol.screen, ConfirmScreen), "the first offer")
+        assert "1 more recovered set" in carol.screen.question and "new: alice" in carol.screen.question
+        await pilot.press("y")
+        await wait_for(pilot, lambda: isinstance(carol.screen, ConfirmScreen) and "new: bob" in carol.screen.question,
+                       "the second offer")
+        assert "changed: P1" in carol.screen.question
+        await pilot.press("y")
+        await wait_for(pilot, lambda: isinstance(carol.screen, TeachScreen), "TEACH")
+        book = carol.screen.points.book
+        assert set(book.names()) == {"P1", "alice", "bob"} and book["P1"] == bobs_p1
+        (mine,) = recovery_files(workspace)                      # both merged into Carol's own
+        assert set(points_from_json(json.loads(mine.read_text())["text"])) == {"P1", "alice", "bob"}
+
+
+def test_a_recovery_is_an_orphan_once_its_session_is_gone():
+    import os
+    import subprocess
+    import sys
+
+    from scara_tui.tui.screens import teach_recovery
+    from scara_tui.workspace.recovery import process_running
+
+    child = subprocess.Popen([sys.executable, "-c", "pass"])
+    child.wait()
+    assert process_running(os.getpid()) and not process_running(child.pid)
+    assert teach_recovery.orphaned(f"points.yaml@{child.pid}-0bad")
+    live = teach_recovery.session_key("points.yaml")
+    assert teach_recovery.orphaned(live)                         # ours, but no screen holds it
+    teach_recovery._LIVE.add(live)
+    try:
+        assert not teach_recovery.orphaned(live)
+    finally:
+        teach_recovery._LIVE.discard(live)
+    assert teach_recovery.orphaned("points.yaml@nonsense")

@@ -131,7 +131,7 @@ class TeachScreen(PointEditControls, PointsRecoveryControls, PointsFileControls,
         self._under_dialog = False
         self.speed_index = len(SPEED_OVERRIDES) - 1
         self.history = EditHistory()
-        self._recovery_ready = False
+        self._recovery_key: str | None = None
         self._recovery_warned = False
 
     # ------------------------------------------------------------------ layout
@@ -169,7 +169,7 @@ class TeachScreen(PointEditControls, PointsRecoveryControls, PointsFileControls,
         self.set_focus(self.query_one(PointList))
         self.refresh_robot()
         self.refresh_points()
-        self.offer_points_recovery()       # before any key can change the book
+        self.start_points_recovery()       # before any key can change the book
         if self.load_problem:
             self.say(f"Could not read the points: {self.load_problem}", "error")
         elif self._workcell_problem:

@@ -2,24 +2,32 @@
 
 On every change to a book that differs from the points file (record, overwrite, rename,
 delete, an edit, undo, redo, a merge) the whole table is written (as JSON:
-:func:`~scara_tui.teaching.points_file.points_to_json`), atomically, to a recovery
-file in the workspace's ``.scara-recovery/`` folder (:class:`~scara_tui.workspace.recovery.RecoveryStore`
+:func:`~scara_tui.teaching.points_file.points_to_json`), atomically, to a recovery file in
+the workspace's ``.scara-recovery/`` folder (:class:`~scara_tui.workspace.recovery.RecoveryStore`
 with TEACH's own suffix, so it never meets the editor's recovery of the same file). Nothing
 is left to flush when the connection drops. A book back at the file's content (saved,
-reloaded, undone) removes the file. The next time TEACH opens, a recovery that differs from
-the file is offered back, naming the points; declining removes it.
-:class:`PointsRecoveryControls` is mixed into :class:`~scara_tui.tui.screens.teach.TeachScreen`.
+reloaded, undone) removes the file.
+
+Each TEACH session writes its own file, keyed ``points.yaml@<pid>-<token>``, so two sessions
+teaching into one workspace never overwrite or remove each other's. A recovery whose session
+is gone (its process ended, or, in this process, its screen was closed) is an orphan: the next
+TEACH offers it back, naming the points, and merges an accepted one into its book (the
+three-way merge of :func:`~scara_tui.teaching.merge_points`, so nothing is lost); declining
+removes it. :class:`PointsRecoveryControls` is mixed into
+:class:`~scara_tui.tui.screens.teach.TeachScreen`.
 """
 
 from __future__ import annotations
 
+import os
+import secrets
 from typing import TYPE_CHECKING
 
 from textual.markup import escape
 
 from scara_tui.engine import ScaraError
 from scara_tui.language.points import Point
-from scara_tui.teaching import PointsFile, same_point
+from scara_tui.teaching import PointsFile, merge_points, same_point
 from scara_tui.teaching.history import EditHistory
 from scara_tui.teaching.point_book import same_tables
 from scara_tui.teaching.points_file import points_from_json, points_to_json
@@ -27,9 +35,11 @@ from scara_tui.tui.screens.dialogs import ConfirmScreen
 from scara_tui.tui.screens.teach_edits import first_difference
 from scara_tui.workspace.files import plain_reason
 from scara_tui.workspace.folder import Workspace
-from scara_tui.workspace.recovery import POINTS_SUFFIX, Recovery, RecoveryStore
+from scara_tui.workspace.recovery import POINTS_SUFFIX, Recovery, RecoveryStore, process_running
 
 if TYPE_CHECKING:
+    from pathlib import Path
+
     from scara_tui.tui.screens.base import ScaraScreen
 
     _Base = ScaraScreen
@@ -38,21 +48,45 @@ else:
 
 #: How many point names the recovery offer lists before "and N more".
 NAMES_SHOWN = 8
+#: The recovery keys of the TEACH screens open in this process.
+_LIVE: set[str] = set()
 
 
-def points_store(workspace_folder) -> RecoveryStore:  # type: ignore[no-untyped-def]
+def points_store(workspace_folder: Path) -> RecoveryStore:
     """The store of TEACH's recovery files in a workspace."""
     return RecoveryStore(workspace_folder, POINTS_SUFFIX)
 
 
+def session_key(relative: str) -> str:
+    """A new session's recovery key for the points file ``relative``: ``points.yaml@<pid>-<token>``."""
+    return f"{relative}@{os.getpid()}-{secrets.token_hex(4)}"
+
+
+def orphaned(key: str) -> bool:
+    """True when the session that wrote recovery ``key`` is gone (nobody writes it any more)."""
+    _, _, session = key.rpartition("@")
+    pid_text, _, _ = session.partition("-")
+    if not pid_text.isdigit():
+        return True
+    pid = int(pid_text)
+    if pid == os.getpid():
+        return key not in _LIVE
+    return not process_running(pid)
+
+
+def orphans(store: RecoveryStore, relative: str) -> list[Recovery]:
+    """The recoveries of points file ``relative`` whose sessions are gone, oldest first."""
+    return [r for r in store.pending() if r.relative.startswith(f"{relative}@") and orphaned(r.relative)]
+
+
 def points_recovery_pending(workspace: Workspace) -> bool:
-    """True when the workspace holds TEACH's recovery of its points file (to offer on start)."""
+    """True when the workspace holds an orphaned recovery of TEACH's points (to offer on start)."""
     store = points_store(workspace.folder)
     try:
         relative = store.relative_name(workspace.points_path)
     except (ValueError, OSError):
         return False
-    return store.load(relative) is not None
+    return bool(orphans(store, relative))
 
 
 def describe_changes(file_points: dict[str, Point], recovered: dict[str, Point]) -> str:
@@ -72,11 +106,11 @@ def describe_changes(file_points: dict[str, Point], recovered: dict[str, Point])
 
 
 class PointsRecoveryControls(_Base):
-    """The recovery file of TEACH's unsaved points."""
+    """The recovery file of TEACH's unsaved points, and the offer of orphaned ones."""
 
     points: PointsFile | None
     history: EditHistory
-    _recovery_ready: bool
+    _recovery_key: str | None
     _recovery_warned: bool
 
     if TYPE_CHECKING:              # provided by TeachScreen
@@ -87,12 +121,25 @@ class PointsRecoveryControls(_Base):
     def points_store(self) -> RecoveryStore:
         return points_store(self.session.workspace.folder)
 
-    def _recovery_name(self) -> str | None:
+    def _points_relative(self) -> str | None:
         assert self.points is not None
         try:
             return self.points_store.relative_name(self.points.path)
         except (ValueError, OSError):
             return None
+
+    def start_points_recovery(self) -> None:
+        """This session's recovery key (call once the points are open); then offer the orphans."""
+        relative = self._points_relative()
+        self._recovery_key = session_key(relative) if relative is not None else None
+        if self._recovery_key is not None:
+            _LIVE.add(self._recovery_key)
+        if relative is not None:
+            self._offer(orphans(self.points_store, relative))
+
+    def on_unmount(self) -> None:
+        if self._recovery_key is not None:
+            _LIVE.discard(self._recovery_key)      # what it holds now is an orphan to offer
 
     def points_changed(self, select: str | None = None) -> None:
         """Show the points and write (or remove) the recovery file: call after every change."""
@@ -100,22 +147,16 @@ class PointsRecoveryControls(_Base):
         self.autosave_points()
 
     def autosave_points(self) -> None:
-        """Write the unsaved book to its recovery file, or remove the file when nothing is unsaved.
-
-        Not before the recovery found at start has been offered (it must not be overwritten
-        or removed while the question is open).
-        """
-        if self.points is None or not self._recovery_ready:
-            return
-        relative = self._recovery_name()
-        if relative is None:
+        """Write the unsaved book to this session's recovery file, or remove the file when
+        nothing is unsaved."""
+        if self.points is None or self._recovery_key is None:
             return
         store = self.points_store
         if not self.points.book.modified:
-            store.discard(relative)
+            store.discard(self._recovery_key)
             return
         try:
-            store.save(relative, points_to_json(self.points.book.as_dict()), self.points.stamp.sha256 or None)
+            store.save(self._recovery_key, points_to_json(self.points.book.as_dict()), self.points.stamp.sha256 or None)
         except (OSError, ScaraError, ValueError) as exc:
             if not self._recovery_warned:
                 self._recovery_warned = True
@@ -123,39 +164,50 @@ class PointsRecoveryControls(_Base):
             return
         self._recovery_warned = False
 
-    def offer_points_recovery(self) -> None:
-        """Offer back the unsaved points found from an earlier session (then start autosaving)."""
-        relative = self._recovery_name() if self.points is not None else None
-        recovery = self.points_store.load(relative) if relative is not None else None
-        recovered = self._recovered_points(recovery) if recovery is not None else None
-        if recovery is None or recovered is None or self.points is None \
-                or same_tables(recovered, self.points.book.as_dict()):
-            if recovery is not None and recovered is not None:
-                self.points_store.discard(recovery.relative)       # nothing in it that the file lacks
-            self._recovery_ready = True
-            self.autosave_points()
+    def _offer(self, pending: list[Recovery]) -> None:
+        """Offer the first of ``pending`` back, then (after the answer) the others."""
+        while pending and self.points is not None:
+            recovery, pending = pending[0], pending[1:]
+            recovered = self._recovered_points(recovery)
+            if recovered is None:
+                continue                                       # unreadable: left alone, said once
+            if same_tables(recovered, self.points.book.baseline):
+                self.points_store.discard(recovery.relative)   # nothing in it that the file lacks
+                continue
+            self._ask(recovery, recovered, pending)
             return
-        changes = describe_changes(self.points.book.as_dict(), recovered)
-        question = (f"Unsaved taught points for {recovery.relative} from {recovery.describe_age()} were "
+
+    def _ask(self, recovery: Recovery, recovered: dict[str, Point], pending: list[Recovery]) -> None:
+        assert self.points is not None
+        name = self.points.name
+        changes = describe_changes(self.points.book.baseline, recovered)
+        question = (f"Unsaved taught points for {name} from {recovery.describe_age()} were "
                     f"recovered ({len(recovered)} points):\n  {changes}\nTEACH was closed without saving them "
                     "(a crash, a kill, a lost connection, or quitting without saving).")
         if recovery.base_digest is not None and recovery.base_digest != self.points.stamp.sha256:
             question += "\nThe points file has changed since then."
+        if pending:
+            question += f"\n({len(pending)} more recovered set(s) of points follow.)"
         question += "\nRestore the recovered points?"
 
         def answered(yes: bool | None) -> None:
-            self._recovery_ready = True
             if self.points is None:
                 return
             if yes:
-                before = self.points.book.as_dict()
-                self.points.book.replace_all(recovered)
+                book = self.points.book
+                before = book.as_dict()
+                merged = merge_points(book.baseline, before, recovered)
+                book.replace_all(merged.points)
                 self.history.clear()
-                self.points_changed(select=first_difference(before, recovered))
-                self.say(f"Restored {len(recovered)} recovered points ({changes}); Ctrl+S saves them.", "warning")
+                self.points_changed(select=first_difference(before, merged.points))   # ours written first ...
+                self.points_store.discard(recovery.relative)                           # ... then theirs removed
+                extra = f"; {len(merged.conflicts)} conflict(s) kept as NAME_theirs" if merged.conflicts else ""
+                self.say(f"Restored {len(recovered)} recovered points ({changes}{extra}); Ctrl+S saves them.",
+                         "warning")
             else:
                 self.points_store.discard(recovery.relative)
                 self.say("Discarded the recovered points.")
+            self._offer(pending)
 
         self.app.push_screen(ConfirmScreen(escape(question), yes="Restore", no="Discard them"), answered)
 
