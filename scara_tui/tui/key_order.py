@@ -74,19 +74,21 @@ async def _every_pump_reached(pumps: list[MessagePump]) -> None:
 async def settled(app: App[Any]) -> None:
     """Return once the app and its current screen have nothing left to do.
 
-    Rounds of "every widget has handled what was queued before" until one ends with every
-    queue empty: what a key caused (the key bubbling up, a binding's action, the focus it
-    moved, a dialog it opened being mounted) is done by then.
+    Rounds of "every widget has handled what was queued before" until two in a row end with
+    every queue empty (the second catches a message taken off a queue but still being
+    handled when the first ended): what a key caused (the key bubbling up, a binding's
+    action, the focus it moved, a dialog it opened being mounted) is done by then.
     """
-    while True:
+    quiet = 0
+    while quiet < 2:
         try:
             screen = app.screen
         except ScreenStackError:       # no screen any more: the app is closing
             return
         pumps: list[MessagePump] = [app, screen, *screen.walk_children(with_self=False)]
         await _every_pump_reached(pumps)
-        if app.screen is screen and not any(pump.message_queue_size for pump in pumps if pump.is_running):
-            return
+        empty = app.screen is screen and not any(pump.message_queue_size for pump in pumps if pump.is_running)
+        quiet = quiet + 1 if empty else 0
 
 
 class OrderedKeysApp(App):
