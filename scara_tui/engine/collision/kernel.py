@@ -319,7 +319,23 @@ def _exceeds(ca0, ca1, ra, a0, a1, cb0, cb1, rb, b0, b1, t):  # pragma: no cover
 
 
 @njit(cache=True, inline="always")
-def _pair(cores, counts, radii, z, b, c_cores, c_counts, c_radii, c_z, c):  # pragma: no cover - compiled
+def _beyond_box(cx, cy, r, a0, a1, box, box_r, b0, b1, t):  # pragma: no cover - compiled
+    """Whether a bounding circle's lower bound against a box's footprint itself (tighter than
+    the box's bounding circle for a large box) is at least ``t``."""
+    h = _point_core(cx, cy, box, 4) - box_r - r
+    if h >= t:
+        return True
+    g = max(a0 - b1, b0 - a1)
+    return h > 0.0 and g > 0.0 and h * h + g * g >= t * t
+
+
+@njit(cache=True, inline="always")
+def _pair(cores, counts, radii, z, centre, reach, b, c_cores, c_counts, c_radii, c_z, c):  # pragma: no cover
+    """Body b's signed distance to body c; when they are apart vertically and b's bounding circle
+    lies within c's footprint (a tool or part over a table) it is the vertical gap, at once."""
+    g = max(z[b, 0] - c_z[c, 1], c_z[c, 0] - z[b, 1])
+    if g > 0.0 and c_counts[c] == 4 and _point_core(centre[b, 0], centre[b, 1], c_cores[c], 4) <= c_radii[c] - reach[b]:
+        return g
     sd2 = core_distance(cores[b], counts[b], c_cores[c], c_counts[c]) - radii[b] - c_radii[c]
     return prism_distance(sd2, z[b, 0], z[b, 1], c_z[c, 0], c_z[c, 1])
 
@@ -352,6 +368,20 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
     n_cell = c_counts.shape[0]
     n_self = self_pairs.shape[0]
     hint = np.full(carrying.shape[0], -1, np.int64)
+    # the base column does not move: its nearest cell body once for all samples
+    base_d = INF
+    base_c = 0
+    top = -INF
+    bottom = INF
+    if qs.shape[0] > 0:
+        place_robot(qs[0], g, cores, counts, radii, z, centre, reach, False)
+        for c in range(n_cell):
+            d = _pair(cores, counts, radii, z, centre, reach, 0, c_cores, c_counts, c_radii, c_z, c)
+            if d < base_d:
+                base_d = d
+                base_c = c
+            top = max(top, c_z[c, 1])
+            bottom = min(bottom, c_z[c, 0])
     for i in range(qs.shape[0]):
         m = motion[i]
         carried = carrying[m]
@@ -368,11 +398,20 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
             b = seed // n_cell
             c = seed - b * n_cell
             if not (b >= TOOL and allowed[m, c]):
-                best_d = _pair(cores, counts, radii, z, b, c_cores, c_counts, c_radii, c_z, c)
+                best_d = _pair(cores, counts, radii, z, centre, reach, b, c_cores, c_counts, c_radii, c_z, c)
                 best_s = best_d
                 best_rb = b
                 best_cb = c
-        for b in range(last):
+        if base_d < best_d:
+            best_d = base_d
+            best_rb = 0
+            best_cb = base_c
+        best_s = min(best_s, base_d)
+        for b in range(1, last):
+            # a body above or below every cell body by more than could lower anything
+            t = max(best_d, best_s)
+            if cull and t > 0.0 and max(z[b, 0] - top, bottom - z[b, 1]) >= t:
+                continue
             for c in range(n_cell):
                 if b >= TOOL and allowed[m, c]:
                     inside = c_radii[c] - _point_core(ax, ay, c_cores[c], c_counts[c])
@@ -385,10 +424,14 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
                 if b == best_rb and c == best_cb:
                     continue
                 t = max(best_d, best_s)
-                if cull and t > 0.0 and _exceeds(centre[b, 0], centre[b, 1], reach[b], z[b, 0], z[b, 1],
-                                                 c_centre[c, 0], c_centre[c, 1], c_reach[c], c_z[c, 0], c_z[c, 1], t):
-                    continue
-                d = _pair(cores, counts, radii, z, b, c_cores, c_counts, c_radii, c_z, c)
+                if cull and t > 0.0:
+                    if _exceeds(centre[b, 0], centre[b, 1], reach[b], z[b, 0], z[b, 1],
+                                c_centre[c, 0], c_centre[c, 1], c_reach[c], c_z[c, 0], c_z[c, 1], t):
+                        continue
+                    if c_counts[c] == 4 and _beyond_box(centre[b, 0], centre[b, 1], reach[b], z[b, 0], z[b, 1],
+                                                        c_cores[c], c_radii[c], c_z[c, 0], c_z[c, 1], t):
+                        continue
+                d = _pair(cores, counts, radii, z, centre, reach, b, c_cores, c_counts, c_radii, c_z, c)
                 best_s = min(best_s, d)
                 if d < best_d:
                     best_d = d
@@ -405,7 +448,7 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
             if cull and t > 0.0 and _exceeds(centre[a, 0], centre[a, 1], reach[a], z[a, 0], z[a, 1],
                                              centre[b, 0], centre[b, 1], reach[b], z[b, 0], z[b, 1], t):
                 continue
-            d = _pair(cores, counts, radii, z, a, cores, counts, radii, z, b)
+            d = _pair(cores, counts, radii, z, centre, reach, a, cores, counts, radii, z, b)
             best_s = min(best_s, 0.5 * d if d > 0.0 else d)
             if d < best_d:
                 best_d = d
