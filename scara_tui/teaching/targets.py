@@ -102,7 +102,7 @@ def pose_goal(robot: Robot, point: Point, q_ref: ArrayLike) -> NDArray[np.float6
         fields = _POSE_FIELDS_AT_FAULT.get(exc.reason, ())
         if exc.reason == "joint_limit" and exc.joint is not None:
             fields = _JOINT_POSE_FIELDS[exc.joint]
-        raise TargetError(f"cannot reach {point.describe()}: {exc}", fields) from None
+        raise TargetError(str(exc), fields) from None
 
 
 def read_joints(robot: Robot, texts: Sequence[str]) -> NDArray[np.float64]:
