@@ -14,7 +14,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 from rich.text import Text
-from textual import events, on
+from textual import on
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Grid, Horizontal
@@ -24,7 +24,6 @@ from scara_tui.core.units import fixed
 from scara_tui.graphics import Camera, CameraError, Overlays, preset
 from scara_tui.teaching.contact import contact_highlight, pose_contact
 from scara_tui.tui.screens.base import ScaraScreen
-from scara_tui.tui.screens.dialogs import OrderedInput, keep_key_order
 from scara_tui.tui.widgets.robot_view import (
     make_view,
     session_workcell,
@@ -123,7 +122,7 @@ class ViewScreen(ScaraScreen):
         with Horizontal(id="view-camera"):
             for field in FIELDS:
                 yield Label(f"{field.symbol}", classes="field-label")
-                field_input = OrderedInput(id=f"cam-{field.key}", compact=True, classes="cam-field")
+                field_input = Input(id=f"cam-{field.key}", compact=True, classes="cam-field")
                 field_input.cursor_blink = False
                 yield field_input
                 yield Label(field.unit, classes="field-unit")
@@ -133,9 +132,6 @@ class ViewScreen(ScaraScreen):
                 yield Button("", id=f"toggle-{flag}", compact=True, classes="toggle")
         yield Static("", id="view-message")
         yield Footer()
-
-    async def on_key(self, event: events.Key) -> None:
-        await keep_key_order(self, event)
 
     def on_mount(self) -> None:
         for button in self.query(".toggle").results(Button):
