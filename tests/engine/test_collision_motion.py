@@ -167,3 +167,9 @@ def test_nothing_to_check_no_motion_and_a_standstill_are_answers_not_errors(robo
     assert world.check_trajectory(move, []).motions == ()
     (still,) = world.check_trajectory(move, [MotionSpan(3, 0.2, 0.2)]).motions
     assert still.min_clearance == world.clearance(move.sample_joints([0.2]).q).distance[0]
+
+
+def test_warm_up_compiles_the_kernel_and_says_how_long_it_took():
+    from scara_tui.engine.collision import warm_up
+
+    assert warm_up() > 0.0

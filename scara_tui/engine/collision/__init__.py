@@ -29,9 +29,9 @@ from scara_tui.engine.collision.motion import (
     MotionSpan,
     PathCheck,
 )
-from scara_tui.engine.collision.world import CollisionWorld
+from scara_tui.engine.collision.world import CollisionWorld, warm_up
 
 __all__ = [
     "CLEARANCE_TOLERANCE", "DEPTH_TOLERANCE", "SELF_CANDIDATES", "Clearance", "CollisionWorld", "Contact",
-    "DistanceWorld", "MotionCheck", "MotionSpan", "PathCheck",
+    "DistanceWorld", "MotionCheck", "MotionSpan", "PathCheck", "warm_up",
 ]

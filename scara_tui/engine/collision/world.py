@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable, Sequence
 
 import numpy as np
@@ -45,3 +46,19 @@ class CollisionWorld(DistanceWorld):
     def check_sampled(self, times: ArrayLike, q: ArrayLike, spans: Sequence[MotionSpan]) -> PathCheck:
         """Check a sampled path (times (N,) s, joints (N, 4)), e.g. a simulation's, joined linearly."""
         return _motion.check_sampled(self, times, q, spans)
+
+
+def warm_up() -> float:
+    """Compile the distance kernel (or load it from numba's cache) with a tiny check; returns
+    the seconds taken (a few on the first run after an install, a fraction of one later)."""
+    from scara_tui.engine.robot_file import load_robot
+    from scara_tui.engine.workcell import load_workcell
+
+    start = time.perf_counter()
+    robot = load_robot()
+    world = CollisionWorld(robot, load_workcell())
+    q = np.array([robot.home(), robot.home() + 0.1])
+    world.clearance(q)
+    world.pair_distances(q)
+    world.check_sampled([0.0, 1.0], q, [MotionSpan(0, 0.0, 1.0)])
+    return time.perf_counter() - start
