@@ -12,6 +12,7 @@ from textual import events
 
 from scara_tui.language.points import Point, save_points
 from scara_tui.teaching import point_from_q
+from scara_tui.teaching.targets import joint_field_texts
 from scara_tui.tui.screens.dialogs import ConfirmScreen
 from scara_tui.tui.screens.teach import SPEED_OVERRIDES, TeachScreen
 from scara_tui.tui.screens.teach_goto import TargetScreen
@@ -236,8 +237,10 @@ async def test_the_pendant_fits_80x24_with_the_new_row(workspace):
         assert "speed 100% (v)" in text and "type a target (t)" in text
         for button in screen.query("JogPanel Button"):
             assert button.region.right <= 80 and button.region.bottom <= 23
-        pose = point_from_q(app.session.robot, app.session.q)
-        assert pose.x == pytest.approx(app.session.robot.fk(app.session.q)[0] * 1000, abs=1e-3)
+        await pilot.click("#jog-type")                                # the mouse opens the typed target
+        await wait_for(pilot, lambda: isinstance(app.screen, TargetScreen), "the typed target dialog")
+        here = point_from_q(app.session.robot, app.session.q)
+        assert app.screen.texts()[:2] == joint_field_texts(app.session.q)[:2] and here.hand == "right"
 
 
 async def test_a_typed_target_sent_in_one_burst_with_tabs(workspace):
