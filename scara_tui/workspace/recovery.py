@@ -289,10 +289,11 @@ def process_running(pid: int) -> bool:
     except (OSError, OverflowError, ValueError):
         return False
     try:
-        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
-    except (OSError, IndexError):
-        return True
-    return state != "Z"
+        stat_line = read_bounded(f"/proc/{pid}/stat", 4096, "a process status")
+        state = stat_line.rsplit(b")", 1)[1].split()[0]
+    except (UnreadableFile, OSError, IndexError):
+        return True                    # no /proc (not Linux): it runs, as far as we can tell
+    return state != b"Z"
 
 
 # ------------------------------------------------------------------ signals

@@ -252,3 +252,11 @@ def test_a_recovery_is_an_orphan_once_its_session_is_gone():
     finally:
         teach_recovery._LIVE.discard(live)
     assert teach_recovery.orphaned("points.yaml@nonsense")
+    # exited but not yet reaped (a zombie) is gone too: its session writes nothing any more
+    zombie = subprocess.Popen([sys.executable, "-c", "pass"])
+    for _ in range(10**7):
+        if not process_running(zombie.pid):
+            break
+    assert not process_running(zombie.pid)
+    assert os.waitpid(zombie.pid, os.WNOHANG)[0] == zombie.pid    # it was there, unreaped, until now
+    zombie.returncode = 0
