@@ -21,7 +21,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from scara_tui.engine.bodies import BODY_NAMES
-from scara_tui.engine.collision import CollisionWorld, kernel
+from scara_tui.engine.collision import CollisionWorld, geometry
 from scara_tui.engine.workcell import Workcell, WorkcellObject, load_workcell
 
 SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -48,10 +48,10 @@ def footprints(draw):
 @SETTINGS
 @given(footprints(), footprints())
 def test_every_footprint_pair_has_the_support_function_signed_distance(a, b):
-    got = kernel.core_distance(a.core, len(a.core), b.core, len(b.core)) - a.radius - b.radius
+    got = geometry.core_distance(a.core, len(a.core), b.core, len(b.core)) - a.radius - b.radius
     # 10^5 directions: the oracle is below the truth by at most diameter · π / 10^5
     assert got == pytest.approx(separation_2d(a, b), abs=5e-5)
-    swapped = kernel.core_distance(b.core, len(b.core), a.core, len(a.core)) - a.radius - b.radius
+    swapped = geometry.core_distance(b.core, len(b.core), a.core, len(a.core)) - a.radius - b.radius
     assert swapped == pytest.approx(got, abs=1e-12)
 
 
@@ -59,8 +59,8 @@ def test_two_crossing_segments_overlap_by_the_parallelogram_depth():
     a = np.array([[-1.0, 0.0], [1.0, 0.0]])
     b = np.array([[0.0, -0.3], [0.0, 0.5]])
     # the Minkowski difference is a rectangle 2 x 0.8 around (0, -0.1): the origin is 0.3 from its edge
-    assert kernel.core_distance(a, 2, b, 2) == pytest.approx(-0.3)
-    assert kernel.core_distance(a, 2, b + (0.0, 0.4), 2) == pytest.approx(0.1)      # beside: apart by 0.1
+    assert geometry.core_distance(a, 2, b, 2) == pytest.approx(-0.3)
+    assert geometry.core_distance(a, 2, b + (0.0, 0.4), 2) == pytest.approx(0.1)      # beside: apart by 0.1
 
 
 @pytest.mark.parametrize(("sd2", "a", "b", "expected"), [
@@ -71,7 +71,7 @@ def test_two_crossing_segments_overlap_by_the_parallelogram_depth():
     (-0.02, (0, 1), (0.5, 2), -0.02),
 ])
 def test_prisms_combine_the_horizontal_and_vertical_separation(sd2, a, b, expected):
-    assert kernel.prism_distance(sd2, *a, *b) == pytest.approx(expected)
+    assert geometry.prism_distance(sd2, *a, *b) == pytest.approx(expected)
 
 
 # ---------------------------------------------------------------- the robot's bodies

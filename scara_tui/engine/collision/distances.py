@@ -9,7 +9,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from scara_tui.engine.bodies import BODY_NAMES
-from scara_tui.engine.collision import kernel
+from scara_tui.engine.collision import geometry, kernel
 from scara_tui.engine.robot import Robot
 from scara_tui.engine.workcell import DEFAULT_MARGIN, Workcell, WorkcellObject
 
@@ -51,7 +51,7 @@ def _footprint(obj: WorkcellObject) -> tuple[NDArray[np.float64], int, float]:
     if obj.shape == "cylinder":
         core[0] = (x, y)
         return core, 1, obj.radius
-    kernel._rect(core, x, y, obj.size[0], obj.size[1], obj.yaw)
+    geometry._rect(core, x, y, obj.size[0], obj.size[1], obj.yaw)
     return core, 4, 0.0
 
 
@@ -88,7 +88,7 @@ class DistanceWorld:
         for i, obj in enumerate(objects):
             self._cores[i], self._counts[i], self._radii[i] = _footprint(obj)
             self._z[i] = (obj.position[2], obj.top)
-            kernel.bounding(self._cores[i], self._counts[i], self._radii[i], self._centre[i], self._reach, i)
+            geometry.bounding(self._cores[i], self._counts[i], self._radii[i], self._centre[i], self._reach, i)
         self._margins = np.array([o.margin for o in objects])
         self._index = {name: i for i, name in enumerate(self.cell_body_names)}
         self._geometry = _geometry_vector(robot)
@@ -204,7 +204,7 @@ class DistanceWorld:
         return frozenset(self.cell_body_names[i] for i in found)
 
     def _over(self, i: int, point: NDArray[np.float64]) -> bool:
-        inside = self._radii[i] - kernel.core_distance(point, 1, self._cores[i], self._counts[i])
+        inside = self._radii[i] - geometry.core_distance(point, 1, self._cores[i], self._counts[i])
         return bool(inside >= -POINT_TOLERANCE)
 
     # ---------------------------------------------------------- speed bounds
