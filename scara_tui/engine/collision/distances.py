@@ -51,7 +51,7 @@ def _footprint(obj: WorkcellObject) -> tuple[NDArray[np.float64], int, float]:
     if obj.shape == "cylinder":
         core[0] = (x, y)
         return core, 1, obj.radius
-    geometry._rect(core, x, y, obj.size[0], obj.size[1], obj.yaw)
+    geometry.rect(core, x, y, obj.size[0], obj.size[1], obj.yaw)
     return core, 4, 0.0
 
 

@@ -151,7 +151,7 @@ def prism_distance(sd2, a0, a1, b0, b1):  # pragma: no cover - compiled
 
 
 @njit(cache=True)
-def _rect(out, cx, cy, sx, sy, yaw):  # pragma: no cover - compiled
+def rect(out, cx, cy, sx, sy, yaw):  # pragma: no cover - compiled
     """The rectangle's corners (4, 2) into ``out``, in order round it."""
     rect_cs(out, cx, cy, sx, sy, math.cos(yaw), math.sin(yaw))
 
