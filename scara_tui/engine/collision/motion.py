@@ -290,8 +290,12 @@ def _check(world: DistanceWorld, sample: Sampler, spans: Sequence[MotionSpan], q
     n_motions = len(spans)
     carrying = np.array([s.carrying for s in spans], dtype=np.bool_)
     allowed = np.zeros((n_motions, len(world.cell_body_names)), dtype=np.bool_)
+    masks: dict[frozenset[str], NDArray[np.bool_]] = {}
     for i, s in enumerate(spans):
-        allowed[i] = world.allowed_mask(s.allowed_start | s.allowed_end)
+        names = s.allowed_start | s.allowed_end
+        if names not in masks:
+            masks[names] = world.allowed_mask(names)
+        allowed[i] = masks[names]
     levers = world.speed_levers()
     speed = np.maximum(np.abs(np.asarray(qd_bound, dtype=float)).reshape(-1, 4) @ levers, 1e-12)
 
@@ -347,6 +351,7 @@ def _collect(world: DistanceWorld, spans: Sequence[MotionSpan], store: _Samples,
     t, motion, q, d, rb, cb = t[order], motion[order], q[order], d[order], rb[order], cb[order]
     bounds = np.searchsorted(motion, np.arange(len(spans) + 1))
     nearest = np.lexsort((d, motion))[np.minimum(bounds[:-1], len(d) - 1)] if len(d) else bounds[:-1]
+    names: dict[tuple[int, int], tuple[str, str]] = {}
     checks = []
     for i, span in enumerate(spans):
         lo, hi = bounds[i], bounds[i + 1]
@@ -355,30 +360,43 @@ def _collect(world: DistanceWorld, spans: Sequence[MotionSpan], store: _Samples,
                                       np.zeros(0), np.zeros(0)))
             continue
         k = int(nearest[i])
-        contacts = _contacts(world, span, sample, t[lo:hi], q[lo:hi], d[lo:hi]) if d[k] < 0.0 else ()
-        checks.append(MotionCheck(span.line, span.t0, span.t1, float(d[k]), world.body_pair(int(rb[k]), int(cb[k])),
-                                  float(t[k]), q[k], contacts, t[lo:hi], d[lo:hi]))
+        key = (int(rb[k]), int(cb[k]))
+        if key not in names:
+            names[key] = world.body_pair(*key)
+        smallest, bodies, when, pose, contacts = float(d[k]), names[key], float(t[k]), q[k], ()
+        times, clearances = t[lo:hi], d[lo:hi]
+        if smallest < 0.0:
+            contacts, deepest = _contacts(world, span, sample, times, q[lo:hi], clearances)
+            if contacts and deepest[0] < smallest:
+                # the minimum is the deepest contact's, refined between the samples (and one of them)
+                smallest, bodies, when, pose = deepest
+                at = int(np.searchsorted(times, when))
+                times, clearances = np.insert(times, at, when), np.insert(clearances, at, smallest)
+        checks.append(MotionCheck(span.line, span.t0, span.t1, smallest, bodies, when, pose, contacts,
+                                  times, clearances))
     contacts = tuple(sorted((c for m in checks for c in m.contacts), key=lambda c: c.time))
     smallest = min((m.min_clearance for m in checks), default=np.inf)
     return PathCheck(tuple(checks), contacts, float(smallest), world.margin_for)
 
 
-def _contacts(world: DistanceWorld, span: MotionSpan, sample: Sampler, t: NDArray, q: NDArray,
-              d: NDArray) -> tuple[Contact, ...]:
-    """Each pair's runs of consecutive samples inside a body, as contacts; the deepest of each
-    refined between its neighbouring samples."""
+def _contacts(world: DistanceWorld, span: MotionSpan, sample: Sampler, t: NDArray, q: NDArray, d: NDArray
+              ) -> tuple[tuple[Contact, ...], tuple[float, tuple[str, str], float, NDArray[np.float64]]]:
+    """Each pair's runs of consecutive samples inside a body, as contacts, the deepest of each
+    refined between its neighbouring samples; and the deepest of all as (signed distance,
+    bodies, time, joints)."""
     inside = np.flatnonzero(d < 0.0)
     allowed = span.allowed_start | span.allowed_end
     pairs = world.pair_distances(q[inside], carrying=span.carrying, allowed=allowed)
     full = np.full((len(t), pairs.shape[1]), np.inf)
     full[inside] = pairs
     found = []
+    deepest: tuple[float, tuple[str, str], float, NDArray[np.float64]] = (0.0, ("", ""), 0.0, np.zeros(4))
     for column in np.flatnonzero((pairs < 0.0).any(axis=0)):
         neg = full[:, column] < 0.0
         edges = np.diff(np.concatenate([[False], neg, [False]]).astype(np.int8))
         for start, stop in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)):
             k = start + int(np.argmin(full[start:stop, column]))
-            depth, qk = -full[k, column], q[k]
+            depth, qk, tk = -full[k, column], q[k], t[k]
             lo, hi = t[max(k - 1, 0)], t[min(k + 1, len(t) - 1)]
             for _ in range(DEEPEST_ZOOMS):
                 tt = np.linspace(lo, hi, 17)
@@ -386,8 +404,10 @@ def _contacts(world: DistanceWorld, span: MotionSpan, sample: Sampler, t: NDArra
                 values = world.pair_distances(qq, carrying=span.carrying, allowed=allowed)[:, column]
                 j = int(np.argmin(values))
                 if -values[j] > depth:
-                    depth, qk = float(-values[j]), qq[j]
+                    depth, qk, tk = float(-values[j]), qq[j], tt[j]
                 step = (hi - lo) / 16
                 lo, hi = tt[j] - step, tt[j] + step
             found.append(Contact(span.line, float(t[start]), world.column_pair(int(column)), float(depth), qk))
-    return tuple(sorted(found, key=lambda c: c.time))
+            if -depth < deepest[0]:
+                deepest = (-float(depth), found[-1].bodies, float(tk), qk)
+    return tuple(sorted(found, key=lambda c: c.time)), deepest
