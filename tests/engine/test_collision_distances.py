@@ -227,3 +227,13 @@ def test_culling_changes_no_result_and_the_smallest_is_the_pair_matrix_minimum(r
     matrix = world.pair_distances(q, carrying=carrying, allowed=frozenset(allowed))
     np.testing.assert_array_equal(fast[0], matrix.min(axis=1))
     np.testing.assert_array_equal(fast[0], matrix[np.arange(len(q)), fast[1] * len(world.cell_body_names) + fast[2]])
+
+
+def test_the_kernel_is_rebuilt_when_a_distance_function_changes(monkeypatch):
+    from scara_tui.engine.collision import kernel
+
+    # numba's cache of kernel.py does not see an edit of geometry.py: the fingerprint does
+    assert kernel._compiled_fingerprint() == geometry.FINGERPRINT == geometry._fingerprint()
+    function = geometry.prism_distance.py_func
+    monkeypatch.setattr(function, "__code__", function.__code__.replace(co_consts=function.__code__.co_consts + (1.5,)))
+    assert geometry._fingerprint() != geometry.FINGERPRINT

@@ -22,6 +22,7 @@ lower bounds the kernel (:mod:`.kernel`) culls pairs with.
 from __future__ import annotations
 
 import math
+import zlib
 
 from numba import njit
 
@@ -218,3 +219,18 @@ def beyond_box(cx, cy, r, a0, a1, box, box_r, b0, b1, t):  # pragma: no cover - 
         return True
     g = max(a0 - b1, b0 - a1)
     return h > 0.0 and g > 0.0 and h * h + g * g >= t * t
+
+
+def _fingerprint() -> int:
+    """A checksum of this module's compiled functions' code (their bytecode and constants)."""
+    parts = []
+    for value in sorted(globals().items()):
+        code = getattr(getattr(value[1], "py_func", None), "__code__", None)
+        if code is not None:
+            parts.append(value[0].encode() + code.co_code + repr(code.co_consts).encode())
+    return zlib.crc32(b"".join(parts))
+
+
+#: Changes whenever a function here does: :mod:`.kernel` compares it with the one its cached
+#: machine code was built with (numba's cache is keyed on the kernel's own file only).
+FINGERPRINT = _fingerprint()

@@ -15,6 +15,7 @@ import numpy as np
 from numba import njit
 
 from scara_tui.engine.collision.geometry import (
+    FINGERPRINT,
     beyond_box,
     core_distance,
     exceeds,
@@ -301,3 +302,23 @@ def pair_matrix(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_
                 continue
             sd2 = core_distance(cores[a], counts[a], cores[b], counts[b]) - radii[a] - radii[b]
             out[i, col] = prism_distance(sd2, z[a, 0], z[a, 1], z[b, 0], z[b, 1])
+
+
+@njit(cache=True)
+def _compiled_fingerprint():  # pragma: no cover - compiled
+    """:data:`geometry.FINGERPRINT` as it was when this machine code was compiled."""
+    return FINGERPRINT
+
+
+_KERNELS = (place_robot, _pair, evaluate, pair_matrix, _compiled_fingerprint)
+
+
+def _drop_stale_cache() -> None:
+    """Recompile the kernel if numba's cache holds code built with other distance functions
+    (an edit of geometry.py alone would otherwise leave the old ones inlined here)."""
+    if _compiled_fingerprint() != FINGERPRINT:
+        for compiled in _KERNELS:
+            compiled.recompile()
+
+
+_drop_stale_cache()
