@@ -36,7 +36,7 @@ class Clearance:
     robot_body : ndarray of int (N,)
         Index into :attr:`DistanceWorld.robot_body_names` of the pair's robot body (-1: none).
     cell_body : ndarray of int (N,)
-        Index into :attr:`CollisionWorld.cell_body_names`, or ``-1 - index`` into the robot body
+        Index into :attr:`DistanceWorld.cell_body_names`, or ``-1 - index`` into the robot body
         names for a self-collision pair.
     """
 
