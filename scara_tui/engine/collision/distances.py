@@ -221,11 +221,12 @@ class DistanceWorld:
         qd = np.abs(np.asarray(self.robot.qd_max if qd_bound is None else qd_bound, dtype=float))
         return float(self.speed_levers() @ qd)
 
-    def speed_levers(self) -> NDArray[np.float64]:
+    def speed_levers(self, carrying: bool = True) -> NDArray[np.float64]:
         """(ρ1 + ρ4, ρ2 + ρ4, 1, ρ4) (m per rad, 1): :meth:`speed_bound` is this · |q̇| (since
-        |θ̇1 + θ̇2 − θ̇4| ≤ |θ̇1| + |θ̇2| + |θ̇4|)."""
+        |θ̇1 + θ̇2 − θ̇4| ≤ |θ̇1| + |θ̇2| + |θ̇4|); without the payload (``carrying`` False) and
+        with a cylinder tool nothing turns with the roll (ρ4 = 0)."""
         b = self.robot.bodies
-        turning = max(b.payload_radius, b.tool_radius if b.tool_shape == "box" else 0.0)
+        turning = max(b.payload_radius if carrying else 0.0, b.tool_radius if b.tool_shape == "box" else 0.0)
         extent = max(b.quill_radius, b.tool_radius, b.payload_radius, b.link2_radius)
         rho1 = self.robot.link1 + self.robot.link2 + extent
         rho2 = self.robot.link2 + extent

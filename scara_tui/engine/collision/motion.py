@@ -296,8 +296,8 @@ def _check(world: DistanceWorld, sample: Sampler, spans: Sequence[MotionSpan], q
         if names not in masks:
             masks[names] = world.allowed_mask(names)
         allowed[i] = masks[names]
-    levers = world.speed_levers()
-    speed = np.maximum(np.abs(np.asarray(qd_bound, dtype=float)).reshape(-1, 4) @ levers, 1e-12)
+    levers = np.where(carrying[:, None], world.speed_levers(True), world.speed_levers(False))
+    speed = np.maximum((np.abs(np.asarray(qd_bound, dtype=float)).reshape(-1, 4) * levers).sum(axis=1), 1e-12)
 
     def take(t: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         if not len(t):
@@ -321,7 +321,7 @@ def _check(world: DistanceWorld, sample: Sampler, spans: Sequence[MotionSpan], q
         dt = tt[ib] - tt[ia]
         v = speed[m]
         if accel is not None:
-            local = (np.maximum(rr[ia], rr[ib]) + accel * dt[:, None] / 2.0) @ levers
+            local = ((np.maximum(rr[ia], rr[ib]) + accel * dt[:, None] / 2.0) * levers[m]).sum(axis=1)
             v = np.minimum(v, np.maximum(local, 1e-12))
         da, db, sa, sb = dd[ia], dd[ib], ss[ia], ss[ib]
         in_a, in_b = da < 0.0, db < 0.0
