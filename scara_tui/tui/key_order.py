@@ -24,7 +24,7 @@ from typing import Any
 from textual import events
 from textual.app import App, ScreenStackError
 from textual.message_pump import MessagePump
-from textual.widgets import TextArea
+from textual.widgets import Input, TextArea
 
 from scara_tui.tui.textual_private import keys_typed
 
@@ -44,6 +44,14 @@ def keys_of_text(text: str) -> list[events.Key]:
     """
     text = _NOT_KEYS.sub("", text.replace("\r\n", "\r").replace("\n", "\r"))
     return keys_typed(text)
+
+
+def typed_into(widget: object, event: events.Event) -> bool:
+    """True for a character that ``widget`` (a text field or editor) inserts itself: it moves
+    no focus and runs no binding, so the keys after it need not wait for it (they queue
+    behind it at the same widget)."""
+    return (isinstance(event, events.Key) and event.is_printable
+            and (isinstance(widget, Input) or (isinstance(widget, TextArea) and not widget.read_only)))
 
 
 def takes_paste_as_text(widget: object) -> bool:
@@ -124,10 +132,14 @@ class OrderedKeysApp(App):
                     key.set_sender(self)
                 self._waiting_input.extendleft(reversed(keys))
                 continue
+            target = self.focused
             self._input_in_hand = True
             await super().on_event(event)
+            if typed_into(target, event) and self.focused is target:
+                continue        # a character typed into the focused text: the next key goes there too
             self._settle_task = asyncio.create_task(self._when_settled())
             return
+        self._input_in_hand = False
 
     async def _when_settled(self) -> None:
         try:
