@@ -237,3 +237,12 @@ def test_the_kernel_is_rebuilt_when_a_distance_function_changes(monkeypatch):
     function = geometry.prism_distance.py_func
     monkeypatch.setattr(function, "__code__", function.__code__.replace(co_consts=function.__code__.co_consts + (1.5,)))
     assert geometry._fingerprint() != geometry.FINGERPRINT
+
+
+def test_joints_that_are_not_finite_have_no_distance(robot):
+    world = CollisionWorld(robot, load_workcell())
+    q = np.array([robot.home(), [np.nan, 0.0, 0.0, 0.0], [0.0, 0.0, np.inf, 0.0]])
+    clearance = world.clearance(q)
+    assert np.isfinite(clearance.distance[0]) and np.isnan(clearance.distance[1:]).all()
+    assert (clearance.robot_body[1:] == -1).all()
+    assert np.isnan(world.pair_distances(q)[1:]).all()

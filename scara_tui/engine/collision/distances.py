@@ -32,7 +32,7 @@ class Clearance:
     ----------
     distance : ndarray (N,)
         Smallest signed distance (m) over every counted pair; < 0 is penetration (its depth).
-        +inf when there is nothing to check.
+        +inf when there is nothing to check; NaN for joints that are not finite.
     robot_body : ndarray of int (N,)
         Index into :attr:`DistanceWorld.robot_body_names` of the pair's robot body (-1: none).
     cell_body : ndarray of int (N,)

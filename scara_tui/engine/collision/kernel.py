@@ -155,7 +155,8 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
     c_* : the cell bodies' footprints (C, 4, 2), counts, radii, z (C, 2), bounding circles.
     self_pairs : (S, 2) robot body indices (the moving body, the one it may hit).
     out_d, out_rb, out_cb : (N,) the smallest distance, its robot body and cell body (or
-        -1 - robot body for a self pair); +inf, -1, 0 when nothing is checked.
+        -1 - robot body for a self pair); +inf, -1, 0 when nothing is checked; NaN, -1, 0 for
+        joints that are not finite.
     out_s : (N,) the safety value: the smallest of the counted cell pairs' distances, half the
         self pairs' (they close at twice the body speed bound) and, for an allowed contact, the
         larger of its distance's lower bound and how far the tool axis is inside the object's
@@ -189,6 +190,13 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
     for i in range(qs.shape[0]):
         m = motion[i]
         carried = carrying[m]
+        if not (math.isfinite(qs[i, 0]) and math.isfinite(qs[i, 1]) and math.isfinite(qs[i, 2])
+                and math.isfinite(qs[i, 3])):
+            out_d[i] = math.nan
+            out_rb[i] = -1
+            out_cb[i] = 0
+            out_s[i] = math.nan
+            continue
         place_robot(qs[i], g, cores, counts, radii, z, centre, reach, carried)
         last = N_BODIES if carried else N_BODIES - 1
         ax = cores[3, 0, 0]
@@ -280,6 +288,10 @@ def pair_matrix(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_
     n_cell = c_counts.shape[0]
     for i in range(qs.shape[0]):
         m = motion[i]
+        if not (math.isfinite(qs[i, 0]) and math.isfinite(qs[i, 1]) and math.isfinite(qs[i, 2])
+                and math.isfinite(qs[i, 3])):
+            out[i, :] = math.nan
+            continue
         place_robot(qs[i], g, cores, counts, radii, z, centre, reach, carrying[m])
         last = N_BODIES if carrying[m] else N_BODIES - 1
         for b in range(N_BODIES):
