@@ -1,7 +1,9 @@
 """TEACH's typed target: a pose (x, y, z, roll, hand) or four joint values in one dialog.
 
 The fields start with the current values (the robot's, or the point's being edited); Tab
-moves between them, Enter takes them, Esc cancels. What was typed is handed to ``resolve``
+moves between them, Enter takes them, Esc cancels. Plain Inputs: keys typed ahead or pasted
+reach them in order through the app (:class:`~scara_tui.tui.key_order.OrderedKeysApp`).
+What was typed is handed to ``resolve``
 (from :mod:`scara_tui.teaching.targets`), which turns it into the result or raises a
 :class:`~scara_tui.teaching.point_book.TeachError`; the dialog then stays open with the reason
 under the fields, the fields at fault highlighted (a
@@ -15,16 +17,14 @@ from collections.abc import Callable, Sequence
 from typing import Generic, TypeVar
 
 from rich.text import Text
-from textual import events
 from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Grid, Vertical
+from textual.screen import ModalScreen
 from textual.widgets import Input, Label
 
 from scara_tui.teaching.point_book import TeachError
 from scara_tui.teaching.targets import TargetError
-from scara_tui.tui.screens.dialogs import OrderedInput, _copy_key
-from scara_tui.tui.textual_private import ForwardHookModalScreen
 
 T = TypeVar("T")
 
@@ -32,7 +32,7 @@ T = TypeVar("T")
 HAND_FIELD = "hand"
 
 
-class TargetScreen(ForwardHookModalScreen[T | None], Generic[T]):
+class TargetScreen(ModalScreen[T | None], Generic[T]):
     """Type numbers into labelled fields; dismisses with ``resolve(texts)``, or None on Esc.
 
     Parameters
@@ -71,11 +71,10 @@ class TargetScreen(ForwardHookModalScreen[T | None], Generic[T]):
         self.units = [unit for _, unit in fields] + (["r/l"] if hand is not None else [])
         self.resolve = resolve
         first = [*values, *([hand] if hand is not None else [])]
-        self.inputs = [OrderedInput(value=text, id=f"target-{i}", compact=True, classes="target-field")
+        self.inputs = [Input(value=text, id=f"target-{i}", compact=True, classes="target-field")
                        for i, text in enumerate(first)]
         for field_input in self.inputs:
             field_input.cursor_blink = False
-        self._early_keys: list[events.Key] | None = []
 
     def compose(self) -> ComposeResult:
         with Vertical():
@@ -91,16 +90,6 @@ class TargetScreen(ForwardHookModalScreen[T | None], Generic[T]):
 
     def on_mount(self) -> None:
         self.set_focus(self.inputs[0])
-        early, self._early_keys = self._early_keys, None
-        for key in early or ():
-            self.inputs[0].post_message(key)
-
-    def keep_forwarded(self, event: events.Event) -> bool:
-        # Keys reaching the screen while the dialog is built are kept for the first field.
-        if isinstance(event, events.Key) and self._early_keys is not None:
-            self._early_keys.append(_copy_key(event))
-            return True
-        return False
 
     def texts(self) -> list[str]:
         """What each field holds now, in order (the hand last)."""
