@@ -33,6 +33,8 @@ GEOMETRY_FIELDS = ("link1", "link2", "base_height", "tool_length", "base_radius"
 N_BODIES = 6
 TOOL, PAYLOAD = 4, 5
 INF = math.inf
+#: A pair whose lower bound is at least this (m) cannot lower a minimum at or below 0 either.
+TINY = 1e-12
 
 
 @njit(cache=True)
@@ -162,7 +164,8 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
         larger of its distance's lower bound and how far the tool axis is inside the object's
         footprint (it must leave that first to become a contact).
     cull : compute the exact distance only of the pairs whose bounding-circle lower bound is
-        below what they could lower (the previous sample's nearest pair of the motion first).
+        below what they could lower (the previous sample's nearest pair of the motion first);
+        a pair apart by its bound cannot lower a minimum at or below 0 (a contact) either.
     """
     cores = np.zeros((N_BODIES, 4, 2))
     counts = np.zeros(N_BODIES, np.int64)
@@ -221,8 +224,8 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
         best_s = min(best_s, base_d)
         for b in range(1, last):
             # a body above or below every cell body by more than could lower anything
-            t = max(best_d, best_s)
-            if cull and t > 0.0 and max(z[b, 0] - top, bottom - z[b, 1]) >= t:
+            t = max(best_d, best_s, TINY)
+            if cull and max(z[b, 0] - top, bottom - z[b, 1]) >= t:
                 continue
             for c in range(n_cell):
                 if b >= TOOL and allowed[m, c]:
@@ -235,8 +238,8 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
                         continue
                 if b == best_rb and c == best_cb:
                     continue
-                t = max(best_d, best_s)
-                if cull and t > 0.0:
+                t = max(best_d, best_s, TINY)
+                if cull:
                     if exceeds(centre[b, 0], centre[b, 1], reach[b], z[b, 0], z[b, 1],
                                 c_centre[c, 0], c_centre[c, 1], c_reach[c], c_z[c, 0], c_z[c, 1], t):
                         continue
@@ -256,8 +259,8 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
             b = self_pairs[p, 1]
             if a >= last or b >= last:
                 continue
-            t = max(best_d, 2.0 * best_s)
-            if cull and t > 0.0 and exceeds(centre[a, 0], centre[a, 1], reach[a], z[a, 0], z[a, 1],
+            t = max(best_d, 2.0 * best_s, TINY)
+            if cull and exceeds(centre[a, 0], centre[a, 1], reach[a], z[a, 0], z[a, 1],
                                              centre[b, 0], centre[b, 1], reach[b], z[b, 0], z[b, 1], t):
                 continue
             d = _pair(cores, counts, radii, z, centre, reach, a, cores, counts, radii, z, b)
