@@ -80,14 +80,16 @@ def test_a_keep_out_zone_stops_even_an_allowed_approach(robot):
 moves = st.tuples(*(st.floats(lo, hi) for lo, hi in ((-1.2, 1.2), (-2.4, 2.4), (0.0, 0.25), (-3.0, 3.0))))
 
 
-@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(start=moves, goal=moves, speed=st.floats(0.2, 1.0), carrying=st.booleans())
-def test_the_minimum_and_the_contacts_agree_with_dense_sampling(robot, start, goal, speed, carrying):
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(start=moves, goal=moves, speed=st.floats(0.2, 1.0), carrying=st.booleans(),
+       allowed=st.sets(st.sampled_from(("part", "feeder", "pallet", "table"))))
+def test_the_minimum_and_the_contacts_agree_with_dense_sampling(robot, start, goal, speed, carrying, allowed):
     world = CollisionWorld(robot, load_workcell())
     move = joint_move(robot, np.array(start), np.array(goal), speed_fraction=speed)
-    (check,) = world.check_trajectory(move, _span(move, carrying=carrying)).motions
+    allowed = frozenset(allowed)
+    (check,) = world.check_trajectory(move, _span(move, carrying=carrying, allowed_end=allowed)).motions
     t = np.linspace(0.0, move.duration, 20_001)
-    dense = world.clearance(move.sample_joints(t).q, carrying=carrying).distance
+    dense = world.clearance(move.sample_joints(t).q, carrying=carrying, allowed=allowed).distance
     # between dense samples a body moves at most V · Δt / 2 (V the speed bound)
     slack = world.speed_bound() * (t[1] - t[0]) / 2
     true_min = dense.min()
