@@ -179,7 +179,7 @@ def check_trajectory(world: DistanceWorld, trajectory: Trajectory, spans: Sequen
     """Check the motions ``spans`` of a planned trajectory.
 
     The speed bound between two samples a and b comes from the plan's joint rates there:
-    |q̇| ≤ max(|q̇_a|, |q̇_b|) + q̈_max · Δt / 2 (the planner keeps |q̈| within the acceleration
+    |q̇| ≤ (|q̇_a| + |q̇_b| + q̈_max · Δt) / 2 (the planner keeps |q̈| within the acceleration
     limits, here with :data:`SPEED_SLACK`), never above the speed limits (with the same slack).
     """
     def rates(t: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -285,7 +285,7 @@ def _check(world: DistanceWorld, sample: Sampler, spans: Sequence[MotionSpan], q
     """Refine every motion's samples together (the module docstring's rules).
 
     ``qd_bound`` (M, 4) bounds |q̇| per motion; with ``rates`` (t -> (q, q̇)) and ``accel`` (4,)
-    each interval gets the tighter bound max(|q̇_a|, |q̇_b|) + accel · Δt / 2.
+    each interval gets the tighter bound (|q̇_a| + |q̇_b| + accel · Δt) / 2.
     """
     n_motions = len(spans)
     carrying = np.array([s.carrying for s in spans], dtype=np.bool_)
@@ -321,7 +321,8 @@ def _check(world: DistanceWorld, sample: Sampler, spans: Sequence[MotionSpan], q
         dt = tt[ib] - tt[ia]
         v = speed[m]
         if accel is not None:
-            local = ((np.maximum(rr[ia], rr[ib]) + accel * dt[:, None] / 2.0) * levers[m]).sum(axis=1)
+            # |q̇(t)| ≤ min(|q̇_a| + A (t - a), |q̇_b| + A (b - t)), at most (|q̇_a| + |q̇_b| + A Δt) / 2
+            local = ((rr[ia] + rr[ib] + accel * dt[:, None]) / 2.0 * levers[m]).sum(axis=1)
             v = np.minimum(v, np.maximum(local, 1e-12))
         da, db, sa, sb = dd[ia], dd[ib], ss[ia], ss[ib]
         in_a, in_b = da < 0.0, db < 0.0
