@@ -1,21 +1,22 @@
 """The continuous check of motions: adaptive sampling with a guarantee, contacts, clearances.
 
-Between two samples a and b (Δt apart) of one motion, every checked pair's signed distance
-changes at most at V, a bound on the speed of every point of every robot body
-(:meth:`DistanceWorld.speed_bound`). So with safety values s_a, s_b
-(:func:`~scara_tui.engine.collision.kernel.evaluate`) no pair can touch inside (a, b) when
-s_a + s_b ≥ V·Δt, and any contact there is shallower than (V·Δt − s_a − s_b) / 2. The check
-splits intervals in half until
+Between two samples a and b (Δt apart) of one motion, no point of a robot body moves farther
+than D: V·Δt with V a bound on the speed of every body point (:meth:`DistanceWorld.speed_bound`),
+or, for a plan, the integral of the joints' speed bounds between the samples times their lever
+arms (:func:`_travel`). Every checked pair's signed distance changes by at most as much. So with
+safety values s_a, s_b (:func:`~scara_tui.engine.collision.kernel.evaluate`) no pair can touch
+inside (a, b) when s_a + s_b ≥ D, and any contact there is shallower than (D − s_a − s_b) / 2.
+The check splits intervals in half until
 
 * that bound is below :data:`DEPTH_TOLERANCE` (0.1 mm): no contact deeper is missed, so an
   obstacle of any thickness above twice that (a 2 mm plate) is found at any speed;
-* the smallest clearance over the interval, at least (d_a + d_b − V·Δt) / 2, is within
+* the smallest clearance over the interval, at least (d_a + d_b − D) / 2, is within
   :data:`CLEARANCE_TOLERANCE` (0.5 mm) or :data:`RELATIVE_TOLERANCE` (5 %) of it, whichever is
   larger, of the motion's smallest sampled clearance: the reported minimum is the true one to
   that tolerance;
-* at a contact's start, the interval is shorter than 2 · :data:`DEPTH_TOLERANCE` / V (its first
-  instant); inside a contact the bodies move less than :data:`CONTACT_RESOLUTION` or half the
-  depth between samples, and the deepest instant is then refined locally.
+* at a contact's start, D is below 2 · :data:`DEPTH_TOLERANCE` (its first instant); inside a
+  contact the bodies move less than :data:`CONTACT_RESOLUTION` or half the depth between
+  samples, and the deepest instant is then refined locally.
 
 All motions of a plan are refined together, one vectorised kernel call per halving.
 """
@@ -178,9 +179,10 @@ def check_motion(world: DistanceWorld, sample: Sampler, t0: float, t1: float, *,
 def check_trajectory(world: DistanceWorld, trajectory: Trajectory, spans: Sequence[MotionSpan]) -> PathCheck:
     """Check the motions ``spans`` of a planned trajectory.
 
-    The speed bound between two samples a and b comes from the plan's joint rates there:
-    |q̇| ≤ (|q̇_a| + |q̇_b| + q̈_max · Δt) / 2 (the planner keeps |q̈| within the acceleration
-    limits, here with :data:`SPEED_SLACK`), never above the speed limits (with the same slack).
+    The travel bound between two samples a and b comes from the plan's joint rates there:
+    |q̇(a + τ)| ≤ min(|q̇_a| + q̈_max τ, |q̇_b| + q̈_max (Δt − τ)) (the planner keeps |q̈| within
+    the acceleration limits, here with :data:`SPEED_SLACK`), and never above the speed limits
+    (with the same slack).
     """
     def rates(t: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         joints = trajectory.sample_joints(t)
@@ -285,7 +287,7 @@ def _check(world: DistanceWorld, sample: Sampler, spans: Sequence[MotionSpan], q
     """Refine every motion's samples together (the module docstring's rules).
 
     ``qd_bound`` (M, 4) bounds |q̇| per motion; with ``rates`` (t -> (q, q̇)) and ``accel`` (4,)
-    each interval gets the tighter bound (|q̇_a| + |q̇_b| + accel · Δt) / 2.
+    each interval gets the tighter travel bound of :func:`_travel`.
     """
     n_motions = len(spans)
     carrying = np.array([s.carrying for s in spans], dtype=np.bool_)
@@ -319,22 +321,20 @@ def _check(world: DistanceWorld, sample: Sampler, spans: Sequence[MotionSpan], q
         tt, mm, _, dd, _, _, ss, rr = store.arrays()
         m = mm[ia]
         dt = tt[ib] - tt[ia]
-        v = speed[m]
+        travel = speed[m] * dt
         if accel is not None:
-            # |q̇(t)| ≤ min(|q̇_a| + A (t - a), |q̇_b| + A (b - t)), at most (|q̇_a| + |q̇_b| + A Δt) / 2
-            local = ((rr[ia] + rr[ib] + accel * dt[:, None]) / 2.0 * levers[m]).sum(axis=1)
-            v = np.minimum(v, np.maximum(local, 1e-12))
+            travel = np.minimum(travel, _travel(rr[ia], rr[ib], accel, dt, levers[m]))
         da, db, sa, sb = dd[ia], dd[ib], ss[ia], ss[ib]
         in_a, in_b = da < 0.0, db < 0.0
         free = ~in_a & ~in_b
-        missed = (v * dt - sa - sb) / 2.0
-        low = (np.minimum(da, 1e300) + np.minimum(db, 1e300) - v * dt) / 2.0
+        missed = (travel - sa - sb) / 2.0
+        low = (np.minimum(da, 1e300) + np.minimum(db, 1e300) - travel) / 2.0
         # the accuracy of the minimum: moot while nothing is checked (+inf)
         near = np.minimum(running[m], 1e300)
         floor = np.where(near < 1e300, near - np.maximum(CLEARANCE_TOLERANCE, RELATIVE_TOLERANCE * near), -np.inf)
         split = free & ((missed > DEPTH_TOLERANCE) | (low < floor))
-        split |= (in_a ^ in_b) & (v * dt > 2.0 * DEPTH_TOLERANCE)
-        split |= in_a & in_b & (v * dt > np.maximum(CONTACT_RESOLUTION, 0.5 * np.maximum(-da, -db)))
+        split |= (in_a ^ in_b) & (travel > 2.0 * DEPTH_TOLERANCE)
+        split |= in_a & in_b & (travel > np.maximum(CONTACT_RESOLUTION, 0.5 * np.maximum(-da, -db)))
         split &= dt > _SHORTEST
         if not split.any():
             break
@@ -344,6 +344,18 @@ def _check(world: DistanceWorld, sample: Sampler, spans: Sequence[MotionSpan], q
         np.minimum.at(running, m, store.arrays()[3][new])
         ia, ib = np.concatenate([ia, new]), np.concatenate([new, ib])
     return _collect(world, spans, store, sample)
+
+
+def _travel(rate_a: NDArray[np.float64], rate_b: NDArray[np.float64], accel: NDArray[np.float64],
+            dt: NDArray[np.float64], levers: NDArray[np.float64]) -> NDArray[np.float64]:
+    """A bound (K,) on how far any body point moves between two samples Δt (K,) apart, from the
+    joint speeds |q̇| (K, 4) at both and the acceleration bound A (4,): each joint's speed is at
+    most min(|q̇_a| + A τ, |q̇_b| + A (Δt − τ)) at τ after a, integrated, times the levers (K, 4)."""
+    a = np.maximum(accel, 1e-12)
+    cross = np.clip((rate_b - rate_a + a * dt[:, None]) / (2.0 * a), 0.0, dt[:, None])
+    rest = dt[:, None] - cross
+    area = rate_a * cross + a * cross ** 2 / 2.0 + rate_b * rest + a * rest ** 2 / 2.0
+    return (area * levers).sum(axis=1)
 
 
 def _collect(world: DistanceWorld, spans: Sequence[MotionSpan], store: _Samples, sample: Sampler) -> PathCheck:
