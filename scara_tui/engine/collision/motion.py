@@ -205,7 +205,8 @@ def check_sampled(world: DistanceWorld, times: ArrayLike, q: ArrayLike, spans: S
         Joints at those times.
     spans : sequence of MotionSpan
 
-    The speed bound of each motion is exact for the joined path: its largest |Δq / Δt|.
+    Between two checked instants the bodies' travel bound is exact for the joined path: each
+    joint's summed |Δq| between them, times its lever arm.
     """
     t = np.asarray(times, dtype=float).ravel()
     qs = np.asarray(q, dtype=float).reshape(-1, 4)
@@ -222,7 +223,14 @@ def check_sampled(world: DistanceWorld, times: ArrayLike, q: ArrayLike, spans: S
     def sample(tt: NDArray[np.float64]) -> NDArray[np.float64]:
         return np.column_stack([np.interp(tt, t, qs[:, j]) for j in range(4)])
 
-    return _check(world, sample, spans, qd_bound)
+    # each joint's travel along the joined path up to each sample: the travel between any two
+    # times is exact from it
+    moved = np.vstack([np.zeros((1, 4)), np.cumsum(np.abs(np.diff(qs, axis=0)), axis=0)])
+
+    def joint_travel(ta: NDArray[np.float64], tb: NDArray[np.float64]) -> NDArray[np.float64]:
+        return np.column_stack([np.interp(tb, t, moved[:, j]) - np.interp(ta, t, moved[:, j]) for j in range(4)])
+
+    return _check(world, sample, spans, qd_bound, joint_travel=joint_travel)
 
 
 # ------------------------------------------------------------------ the refinement
@@ -283,11 +291,14 @@ class _Samples:
 
 def _check(world: DistanceWorld, sample: Sampler, spans: Sequence[MotionSpan], qd_bound: NDArray[np.float64], *,
            rates: Callable[[NDArray[np.float64]], tuple[NDArray[np.float64], NDArray[np.float64]]] | None = None,
-           accel: NDArray[np.float64] | None = None) -> PathCheck:
+           accel: NDArray[np.float64] | None = None,
+           joint_travel: Callable[[NDArray[np.float64], NDArray[np.float64]], NDArray[np.float64]] | None = None
+           ) -> PathCheck:
     """Refine every motion's samples together (the module docstring's rules).
 
     ``qd_bound`` (M, 4) bounds |q̇| per motion; with ``rates`` (t -> (q, q̇)) and ``accel`` (4,)
-    each interval gets the tighter travel bound of :func:`_travel`.
+    each interval gets the tighter travel bound of :func:`_travel`; with ``joint_travel``
+    ((t_a, t_b) -> (K, 4)) the joints' travel between two times is given outright.
     """
     n_motions = len(spans)
     carrying = np.array([s.carrying for s in spans], dtype=np.bool_)
@@ -324,6 +335,8 @@ def _check(world: DistanceWorld, sample: Sampler, spans: Sequence[MotionSpan], q
         travel = speed[m] * dt
         if accel is not None:
             travel = np.minimum(travel, _travel(rr[ia], rr[ib], accel, dt, levers[m]))
+        if joint_travel is not None:
+            travel = np.minimum(travel, (joint_travel(tt[ia], tt[ib]) * levers[m]).sum(axis=1))
         da, db, sa, sb = dd[ia], dd[ib], ss[ia], ss[ib]
         in_a, in_b = da < 0.0, db < 0.0
         free = ~in_a & ~in_b
