@@ -5,7 +5,8 @@
 A 1000-motion pick-and-place plan (JUMPs between the feeder and the pallet's nine pockets) in
 the default cell plus 16 posts and crates (20 cell bodies, 6 robot bodies), checked with
 :meth:`CollisionWorld.check_trajectory`, beside plain references: the same samples with every
-pair's exact distance (no bounding-circle culling), and a uniform 1 ms sampling of the plan.
+pair's exact distance (no bounding-circle culling), and a uniform 1 ms sampling of the plan;
+and the check of the same plan recorded every millisecond (as a simulation's result is).
 Times are CPU seconds (``time.process_time``), best of 3, on one core.
 """
 
@@ -86,7 +87,14 @@ def main() -> None:
     print(f"kernel, every pair exact                 {len(q) / plain / 1e6:8.2f} M samples/s")
     print(f"every pair's distance stored (N x P)     {len(q) / matrix / 1e6:8.2f} M samples/s")
 
-    uniform = np.arange(0.0, trajectory.duration, 1e-3)
+    recorded = np.arange(0.0, trajectory.duration, 1e-3)
+    path = trajectory.sample_joints(recorded).q
+    sampled = world.check_sampled(recorded, path, spans)
+    elapsed = best_of(lambda: world.check_sampled(recorded, path, spans), 3, time.process_time)
+    print(f"check_sampled (the plan recorded every 1 ms, as a simulation is) {elapsed * 1000:8.1f} ms  "
+          f"{sum(len(m.times) for m in sampled.motions)} samples")
+
+    uniform = recorded
     start = time.process_time()
     qu = trajectory.sample_joints(uniform).q
     world.pair_distances(qu, carrying=True)

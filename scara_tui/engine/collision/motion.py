@@ -210,35 +210,35 @@ def check_sampled(world: DistanceWorld, times: ArrayLike, q: ArrayLike, spans: S
     """
     t = np.asarray(times, dtype=float).ravel()
     qs = np.asarray(q, dtype=float).reshape(-1, 4)
-    step = np.diff(t)
-    # a repeated time (a join) is a jump of the joined path, not a speed: left out
-    rate = np.where(step[:, None] > 0.0, np.abs(np.diff(qs, axis=0)) / np.where(step > 0.0, step, 1.0)[:, None], 0.0)
-    qd_bound = np.zeros((len(spans), 4))
-    for i, s in enumerate(spans):
-        lo = max(int(np.searchsorted(t, s.t0, "right")) - 1, 0)
-        hi = min(int(np.searchsorted(t, s.t1, "left")), len(rate))
-        if hi > lo:
-            qd_bound[i] = rate[lo:hi].max(axis=0)
+    steps = np.abs(np.diff(qs, axis=0))
+    gaps = np.diff(t)
+    # a repeated time (a join) is a jump of the joined path, not a speed: left out of the rates
+    apart = gaps > 0.0
+    rate = (steps[apart] / gaps[apart, None]).max(axis=0, initial=0.0)
+    qd_bound = np.broadcast_to(rate, (len(spans), 4))
+    # each joint's travel along the joined path up to each sample: the travel between two times
+    moved = np.zeros((len(t), 4))
+    np.cumsum(steps, axis=0, out=moved[1:])
+    at, travelled = _joined(t, qs), _joined(t, moved)
+    return _check(world, at, spans, qd_bound, joint_travel=lambda ta, tb: travelled(tb) - travelled(ta))
 
-    def sample(tt: NDArray[np.float64]) -> NDArray[np.float64]:
-        return np.column_stack([np.interp(tt, t, qs[:, j]) for j in range(4)])
 
-    # each joint's travel along the joined path up to each sample: the travel between any two
-    # times is exact from it
-    moved = np.vstack([np.zeros((1, 4)), np.cumsum(np.abs(np.diff(qs, axis=0)), axis=0)])
-
-    def joint_travel(ta: NDArray[np.float64], tb: NDArray[np.float64]) -> NDArray[np.float64]:
-        return np.column_stack([np.interp(tb, t, moved[:, j]) - np.interp(ta, t, moved[:, j]) for j in range(4)])
-
-    return _check(world, sample, spans, qd_bound, joint_travel=joint_travel)
+def _joined(t: NDArray[np.float64], values: NDArray[np.float64]) -> Sampler:
+    """``values`` (N, k) at increasing times ``t`` (N,) joined by straight lines: a function of
+    times (M,) giving (M, k), the ends held beyond them."""
+    def at(tt: NDArray[np.float64]) -> NDArray[np.float64]:
+        tt = np.asarray(tt, dtype=float)
+        if len(t) < 2:
+            return np.broadcast_to(values[:1], (len(tt), values.shape[1])).copy()
+        tt = np.clip(tt, t[0], t[-1])
+        i = np.clip(np.searchsorted(t, tt, "right") - 1, 0, len(t) - 2)
+        gap = t[i + 1] - t[i]
+        share = np.where(gap > 0.0, (tt - t[i]) / np.where(gap > 0.0, gap, 1.0), 1.0)
+        return values[i] + share[:, None] * (values[i + 1] - values[i])
+    return at
 
 
 # ------------------------------------------------------------------ the refinement
-def _step(span: MotionSpan) -> float:
-    duration = max(span.t1 - span.t0, 0.0)
-    return duration / max(int(np.ceil(duration / FIRST_STEP)), 1)
-
-
 def _grid(spans: Sequence[MotionSpan]) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     counts = np.array([max(int(np.ceil(max(s.t1 - s.t0, 0.0) / FIRST_STEP)), 1) + 1 for s in spans], dtype=np.int64)
     motion = np.repeat(np.arange(len(spans), dtype=np.int64), counts)
