@@ -117,7 +117,8 @@ def test_the_drawn_robot_is_exactly_its_checked_bodies(robot, q, box_tool):
         p = prisms[name]
         horizontal = footprint_distance(p, pts[:, :2])
         on_side = np.isclose(horizontal, 0.0, atol=1e-9) & (pts[:, 2] >= p.z0 - 1e-9) & (pts[:, 2] <= p.z1 + 1e-9)
-        on_cap = (horizontal <= 1e-9) & (np.isclose(pts[:, 2], p.z0, atol=1e-9) | np.isclose(pts[:, 2], p.z1, atol=1e-9))
+        on_cap = (horizontal <= 1e-9) & (np.isclose(pts[:, 2], p.z0, atol=1e-9)
+                                         | np.isclose(pts[:, 2], p.z1, atol=1e-9))
         if name == "tool":
             # the roll mark is drawn on the flange, out beyond the body on purpose
             mark = np.isclose(pts[:, 2], p.z1 - 0.006, atol=1e-9)

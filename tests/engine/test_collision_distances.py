@@ -205,14 +205,16 @@ def test_the_bundled_robot_has_no_self_pair_and_a_wide_tall_base_brings_link2_in
     world = CollisionWorld(bulky, None)
     assert ("link2", "base") in world.self_pairs and ("quill", "base") in world.self_pairs
     folded = world.clearance(np.array([[0.0, math.radians(140), 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]]))
-    assert folded.distance[0] < 0.0 and world.body_pair(int(folded.robot_body[0]), int(folded.cell_body[0]))[1] == "base"
+    pair = world.body_pair(int(folded.robot_body[0]), int(folded.cell_body[0]))
+    assert folded.distance[0] < 0.0 and pair[1] == "base"
     prisms = robot_prisms(bulky, np.array([0.0, math.radians(140), 0.0, 0.0]))
     assert folded.distance[0] == pytest.approx(min(prism_distance(prisms[a], prisms[b]) for a, b in world.self_pairs),
                                                abs=5e-5)
 
 
 @settings(max_examples=20, deadline=None)
-@given(seed=st.integers(0, 2**32 - 1), carrying=st.booleans(), allowed=st.sets(st.sampled_from(("part", "feeder", "pallet"))))
+@given(seed=st.integers(0, 2**32 - 1), carrying=st.booleans(),
+       allowed=st.sets(st.sampled_from(("part", "feeder", "pallet"))))
 def test_culling_changes_no_result_and_the_smallest_is_the_pair_matrix_minimum(robot, seed, carrying, allowed):
     world = CollisionWorld(robot, load_workcell())
     rng = np.random.default_rng(seed)

@@ -26,7 +26,8 @@ def _rotation(yaw: float) -> np.ndarray:
 
 
 def _box(cx, cy, z0, z1, sx, sy, yaw):
-    return fcl.CollisionObject(fcl.Box(sx, sy, z1 - z0), fcl.Transform(_rotation(yaw), np.array([cx, cy, (z0 + z1) / 2])))
+    place = fcl.Transform(_rotation(yaw), np.array([cx, cy, (z0 + z1) / 2]))
+    return fcl.CollisionObject(fcl.Box(sx, sy, z1 - z0), place)
 
 
 def _cylinder(cx, cy, z0, z1, r):
