@@ -11,7 +11,8 @@ Quick use::
     check.contacts, check.min_clearance, check.below_margin()
 
 Bodies (:mod:`scara_tui.engine.bodies`) are vertical prisms; distances are exact
-(:mod:`.geometry`, compiled in :mod:`.kernel`); the check of a motion is continuous with a guarantee (:mod:`.motion`).
+(:mod:`.geometry`, compiled in :mod:`.kernel`); the check of a motion is continuous, with a
+guarantee (:mod:`.motion`).
 Allowed contacts work like MoveIt's allowed-collision matrix: during a motion that starts at a
 point lying on or in object O (``allowed_start``, from :meth:`CollisionWorld.objects_at`) or
 ends at one (``allowed_end``), the tool and the payload (not the links, not the quill) may touch

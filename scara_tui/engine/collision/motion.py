@@ -3,7 +3,8 @@
 Between two samples a and b (Δt apart) of one motion, no point of a robot body moves farther
 than D: V·Δt with V a bound on the speed of every body point (:meth:`DistanceWorld.speed_bound`),
 or, for a plan, the integral of the joints' speed bounds between the samples times their lever
-arms (:func:`_travel`). Every checked pair's signed distance changes by at most as much. So with
+arms (:func:`_travel`). Every checked pair's signed distance changes by at most as much (a self
+pair's by twice as much, so its safety value is half its distance). So with
 safety values s_a, s_b (:func:`~scara_tui.engine.collision.kernel.evaluate`) no pair can touch
 inside (a, b) when s_a + s_b ≥ D, and any contact there is shallower than (D − s_a − s_b) / 2.
 The check splits intervals in half until
