@@ -71,7 +71,7 @@ def main() -> None:
           f"min clearance {check.min_clearance * 1000:.1f} mm")
     elapsed = best_of(lambda: world.check_trajectory(trajectory, spans), 7, time.process_time)
     print(f"check_trajectory (adaptive, continuous)  {elapsed * 1000:8.1f} ms  {samples} samples "
-          f"({samples / len(spans):.0f} per motion)")
+          f"({samples / len(spans):.0f} per motion, {samples / elapsed / 1e6:.2f} M samples/s all told)")
 
     times = np.concatenate([m.times for m in check.motions])
     q = trajectory.sample_joints(times).q
