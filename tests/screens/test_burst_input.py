@@ -192,3 +192,22 @@ def test_keys_of_text_are_the_keys_a_terminal_sends():
         ("full_stop", "."), ("enter", "\r"), ("9", "9"),
     ]
     assert [k.key for k in keys_of_text("x\r\ny\n")] == ["x", "enter", "y", "enter"]
+
+
+# ------------------------------------------------------------------ pickers and confirmations
+async def test_a_picker_and_a_confirmation_take_keys_typed_right_after_the_key_opening_them(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await open_mode(app, pilot, "f4", "ProgramScreen")
+        before = app.session.program
+        programs = sorted(p.name for p in workspace.glob("*.prg"))
+        burst(app, "o", "<down>", "\r")                   # PROGRAM: open the next program
+        await wait_for(pilot, lambda: app.session.program is not None and app.session.program != before
+                       and type(app.screen).__name__ == "ProgramScreen", "another program open")
+        assert app.session.program.name in programs
+        files = await open_mode(app, pilot, "f6", "FilesScreen")
+        files.table.move_cursor(row=[e.name for e in files.entries].index("pallet.prg"))
+        await wait_for(pilot, lambda: files.selected.name == "pallet.prg", "pallet.prg selected")
+        burst(app, "d", "y")                               # FILES: delete, yes
+        await wait_for(pilot, lambda: not (workspace / "pallet.prg").exists(), "pallet.prg deleted")
+        assert app.screen is files
