@@ -120,7 +120,8 @@ def test_min_clearance_is_a_gate_on_the_smallest_clearance(capsys, folder, comma
     (gate,) = [g for g in gates if g["option"] == "--min-clearance"]
     assert gate["passed"] is False and gate["limit"] == smallest + 1.0
     # run gates the simulated arm too: its clearance may be a little smaller than the plan's
-    assert gate["value"] <= smallest + 1e-9
+    # (the report's min_clearance_mm is rounded to 1e-6 mm, the gate's value is not)
+    assert gate["value"] <= smallest + 1e-6
     assert gate["value"] == pytest.approx(smallest, abs=1.0)
     code, out, err = cli(capsys, command, folder / "demo.prg", "--min-clearance", max(0.0, smallest - 2.0), *extra)
     assert code == exitcodes.OK, out + err
