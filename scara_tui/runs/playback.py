@@ -295,12 +295,13 @@ class Playback:
         resumed, self.stopped_at = self.stopped_at, None
         if resumed is not None and old == resumed.time:
             passed = [m for m in passed if m is not resumed]       # paused there: reported already
-        for k, marker in enumerate(passed):
+        for marker in passed:
             if marker.kind in self.stop_at:
                 self._time = min(max(marker.time, self.start), self.end)
                 self.playing = False
                 self.stopped_at = marker
-                return passed[:k + 1]
+                # markers at the same instant are passed with it: resuming starts after it
+                return [m for m in passed if m.time <= marker.time]
         return passed
 
     def markers_between(self, t0: float, t1: float, include_start: bool = False) -> list[Marker]:
