@@ -59,44 +59,31 @@ def takes_paste_as_text(widget: object) -> bool:
     return isinstance(widget, TextArea) and not widget.read_only
 
 
-async def _every_pump_reached(pumps: list[MessagePump]) -> None:
-    """Return once each of ``pumps`` has handled every message queued before this call."""
-    pending = [pump for pump in pumps if pump.is_running]
-    if not pending:
-        return
-    done = asyncio.Event()
-    remaining = len(pending)
-
-    def reached() -> None:
-        nonlocal remaining
-        remaining -= 1
-        if remaining == 0:
-            done.set()
-
-    for pump in pending:
-        if not pump.call_later(reached):
-            reached()
-    await done.wait()
+#: How many turns of the event loop in a row every queue must stay empty to call the app
+#: settled: a handler that took its message off the queue and awaits something posts what it
+#: causes when it resumes, within a turn or two.
+QUIET_TURNS = 3
 
 
 async def settled(app: App[Any]) -> None:
-    """Return once the app and its current screen have nothing left to do.
+    """Return once the app and every widget of its current screen have had nothing queued for
+    :data:`QUIET_TURNS` turns of the event loop.
 
-    Rounds of "every widget has handled what was queued before" until two in a row end with
-    every queue empty (the second catches a message taken off a queue but still being
-    handled when the first ended): what a key caused (the key bubbling up, a binding's
-    action, the focus it moved, a dialog it opened being mounted) is done by then.
+    Nothing is posted to them to find out (that would change when they go idle, and so when
+    Textual runs what waits for a refresh): their queues are watched. A key's effects travel
+    as messages between them (bubbling up, a binding's action, the focus it moved, a dialog
+    it opened being mounted), so while one is on its way some queue holds it.
     """
     quiet = 0
-    while quiet < 2:
+    while quiet < QUIET_TURNS:
+        await asyncio.sleep(0)
         try:
             screen = app.screen
         except ScreenStackError:       # no screen any more: the app is closing
             return
         pumps: list[MessagePump] = [app, screen, *screen.walk_children(with_self=False)]
-        await _every_pump_reached(pumps)
-        empty = app.screen is screen and not any(pump.message_queue_size for pump in pumps if pump.is_running)
-        quiet = quiet + 1 if empty else 0
+        busy = any(pump.message_queue_size for pump in pumps if pump.is_running)
+        quiet = 0 if busy else quiet + 1
 
 
 class OrderedKeysApp(App):
