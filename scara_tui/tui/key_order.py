@@ -7,7 +7,10 @@ the focus (``e`` in VIEW, Tab between fields, ``p`` opening a dialog) acts only 
 keys behind it were already sent to the old widget, and a binding runs only once its key has
 bubbled back up to the app, after the keys typed after it. :class:`OrderedKeysApp` takes the
 next key only when the current screen has finished with the one before (every message the
-key caused handled, a dialog it opened mounted and focused), as if the user had typed slowly.
+key caused handled, a dialog it opened mounted and focused), as if the user had typed slowly;
+a character typed into the focused field or editor, which moves no focus, lets the next key
+go straight behind it, so typing runs at Textual's own speed
+(``benchmarks/bench_key_burst.py``).
 
 A paste into anything but a multi-line text editor is turned into the keys of its text
 (:func:`keys_of_text`) and taken the same way: pasting ``e10<Tab>60<Tab>2000<Tab>4<Enter>``
