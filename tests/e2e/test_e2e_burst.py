@@ -3,10 +3,10 @@
 keys), and the same text as a bracketed paste (``paste-buffer -p``) does what typing it does
 (issue 15). Each step reads the screen for its result, polling until it shows.
 
-The fields: VIEW's camera numbers; TEACH's record and rename prompts and its typed target;
-PROGRAM's command line and controller panel; EDIT's text, find bar and go-to-line prompt;
-FILES' new and rename prompts; EVALUATE's time-range prompt. (The other prompts are the same
-PromptScreen as FILES' and TEACH's.)
+The fields: VIEW's camera numbers; TEACH's record and rename prompts, its typed target and a
+point's typed coordinates; PROGRAM's command line and controller panel; EDIT's text, find bar
+and go-to-line prompt; FILES' new and rename prompts; EVALUATE's time-range prompt. (EDIT's
+save-as and new-program prompts are the same PromptScreen as FILES' and TEACH's.)
 """
 
 from __future__ import annotations
@@ -97,6 +97,8 @@ def test_every_field_takes_its_input_in_one_write(keyboard):
     screen = term.wait_for("At the typed joints", what="the typed target reached")
     for joint, value in (("θ1", "30.0°"), ("θ2", "-45.0°"), ("d3", "100.0mm"), ("θ4", "5.0°")):
         assert re.search(rf"{joint}\s+{re.escape(value)}", screen), (joint, screen)
+    kb.send("c", "=310\t140\t210\t5\r")                 # the highlighted point's coordinates
+    term.wait_for(re.compile(r"Edited \S+ = XY\(310, 140, 210, 5\)"), what="the point's typed coordinates")
     term.keys("C-s")
     term.wait_for(re.compile(r"Saved \d+ points"), what="the points saved")
 
