@@ -1,8 +1,8 @@
 """Every use of Textual's private API in scara-tui, in one place.
 
 Textual (pinned ``>=8.2,<9`` in pyproject.toml, tested with 8.2) has no public way to do a
-few things the application needs: run the key bindings as a key passes (keys typed in a burst
-over SSH keep their order), hand an event on to a widget, list the screens of every mode,
+few things the application needs: make keys of a pasted text as the terminal driver does
+(a paste acts as the same keys typed), list the screens of every mode,
 add a binding to one instance, draw a checkbox's face as text, and give a TextArea a
 document and a highlighter of its own. Each is wrapped here in a thin, named function or base
 class whose docstring says which private name it relies on; nothing else in the package
@@ -19,9 +19,9 @@ from typing import TYPE_CHECKING, Any
 from rich.segment import Segment
 from textual import events
 from textual.content import Content
-from textual.screen import ModalScreen, Screen, ScreenResultType
+from textual.screen import Screen
 from textual.strip import Strip
-from textual.widgets import Checkbox, Input, TextArea
+from textual.widgets import Checkbox, TextArea
 from textual.widgets.text_area import Document, DocumentNavigator, WrappedDocument
 
 from scara_tui.tui.ascii_text import to_ascii
@@ -29,7 +29,6 @@ from scara_tui.tui.ascii_text import to_ascii
 if TYPE_CHECKING:
     from textual.app import App
     from textual.dom import DOMNode
-    from textual.message_pump import MessagePump
     from textual.widgets.text_area import Highlight
 
 #: The Textual release line the wrappers below are tested against.
@@ -37,25 +36,6 @@ TESTED_TEXTUAL = "8.2"
 
 
 # ----------------------------------------------------------------------- keys and events
-async def run_key_bindings(app: App[Any], key: str) -> bool:
-    """Run the binding of ``key`` now, as the app would once the key bubbled up to it.
-
-    Relies on ``App._check_bindings(key, priority=False) -> bool`` (a coroutine): it looks
-    the key up along the focused widget's chain, the screen and the app, runs the first
-    binding that applies and returns True, or returns False.
-    """
-    return await app._check_bindings(key)
-
-
-def forward_event(target: MessagePump, event: events.Event) -> None:
-    """Hand ``event`` to ``target`` (a widget or a screen) as the app routes input to it.
-
-    Relies on ``Widget._forward_event(event)`` / ``Screen._forward_event(event)``: mark the
-    event forwarded and post it to the target (a screen routes it on to its widgets).
-    """
-    target._forward_event(event)  # type: ignore[attr-defined]
-
-
 def keys_typed(text: str) -> list[events.Key]:
     """The key events Textual's terminal driver makes of ``text`` arriving from the keyboard.
 
@@ -65,41 +45,6 @@ def keys_typed(text: str) -> list[events.Key]:
     from textual._xterm_parser import XTermParser
 
     return [token for token in XTermParser().feed(text) if isinstance(token, events.Key)]
-
-
-class KeyHookInput(Input):
-    """An Input with a hook that sees each key before the Input's own key handling.
-
-    Relies on ``Input._on_key(event)`` (a coroutine): the Input's handler that inserts
-    printable characters. :meth:`key_hook` returning True skips it.
-    """
-
-    async def key_hook(self, event: events.Key) -> bool:
-        """Handle ``event`` before the Input does; True when it was handled here."""
-        return False
-
-    async def _on_key(self, event: events.Key) -> None:
-        if await self.key_hook(event):
-            return
-        await super()._on_key(event)
-
-
-class ForwardHookModalScreen(ModalScreen[ScreenResultType]):
-    """A modal screen that can take events the app forwards to the screen itself.
-
-    Relies on ``Screen._forward_event(event)``: the app calls it for keys when no widget of
-    the screen has the focus (while the screen is being built). :meth:`keep_forwarded`
-    returning True keeps the event from the screen's normal routing.
-    """
-
-    def keep_forwarded(self, event: events.Event) -> bool:
-        """Take ``event`` here instead of routing it; True when it was taken."""
-        return False
-
-    def _forward_event(self, event: events.Event) -> None:
-        if self.keep_forwarded(event):
-            return
-        super()._forward_event(event)
 
 
 # --------------------------------------------------------------------- screens, bindings
@@ -182,14 +127,10 @@ class DocumentHookTextArea(TextArea):
 __all__ = [
     "DocumentHookTextArea",
     "FaceCheckbox",
-    "ForwardHookModalScreen",
-    "KeyHookInput",
     "TESTED_TEXTUAL",
     "bind_on_instance",
-    "forward_event",
     "keys_typed",
     "mode_screens",
-    "run_key_bindings",
     "set_ascii_output",
 ]
 

@@ -16,8 +16,7 @@ from textual.app import App, ComposeResult
 from textual.binding import BindingsMap
 from textual.content import Content
 from textual.screen import Screen
-from textual.widget import Widget
-from textual.widgets import Checkbox, Input, Label, TextArea
+from textual.widgets import Checkbox, Label, TextArea
 from textual.widgets.text_area import (
     Document,
     DocumentNavigator,
@@ -29,13 +28,9 @@ from scara_tui.tui.textual_private import (
     TESTED_TEXTUAL,
     DocumentHookTextArea,
     FaceCheckbox,
-    ForwardHookModalScreen,
-    KeyHookInput,
     bind_on_instance,
-    forward_event,
     keys_typed,
     mode_screens,
-    run_key_bindings,
 )
 
 
@@ -69,126 +64,6 @@ def test_the_textual_release_is_the_one_pinned_and_tested():
     assert major == tested_major and minor >= tested_minor, (
         f"Textual {installed} is installed; textual_private.py was tested with {TESTED_TEXTUAL}.x "
         "(pyproject.toml pins textual>=8.2,<9)")
-
-
-# --------------------------------------------------------------------- App._check_bindings
-class _BindingApp(App):
-    BINDINGS = [("x", "hit", "Hit")]
-
-    def __init__(self) -> None:
-        super().__init__()
-        self.hits = 0
-
-    def compose(self) -> ComposeResult:
-        yield Label("bindings")
-
-    def action_hit(self) -> None:
-        self.hits += 1
-
-
-async def test_app_check_bindings_runs_a_binding_and_says_so():
-    require(App, "_check_bindings", ["self", "key", "priority"], coroutine=True)
-    app = _BindingApp()
-    async with app.run_test() as pilot:
-        assert await run_key_bindings(app, "x") is True, "App._check_bindings did not run the binding"
-        await pilot.pause()
-        assert app.hits == 1
-        assert await run_key_bindings(app, "f12") is False, "App._check_bindings ran no binding yet said so"
-
-
-# --------------------------------------------------------------------- _forward_event
-class _KeyCatcher(Widget, can_focus=True):
-    def __init__(self) -> None:
-        super().__init__()
-        self.keys: list[str] = []
-
-    def on_key(self, event: events.Key) -> None:
-        self.keys.append(event.key)        # and it bubbles on to the screen
-
-
-class _CatcherScreen(Screen):
-    def __init__(self) -> None:
-        super().__init__()
-        self.keys: list[str] = []
-
-    def compose(self) -> ComposeResult:
-        yield _KeyCatcher()
-
-    def on_key(self, event: events.Key) -> None:
-        self.keys.append(event.key)
-
-
-class _CatcherApp(App):
-    def get_default_screen(self) -> Screen:
-        return _CatcherScreen()
-
-
-async def test_widget_and_screen_forward_event_deliver_the_event():
-    require(Widget, "_forward_event", ["self", "event"])
-    require(Screen, "_forward_event", ["self", "event"])
-    app = _CatcherApp()
-    async with app.run_test() as pilot:
-        catcher = app.query_one(_KeyCatcher)
-        forward_event(catcher, events.Key("a", "a"))
-        await pilot.pause()
-        assert catcher.keys == ["a"], "Widget._forward_event no longer posts the event to the widget"
-        forward_event(app.screen, events.Key("b", "b"))
-        await pilot.pause()
-        assert app.screen.keys == ["a", "b"], "Screen._forward_event no longer posts a key to the screen"
-        assert catcher.keys == ["a"]
-
-
-class _EmptyModal(ForwardHookModalScreen[None]):
-    def __init__(self) -> None:
-        super().__init__()
-        self.kept: list[str] = []
-
-    def compose(self) -> ComposeResult:
-        yield Label("nothing to focus")
-
-    def keep_forwarded(self, event: events.Event) -> bool:
-        if isinstance(event, events.Key):
-            self.kept.append(event.key)
-            return True
-        return False
-
-
-async def test_screen_forward_event_receives_keys_while_nothing_is_focused():
-    require(Screen, "_forward_event", ["self", "event"])
-    app = App()
-    async with app.run_test() as pilot:
-        modal = _EmptyModal()
-        await app.push_screen(modal)
-        await pilot.pause()
-        assert modal.focused is None
-        await pilot.press("q", "w")
-        assert modal.kept == ["q", "w"], (
-            "the app no longer hands keys to Screen._forward_event when nothing has the focus")
-
-
-# --------------------------------------------------------------------- Input._on_key
-class _HookInput(KeyHookInput):
-    async def key_hook(self, event: events.Key) -> bool:
-        if event.key == "x":
-            event.stop()
-            event.prevent_default()
-            return True
-        return False
-
-
-class _InputApp(App):
-    def compose(self) -> ComposeResult:
-        yield _HookInput()
-
-
-async def test_input_on_key_is_the_step_that_types_a_character():
-    require(Input, "_on_key", ["self", "event"], coroutine=True)
-    app = _InputApp()
-    async with app.run_test() as pilot:
-        field = app.query_one(_HookInput)
-        field.focus()
-        await pilot.press("a", "x", "b")
-        assert field.value == "ab", f"Input._on_key no longer types the characters: {field.value!r}"
 
 
 # --------------------------------------------------------------------- App._screen_stacks
@@ -336,8 +211,7 @@ def test_every_private_name_is_used_only_in_textual_private():
     assert not offenders, "private Textual API outside textual_private.py:\n" + "\n".join(offenders)
 
 
-@pytest.mark.parametrize("name", ["run_key_bindings", "forward_event", "mode_screens", "bind_on_instance",
-                                  "keys_typed"])
+@pytest.mark.parametrize("name", ["mode_screens", "bind_on_instance", "keys_typed"])
 def test_every_wrapper_says_what_it_relies_on(name):
     import scara_tui.tui.textual_private as module
 

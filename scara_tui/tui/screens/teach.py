@@ -20,7 +20,6 @@ from collections.abc import Iterable
 import numpy as np
 from numpy.typing import NDArray
 from rich.text import Text
-from textual import events
 from textual.app import ComposeResult, SystemCommand
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
@@ -54,7 +53,6 @@ from scara_tui.teaching.targets import (
     read_point,
 )
 from scara_tui.tui.screens.base import ScaraScreen
-from scara_tui.tui.screens.dialogs import keep_key_order
 from scara_tui.tui.screens.teach_edits import PointEditControls
 from scara_tui.tui.screens.teach_goto import TargetScreen
 from scara_tui.tui.screens.teach_points_file import PointsFileControls
@@ -146,9 +144,6 @@ class TeachScreen(PointEditControls, PointsRecoveryControls, PointsFileControls,
                 yield Static("", id="teach-message")
                 yield PointList(id="teach-points")
         yield Footer()
-
-    async def on_key(self, event: events.Key) -> None:
-        await keep_key_order(self, event)
 
     @property
     def step(self):  # type: ignore[no-untyped-def]
