@@ -18,6 +18,8 @@ from pathlib import Path
 
 import pytest
 
+from scara_tui.workspace.recovery import process_running
+
 #: How long to wait for something to appear on the screen (s).
 SCREEN_TIMEOUT = 20.0
 EXIT_MARK = "[scara-tui e2e: command exited "
@@ -230,24 +232,10 @@ def remote_app_command(workspace: Path, pid_file: Path) -> list[str]:
     return ["sh", "-c", inner]
 
 
-def process_alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    try:
-        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
-    except OSError:
-        return True
-    return state != "Z"
-
-
 def wait_gone(pid: int, timeout: float = SCREEN_TIMEOUT) -> bool:
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
-        if not process_alive(pid):
+        if not process_running(pid):
             return True
         time.sleep(0.1)
     return False
