@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+from contextlib import asynccontextmanager
 from pathlib import Path
 
 from scara_tui.tui.app import ScaraApp
+from scara_tui.tui.screens.teach import TeachScreen
 from scara_tui.tui.session import Session
+from scara_tui.tui.widgets.command_line import CommandLine
 from scara_tui.workspace.folder import Workspace
 
 DEMO_PROGRAM = """' pick and place
@@ -67,6 +70,46 @@ async def wait_until(pilot, predicate, max_pumps: int = MAX_PUMPS) -> bool:
             return True
         await pilot.pause()
     return bool(predicate())
+
+
+async def open_mode(app, pilot, key: str, name: str):
+    """Press ``key`` and wait until the screen whose class is called ``name`` shows; returns it."""
+    await pilot.pause()
+    await pilot.press(key)
+    await wait_for(pilot, lambda: type(app.screen).__name__ == name, name)
+    await pilot.pause()
+    return app.screen
+
+
+async def open_teach(app, pilot) -> TeachScreen:
+    """F3, then wait for TEACH; returns the screen."""
+    await pilot.pause()
+    await pilot.press("f3")
+    await wait_for(pilot, lambda: isinstance(app.screen, TeachScreen), "TEACH")
+    return app.screen
+
+
+@asynccontextmanager
+async def teach_with_p1(folder: Path, size: tuple[int, int] = (80, 24)):
+    """An app on ``folder`` with TEACH open and the pose recorded as P1 (p, Enter);
+    yields ``(app, pilot, screen)``."""
+    app = make_app(folder)
+    async with app.run_test(size=size) as pilot:
+        screen = await open_teach(app, pilot)
+        await pilot.press("p", "enter")
+        await pilot.pause()
+        yield app, pilot, screen
+
+
+async def type_at_command_line(pilot, text: str) -> None:
+    """Type ``text`` and Enter at the screen's command line (``:`` first unless it has focus),
+    then wait for the workers it started."""
+    command = pilot.app.screen.query_one(CommandLine)
+    if not command.has_focus:
+        await pilot.press("colon")
+    await pilot.press(*list(text), "enter")
+    await pilot.app.workers.wait_for_complete()
+    await pilot.pause()
 
 
 class ManualClock:

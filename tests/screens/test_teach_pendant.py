@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 import pytest
-from screen_support import make_app, screen_text, wait_for
+from screen_support import make_app, open_teach, screen_text, teach_with_p1, wait_for
 from textual import events
 
 from scara_tui.language.points import Point, save_points
@@ -17,13 +17,6 @@ from scara_tui.tui.screens.dialogs import ConfirmScreen
 from scara_tui.tui.screens.teach import SPEED_OVERRIDES, TeachScreen
 from scara_tui.tui.screens.teach_goto import TargetScreen
 from scara_tui.tui.widgets.jog_panel import JogPanel
-
-
-async def open_teach(app, pilot) -> TeachScreen:
-    await pilot.pause()
-    await pilot.press("f3")
-    await wait_for(pilot, lambda: isinstance(app.screen, TeachScreen), "TEACH")
-    return app.screen
 
 
 def message(screen: TeachScreen) -> str:
@@ -170,11 +163,7 @@ async def test_record_overwrite_rename_delete_are_undone_and_redone(workspace):
 
 
 async def test_undo_of_a_record_asked_over_an_existing_name(workspace):
-    app = make_app(workspace)
-    async with app.run_test(size=(80, 24)) as pilot:
-        screen = await open_teach(app, pilot)
-        await pilot.press("p", "enter")
-        await pilot.pause()
+    async with teach_with_p1(workspace) as (app, pilot, screen):
         first = screen.points.book["P1"]
         await pilot.press("q", "p", "home", "ctrl+k", *"p1", "enter")
         await wait_for(pilot, lambda: isinstance(app.screen, ConfirmScreen), "the overwrite question")

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import json
 
-from screen_support import make_app, wait_for
+from screen_support import make_app, open_teach, teach_with_p1, wait_for
 from textual import events
 
 from scara_tui.language.points import Point, load_points, save_points
@@ -16,11 +16,9 @@ from scara_tui.tui.screens.teach_recovery import NAMES_SHOWN, describe_changes
 from scara_tui.workspace.recovery import POINTS_SUFFIX, SUFFIX, RecoveryStore
 
 
-async def open_teach(app, pilot) -> TeachScreen:
-    await pilot.pause()
-    await pilot.press("f3")
-    await wait_for(pilot, lambda: isinstance(app.screen, TeachScreen), "TEACH")
-    return app.screen
+async def a_session_records_p1_and_ends_unsaved(workspace) -> None:
+    async with teach_with_p1(workspace):
+        pass
 
 
 def recovery_files(workspace):
@@ -62,11 +60,7 @@ async def test_every_change_is_written_and_a_save_removes_the_file(workspace):
 
 
 async def test_a_reload_that_drops_the_changes_removes_the_file(workspace):
-    app = make_app(workspace)
-    async with app.run_test(size=(80, 24)) as pilot:
-        await open_teach(app, pilot)
-        await pilot.press("p", "enter")
-        await pilot.pause()
+    async with teach_with_p1(workspace) as (_, pilot, _):
         assert recovery_files(workspace)
         await pilot.press("ctrl+r", "y")
         await pilot.pause()
@@ -105,11 +99,7 @@ async def test_the_next_start_offers_the_points_back_naming_them(workspace):
 
 
 async def test_declining_the_offer_removes_the_recovery(workspace):
-    first = make_app(workspace)
-    async with first.run_test(size=(80, 24)) as pilot:
-        await open_teach(first, pilot)
-        await pilot.press("p", "enter")
-        await pilot.pause()
+    await a_session_records_p1_and_ends_unsaved(workspace)
     second = make_app(workspace)
     async with second.run_test(size=(80, 24)) as pilot:
         await wait_for(pilot, lambda: isinstance(second.screen, ConfirmScreen), "the recovery offer on start")
@@ -122,11 +112,7 @@ async def test_declining_the_offer_removes_the_recovery(workspace):
 
 
 async def test_teachs_recovery_and_the_editors_of_the_same_file_are_apart(workspace):
-    app = make_app(workspace)
-    async with app.run_test(size=(80, 24)) as pilot:
-        await open_teach(app, pilot)
-        await pilot.press("p", "enter")
-        await pilot.pause()
+    await a_session_records_p1_and_ends_unsaved(workspace)
     editor_store = RecoveryStore(workspace)
     editor_store.save("points.yaml", "edited text", None)
     assert [r.relative for r in editor_store.pending()] == ["points.yaml"]
@@ -157,11 +143,7 @@ def test_the_offer_says_what_is_new_changed_and_deleted():
 
 async def test_a_recovery_that_cannot_be_written_is_said_once(workspace):
     (workspace / ".scara-recovery").write_text("a file where the folder should be")
-    app = make_app(workspace)
-    async with app.run_test(size=(80, 24)) as pilot:
-        screen = await open_teach(app, pilot)
-        await pilot.press("p", "enter")
-        await pilot.pause()
+    async with teach_with_p1(workspace) as (app, pilot, screen):
         await pilot.press("q", "p", "enter")
         await pilot.pause()
         warnings = [n.message for n in app._notifications if "recovery file" in n.message]

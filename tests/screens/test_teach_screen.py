@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from screen_support import make_app, wait_for
+from screen_support import make_app, open_teach, teach_with_p1, wait_for
 from textual import events
 
 from scara_tui.language.points import Point, load_points, save_points
@@ -18,14 +18,6 @@ from scara_tui.tui.widgets.readout import PoseReadout
 
 JOG_PLUS = "qwer"
 JOG_MINUS = "asdf"
-
-
-async def open_teach(app, pilot) -> TeachScreen:
-    await pilot.pause()
-    await pilot.press("f3")
-    await pilot.pause()
-    assert isinstance(app.screen, TeachScreen)
-    return app.screen
 
 
 def readout_text(screen: TeachScreen) -> str:
@@ -177,11 +169,7 @@ async def test_record_save_rename_delete(workspace):
 
 
 async def test_overwrite_asks_first(workspace):
-    app = make_app(workspace)
-    async with app.run_test(size=(80, 24)) as pilot:
-        screen = await open_teach(app, pilot)
-        await pilot.press("p", "enter")
-        await pilot.pause()
+    async with teach_with_p1(workspace) as (app, pilot, screen):
         first = screen.points.book["P1"]
         await pilot.press("5", "q", "o")
         assert isinstance(app.screen, ConfirmScreen)
@@ -232,11 +220,7 @@ async def test_go_to_a_point_is_animated(workspace):
 
 
 async def test_unsaved_points_guard_quitting(workspace):
-    app = make_app(workspace)
-    async with app.run_test(size=(80, 24)) as pilot:
-        await open_teach(app, pilot)
-        await pilot.press("p", "enter")
-        await pilot.pause()
+    async with teach_with_p1(workspace) as (app, pilot, _):
         assert any("points.yaml" in item for item in app.unsaved_changes())
         await pilot.press("f10")
         await pilot.pause()
@@ -298,11 +282,7 @@ async def test_conflicting_edits_keep_both_versions(workspace):
 
 async def test_reload_instead_of_merge_and_overwrite(workspace):
     path = workspace / "points.yaml"
-    app = make_app(workspace)
-    async with app.run_test(size=(80, 24)) as pilot:
-        screen = await open_teach(app, pilot)
-        await pilot.press("p", "enter")
-        await pilot.pause()
+    async with teach_with_p1(workspace) as (_, pilot, screen):
         other_session_adds(path, "B1", 400.0)
         await pilot.press("ctrl+s")
         await pilot.pause()
@@ -471,11 +451,7 @@ async def test_keys_typed_in_a_burst_after_opening_the_prompt_reach_it(workspace
 
 
 async def test_rename_to_a_bad_name_is_refused_inside_the_dialog(workspace):
-    app = make_app(workspace)
-    async with app.run_test(size=(80, 24)) as pilot:
-        screen = await open_teach(app, pilot)
-        await pilot.press("p", "enter")
-        await pilot.pause()
+    async with teach_with_p1(workspace) as (app, pilot, screen):
         await pilot.press("n")
         await type_name(pilot, "bad name!")
         assert isinstance(app.screen, PromptScreen)          # still open, saying why
