@@ -9,9 +9,10 @@ the state it must leave, the same as typing the keys one at a time would.
 from __future__ import annotations
 
 import shutil
+from contextlib import asynccontextmanager
 
 import pytest
-from screen_support import make_app, wait_for
+from screen_support import make_app, open_mode, wait_for
 from textual import events
 
 from scara_tui.tui.key_order import keys_of_text
@@ -54,14 +55,6 @@ def paste(app, text: str) -> None:
 def camera_numbers(view) -> dict[str, float]:
     human = view.camera.human()
     return {"theta": human["theta_deg"], "phi": human["phi_deg"], "rho": human["rho_mm"], "D": human["D"]}
-
-
-async def open_mode(app, pilot, key: str, name: str):
-    await pilot.pause()
-    await pilot.press(key)
-    await wait_for(pilot, lambda: type(app.screen).__name__ == name, name)
-    await pilot.pause()
-    return app.screen
 
 
 # ------------------------------------------------------------------ VIEW camera fields
@@ -146,23 +139,26 @@ async def test_controller_settings_take_numbers_typed_in_one_write(workspace):
 
 
 # ------------------------------------------------------------------ EDIT: text, find, go to line
-async def test_editor_takes_a_line_typed_in_one_write_and_ctrl_s_after_it(workspace):
+@asynccontextmanager
+async def editor_with_the_program(workspace):
+    """An app on ``workspace`` with EDIT open and the program loaded; yields ``(app, pilot, area)``."""
     app = make_app(workspace)
     async with app.run_test(size=(80, 24)) as pilot:
         screen = await open_mode(app, pilot, "f7", "EditorScreen")
         area = screen.text_area
         await wait_for(pilot, lambda: not area.read_only, "the program loaded")
+        yield app, pilot, area
+
+
+async def test_editor_takes_a_line_typed_in_one_write_and_ctrl_s_after_it(workspace):
+    async with editor_with_the_program(workspace) as (app, pilot, _):
         burst(app, "<ctrl+end>", "\rDELAY 0.25", "<ctrl+s>")
         program = workspace / (app.session.program.name if app.session.program else "demo.prg")
         await wait_for(pilot, lambda: program.read_text().rstrip().endswith("DELAY 0.25"), "the line saved")
 
 
 async def test_editor_find_and_go_to_line_take_typed_ahead_text(workspace):
-    app = make_app(workspace)
-    async with app.run_test(size=(80, 24)) as pilot:
-        screen = await open_mode(app, pilot, "f7", "EditorScreen")
-        area = screen.text_area
-        await wait_for(pilot, lambda: not area.read_only, "the program loaded")
+    async with editor_with_the_program(workspace) as (app, pilot, area):
         lines = area.text.splitlines()
         word = "HOME"
         expected_row = next(i for i, line in enumerate(lines) if word in line)

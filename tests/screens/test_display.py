@@ -4,14 +4,22 @@ the one-line "DISPLAY before any motion has nothing to show"."""
 
 from __future__ import annotations
 
+from contextlib import asynccontextmanager
+
 import numpy as np
 from hypothesis import given
 from hypothesis import strategies as st
-from screen_support import ManualClock, make_app, make_workspace, wait_for
+from screen_support import (
+    DEMO_PROGRAM,
+    ManualClock,
+    make_app,
+    make_workspace,
+    open_mode,
+    type_at_command_line,
+    wait_for,
+)
 
 from scara_tui.runs.playback import Marker, Playback
-from scara_tui.tui.screens.program import ProgramScreen
-from scara_tui.tui.widgets.command_line import CommandLine
 from scara_tui.tui.widgets.log_pane import LogPane
 
 PROGRAM = """SPEED 80
@@ -52,24 +60,20 @@ def test_without_stop_kinds_playback_does_not_pause():
     assert [m.text for m in pb.tick(0.25) + pb.tick(0.25)] == ["d"] and pb.playing
 
 
-async def _type(pilot, text: str) -> None:
-    command = pilot.app.screen.query_one(CommandLine)
-    if not command.has_focus:
-        await pilot.press("colon")
-    await pilot.press(*list(text), "enter")
-    await pilot.app.workers.wait_for_complete()
-    await pilot.pause()
+@asynccontextmanager
+async def program_on_a_manual_clock(tmp_path, program: str = DEMO_PROGRAM):
+    """An app on a new workspace with ``program``, PROGRAM open, its playback on a
+    :class:`ManualClock`; yields ``(app, pilot, screen, clock)``."""
+    app = make_app(make_workspace(tmp_path / "ws", program))
+    clock = ManualClock()
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_mode(app, pilot, "f4", "ProgramScreen")
+        screen.clock = clock
+        yield app, pilot, screen, clock
 
 
 async def test_a_program_pauses_at_each_display_and_space_plays_on(tmp_path):
-    folder = make_workspace(tmp_path / "ws", PROGRAM)
-    app = make_app(folder)
-    clock = ManualClock()
-    async with app.run_test(size=(80, 24)) as pilot:
-        await pilot.press("f4")
-        await wait_for(pilot, lambda: isinstance(app.screen, ProgramScreen), "PROGRAM")
-        screen = app.screen
-        screen.clock = clock
+    async with program_on_a_manual_clock(tmp_path, PROGRAM) as (_, pilot, screen, clock):
         await pilot.press("r")
         await wait_for(pilot, lambda: screen.playback is not None and not screen.running, "the run")
         pb = screen.playback
@@ -92,24 +96,17 @@ async def test_a_program_pauses_at_each_display_and_space_plays_on(tmp_path):
 
 
 async def test_display_on_the_command_line_replays_every_time_without_the_bogus_warning(tmp_path):
-    folder = make_workspace(tmp_path / "ws")
-    app = make_app(folder)
-    clock = ManualClock()
-    async with app.run_test(size=(80, 24)) as pilot:
-        await pilot.press("f4")
-        await wait_for(pilot, lambda: isinstance(app.screen, ProgramScreen), "PROGRAM")
-        screen = app.screen
-        screen.clock = clock
+    async with program_on_a_manual_clock(tmp_path) as (_, pilot, screen, _):
         log = screen.query_one(LogPane)
-        await _type(pilot, "DISPLAY")
+        await type_at_command_line(pilot, "DISPLAY")
         assert not any("before any motion" in t for t in log.texts())
         assert any("nothing has moved yet" in t for t in log.texts("info"))
-        await _type(pilot, "GO P1")
+        await type_at_command_line(pilot, "GO P1")
         await wait_for(pilot, lambda: screen.playback is not None, "the motion")
         pb = screen.playback
         for _ in range(3):                                              # every time
             pb.to_end()
-            await _type(pilot, "DISPLAY")
+            await type_at_command_line(pilot, "DISPLAY")
             assert screen.playback is pb and pb.playing and pb.time == pb.start
         assert not any("before any motion" in t for t in log.texts())
         assert sum("the motion so far" in t for t in log.texts("info")) == 3
@@ -119,18 +116,16 @@ async def test_display_replays_the_sessions_last_run_when_this_screen_has_shown_
     folder = make_workspace(tmp_path / "ws")
     app = make_app(folder)
     async with app.run_test(size=(80, 24)) as pilot:
-        await pilot.press("f4")
-        await wait_for(pilot, lambda: isinstance(app.screen, ProgramScreen), "PROGRAM")
+        await open_mode(app, pilot, "f4", "ProgramScreen")
         await pilot.press("r")
         await wait_for(pilot, lambda: len(app.session.runs) == 1 and not app.screen.running, "the run")
         await app.workers.wait_for_complete()
     again = make_app(folder)                                            # restarted: runs restored
     async with again.run_test(size=(80, 24)) as pilot:
         await wait_for(pilot, lambda: len(again.session.runs) == 1, "the restored run")
-        await pilot.press("f4")
-        await wait_for(pilot, lambda: isinstance(again.screen, ProgramScreen), "PROGRAM")
+        await open_mode(again, pilot, "f4", "ProgramScreen")
         screen = again.screen
         assert screen.playback is None
-        await _type(pilot, "DISPLAY")
+        await type_at_command_line(pilot, "DISPLAY")
         assert screen.playback is not None and screen.playback.playing
         assert screen.playback.duration == again.session.runs[-1].result.t[-1] - again.session.runs[-1].result.t[0]

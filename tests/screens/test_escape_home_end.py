@@ -5,21 +5,13 @@ leaves the screen; Home and End go to the first and the last entry of FILES' lis
 from __future__ import annotations
 
 import pytest
-from screen_support import make_app, make_workspace, wait_for
+from screen_support import make_app, make_workspace, open_mode, wait_for
 
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.runs.runner import Runner
 from scara_tui.tui.app import ScaraApp
 from scara_tui.tui.session import Session
 from scara_tui.workspace.folder import Workspace
-
-
-async def open_mode(app, pilot, key: str, name: str):
-    await pilot.pause()
-    await pilot.press(key)
-    await wait_for(pilot, lambda: type(app.screen).__name__ == name, name)
-    await pilot.pause()
-    return app.screen
 
 
 # ------------------------------------------------------------------ FILES

@@ -3,10 +3,8 @@ clear message instead of filling the log with parse errors."""
 
 from __future__ import annotations
 
-from screen_support import make_app, make_workspace, wait_for
+from screen_support import make_app, make_workspace, open_mode, wait_for
 
-from scara_tui.tui.screens.editor import EditorScreen
-from scara_tui.tui.screens.program import ProgramScreen
 from scara_tui.tui.widgets.log_pane import LogPane
 
 
@@ -14,14 +12,11 @@ async def test_a_points_file_opened_in_edit_is_not_run(tmp_path):
     folder = make_workspace(tmp_path / "ws")
     app = make_app(folder)
     async with app.run_test(size=(80, 24)) as pilot:
-        await pilot.press("f7")
-        await wait_for(pilot, lambda: isinstance(app.screen, EditorScreen), "EDIT")
+        await open_mode(app, pilot, "f7", "EditorScreen")
         app.screen.open_file(folder / "points.yaml")
         await pilot.pause()
         assert app.session.program == folder / "points.yaml"
-        await pilot.press("f4")
-        await wait_for(pilot, lambda: isinstance(app.screen, ProgramScreen), "PROGRAM")
-        screen = app.screen
+        screen = await open_mode(app, pilot, "f4", "ProgramScreen")
         runs_before = len(app.session.runs)
         await pilot.press("r")
         await pilot.pause()
@@ -40,8 +35,7 @@ async def test_a_program_still_runs_after_the_refusal(tmp_path):
     app = make_app(folder)
     async with app.run_test(size=(80, 24)) as pilot:
         app.set_program(folder / "points.yaml")
-        await pilot.press("f4")
-        await wait_for(pilot, lambda: isinstance(app.screen, ProgramScreen), "PROGRAM")
+        await open_mode(app, pilot, "f4", "ProgramScreen")
         await pilot.press("r")
         await pilot.pause()
         assert not app.session.runs

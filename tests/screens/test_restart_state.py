@@ -6,23 +6,19 @@ from __future__ import annotations
 
 import json
 
-from screen_support import make_app, make_workspace, screen_text, wait_for
+from screen_support import (
+    make_app,
+    make_workspace,
+    screen_text,
+    type_at_command_line,
+    wait_for,
+)
 
 from scara_tui.engine.control import ControllerConfig
 from scara_tui.tui.screens.controller_settings import ControllerSettingsScreen
 from scara_tui.tui.screens.dialogs import ConfirmScreen
 from scara_tui.tui.screens.menu import MenuScreen
-from scara_tui.tui.widgets.command_line import CommandLine
 from scara_tui.workspace.state import STATE_FOLDER, load_state, state_path
-
-
-async def _type_command(pilot, text: str) -> None:
-    command = pilot.app.screen.query_one(CommandLine)
-    if not command.has_focus:
-        await pilot.press("colon")
-    await pilot.press(*list(text), "enter")
-    await pilot.app.workers.wait_for_complete()
-    await pilot.pause()
 
 
 async def test_program_runs_and_controller_come_back_after_a_restart(tmp_path):
@@ -34,7 +30,7 @@ async def test_program_runs_and_controller_come_back_after_a_restart(tmp_path):
         await pilot.pause()
         app.set_program(folder / "other.prg")
         app.screen.set_controller(ControllerConfig(bandwidth=40.0, payload_known=False))
-        await _type_command(pilot, "GO XY(300, 100, 150, 0)")    # a command-line motion first
+        await type_at_command_line(pilot, "GO XY(300, 100, 150, 0)")    # a command-line motion first
         await pilot.press("escape")
         await pilot.press("r")
         await wait_for(pilot, lambda: len(app.session.runs) == 2 and not app.screen.running, "the run")
