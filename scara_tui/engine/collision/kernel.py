@@ -146,6 +146,20 @@ def _pair(cores, counts, radii, z, centre, reach, b, c_cores, c_counts, c_radii,
     return prism_distance(sd2, z[b, 0], z[b, 1], c_z[c, 0], c_z[c, 1])
 
 
+@njit(cache=True, inline="always")
+def body_arrays():  # pragma: no cover - compiled
+    """Zeroed arrays for :func:`place_robot` to fill, one row per robot body: cores (6, 4, 2),
+    counts, radii, z (6, 2), centre (6, 2), reach."""
+    return (np.zeros((N_BODIES, 4, 2)), np.zeros(N_BODIES, np.int64), np.zeros(N_BODIES),
+            np.zeros((N_BODIES, 2)), np.zeros((N_BODIES, 2)), np.zeros(N_BODIES))
+
+
+@njit(cache=True, inline="always")
+def joints_finite(q):  # pragma: no cover - compiled
+    """Whether all four joints of ``q`` are finite (a diverged simulation's are not)."""
+    return math.isfinite(q[0]) and math.isfinite(q[1]) and math.isfinite(q[2]) and math.isfinite(q[3])
+
+
 @njit(cache=True)
 def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, c_centre, c_reach,
              self_pairs, out_d, out_rb, out_cb, out_s, cull):  # pragma: no cover - compiled
@@ -167,12 +181,7 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
         below what they could lower (the previous sample's nearest pair of the motion first);
         a pair apart by its bound cannot lower a minimum at or below 0 (a contact) either.
     """
-    cores = np.zeros((N_BODIES, 4, 2))
-    counts = np.zeros(N_BODIES, np.int64)
-    radii = np.zeros(N_BODIES)
-    z = np.zeros((N_BODIES, 2))
-    centre = np.zeros((N_BODIES, 2))
-    reach = np.zeros(N_BODIES)
+    cores, counts, radii, z, centre, reach = body_arrays()
     n_cell = c_counts.shape[0]
     n_self = self_pairs.shape[0]
     hint = np.full(carrying.shape[0], -1, np.int64)
@@ -193,8 +202,7 @@ def evaluate(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_z, 
     for i in range(qs.shape[0]):
         m = motion[i]
         carried = carrying[m]
-        if not (math.isfinite(qs[i, 0]) and math.isfinite(qs[i, 1]) and math.isfinite(qs[i, 2])
-                and math.isfinite(qs[i, 3])):
+        if not joints_finite(qs[i]):
             out_d[i] = math.nan
             out_rb[i] = -1
             out_cb[i] = 0
@@ -282,17 +290,11 @@ def pair_matrix(qs, motion, g, carrying, allowed, c_cores, c_counts, c_radii, c_
 
     Column ``b * C + c`` is robot body b against cell body c; ``6 * C + p`` self pair p.
     """
-    cores = np.zeros((N_BODIES, 4, 2))
-    counts = np.zeros(N_BODIES, np.int64)
-    radii = np.zeros(N_BODIES)
-    z = np.zeros((N_BODIES, 2))
-    centre = np.zeros((N_BODIES, 2))
-    reach = np.zeros(N_BODIES)
+    cores, counts, radii, z, centre, reach = body_arrays()
     n_cell = c_counts.shape[0]
     for i in range(qs.shape[0]):
         m = motion[i]
-        if not (math.isfinite(qs[i, 0]) and math.isfinite(qs[i, 1]) and math.isfinite(qs[i, 2])
-                and math.isfinite(qs[i, 3])):
+        if not joints_finite(qs[i]):
             out[i, :] = math.nan
             continue
         place_robot(qs[i], g, cores, counts, radii, z, centre, reach, carrying[m])
@@ -325,7 +327,7 @@ def _compiled_fingerprint():  # pragma: no cover - compiled
     return FINGERPRINT
 
 
-_KERNELS = (place_robot, _pair, evaluate, pair_matrix, _compiled_fingerprint)
+_KERNELS = (place_robot, _pair, body_arrays, joints_finite, evaluate, pair_matrix, _compiled_fingerprint)
 
 
 def _drop_stale_cache() -> None:
