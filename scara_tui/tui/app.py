@@ -193,7 +193,8 @@ class ScaraApp(StateKeeping, OrderedKeysApp):
             self.exit()
             return
         listing = "\n".join(f"  • {item}" for item in unsaved)
-        self.push_screen(ConfirmScreen(f"Unsaved changes:\n{listing}\nQuit and lose them?",
+        self.push_screen(ConfirmScreen(f"Unsaved changes:\n{listing}\nQuit without saving them? "
+                                       "(a recovery copy is offered on the next start)",
                                        yes="Quit without saving", no="Stay"),
                          lambda yes: self.exit() if yes else None)
 
