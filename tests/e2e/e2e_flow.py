@@ -64,15 +64,20 @@ def view_camera_change(term: Tmux) -> None:
     term.wait_for("orthographic")
 
 
+def record_point(term: Tmux, name: str) -> None:
+    """In TEACH: p, the pose recorded as ``name`` (typed into the prompt), and the message it was."""
+    term.keys("p")
+    term.wait_for("Record the current pose as point", what="the record prompt")
+    fill_prompt(term, name)
+    term.keys("Enter")
+    term.wait_for(f"Recorded {name}", what="the recorded point")
+
+
 def teach_jog_and_record(term: Tmux) -> None:
     term.keys("F3")
     term.wait_for(re.compile(r"θ1\s+0\.0°"), what="the TEACH readout at home")
     press_until(term, "q", re.compile(r"θ1\s+[1-9]\.0°"), "θ1 jogged by 1° steps")
-    term.keys("p")
-    term.wait_for("Record the current pose as point", what="the record prompt")
-    fill_prompt(term, POINT)
-    term.keys("Enter")
-    term.wait_for(f"Recorded {POINT}", what="the recorded point")
+    record_point(term, POINT)
     term.keys("C-s")
     term.wait_for(re.compile(r"Saved \d+ points to points\.yaml"), what="the points saved")
 

@@ -268,6 +268,16 @@ def read_pid(path: Path, timeout: float = SCREEN_TIMEOUT) -> int:
     pytest.fail(f"no pid written to {path}")
 
 
+def drop_connection(term: Tmux, client_pid_file: Path, app_pid_file: Path) -> None:
+    """Kill the ssh client unannounced (the connection drops); see the client gone from
+    ``term`` and the remote application (its pid in ``app_pid_file``) end with it."""
+    client, app = read_pid(client_pid_file), read_pid(app_pid_file)
+    kill(client)
+    term.wait_for(re.compile(r"command exited \d+"), what="the ssh client to be gone")
+    if not wait_gone(app):
+        pytest.fail("the remote application kept running after its connection dropped")
+
+
 def kill(pid: int, sig: int = signal.SIGKILL) -> None:
     try:
         os.kill(pid, sig)

@@ -9,7 +9,7 @@ import re
 
 import pytest
 from e2e_flow import make_workspace, menu, press_until
-from e2e_terminal import Tmux, app_command
+from e2e_terminal import SCREEN_TIMEOUT, Tmux, app_command
 
 
 @pytest.fixture
@@ -34,46 +34,37 @@ def assert_ascii(term: Tmux, where: str) -> str:
     return screen
 
 
+def visit(term: Tmux, key: str, where: str, shows, what: str, timeout: float = SCREEN_TIMEOUT) -> None:
+    """Press ``key``, wait until ``shows`` (text or regex) is on the screen, check it is ASCII."""
+    term.keys(key)
+    term.wait_for(shows, timeout=timeout, what=what)
+    assert_ascii(term, where)
+
+
 def walk_every_screen(term: Tmux) -> None:
     """Menu, VIEW (one and four views), TEACH, PROGRAM (a run, playing), EVALUATE (joints, world,
     summary, an export's toast), FILES, EDIT and the command palette: each screen checked."""
     menu(term)
     assert_ascii(term, "the menu")
-    term.keys("F2")
-    term.wait_for("perspective", what="the VIEW screen")
-    assert_ascii(term, "VIEW")
+    visit(term, "F2", "VIEW", "perspective", what="the VIEW screen")
     press_until(term, "v", re.compile(r"TOP.*FRONT", re.S), "the four views")
     assert_ascii(term, "VIEW, four views")
-    term.keys("F3")
-    term.wait_for(re.compile(r"t1\s+0\.0"), what="the TEACH readout at home, t1 for theta1")
-    assert_ascii(term, "TEACH")
+    visit(term, "F3", "TEACH", re.compile(r"t1\s+0\.0"), what="the TEACH readout at home, t1 for theta1")
     term.keys("F4")
     term.wait_for("GO", what="the PROGRAM listing")
     press_until(term, "r", re.compile(r"run demo\.prg"), "the run started")
     term.wait_for(re.compile(r"stored as .*#\d"), timeout=90, what="the run stored")
     assert_ascii(term, "PROGRAM, a run stored")
-    term.keys("End")
-    term.wait_for(re.compile(r"(\d+\.\d\d)/\1s"), what="playback at the end")
-    assert_ascii(term, "PROGRAM, the timeline at the end")
-    term.keys("F5")
-    term.wait_for("theta1 position [deg]", what="the joint plot")
-    assert_ascii(term, "EVALUATE, joints")
+    visit(term, "End", "PROGRAM, the timeline at the end", re.compile(r"(\d+\.\d\d)/\1s"), what="playback at the end")
+    visit(term, "F5", "EVALUATE, joints", "theta1 position [deg]", what="the joint plot")
     press_until(term, "w", re.compile("path from above"), "the world plots")
     assert_ascii(term, "EVALUATE, world")
     press_until(term, "s", re.compile("cycle time", re.I), "the summary")
     assert_ascii(term, "EVALUATE, summary")
-    term.keys("x")
-    term.wait_for("Exported", timeout=60, what="the export's toast")
-    assert_ascii(term, "EVALUATE, a toast")
-    term.keys("F6")
-    term.wait_for("demo.prg", what="FILES")
-    assert_ascii(term, "FILES")
-    term.keys("F7")
-    term.wait_for(re.compile(r"Ln \d+, Col \d+"), what="EDIT")
-    assert_ascii(term, "EDIT")
-    term.keys("C-p")
-    term.wait_for("Search for commands", what="the command palette")
-    assert_ascii(term, "the command palette")
+    visit(term, "x", "EVALUATE, a toast", "Exported", timeout=60, what="the export's toast")
+    visit(term, "F6", "FILES", "demo.prg", what="FILES")
+    visit(term, "F7", "EDIT", re.compile(r"Ln \d+, Col \d+"), what="EDIT")
+    visit(term, "C-p", "the command palette", "Search for commands", what="the command palette")
     term.keys("Escape")
 
 

@@ -5,11 +5,10 @@ an edit and the recovery offered when the user comes back."""
 from __future__ import annotations
 
 import json
-import re
 
 import pytest
 from e2e_flow import make_workspace, menu, open_editor_at_the_end, whole_flow
-from e2e_terminal import SshServer, Tmux, kill, read_pid, remote_app_command, wait_gone
+from e2e_terminal import SshServer, Tmux, drop_connection, remote_app_command
 
 LOST_TEXT = "DELAY 0.25  ' typed just before the connection dropped"
 
@@ -52,10 +51,7 @@ def test_a_dropped_connection_mid_edit_is_recovered(server, workspace, tmp_path)
         term.type(LOST_TEXT)
         term.wait_for(LOST_TEXT, what="the typed line on the remote screen")
         term.wait_for("modified")
-        client, app = read_pid(client_pid_file), read_pid(app_pid_file)
-        kill(client)                                      # the connection drops, unannounced
-        term.wait_for(re.compile(r"command exited \d+"), what="the ssh client to be gone")
-        assert wait_gone(app), "the remote application kept running after its connection dropped"
+        drop_connection(term, client_pid_file, app_pid_file)     # unannounced
     finally:
         term.kill()
 

@@ -7,8 +7,8 @@ from __future__ import annotations
 import json
 import re
 
-from e2e_flow import fill_prompt, menu, press_until
-from e2e_terminal import kill, read_pid, wait_for_file_text, wait_gone
+from e2e_flow import menu, press_until, record_point
+from e2e_terminal import drop_connection, wait_for_file_text
 from test_e2e_ssh import connect, server, workspace  # noqa: F401 - the fixtures are used by name
 
 from scara_tui.teaching.points_file import points_from_json
@@ -25,21 +25,14 @@ def test_a_dropped_connection_mid_teach_offers_the_point_back(server, workspace,
         term.keys("F3")
         term.wait_for(re.compile(r"θ1\s+-?\d+\.\d°"), what="the TEACH readout")
         press_until(term, "q", re.compile(r"θ1\+ 1°"), "a jog of θ1")
-        term.keys("p")
-        term.wait_for("Record the current pose as point", what="the record prompt")
-        fill_prompt(term, LOST_POINT)
-        term.keys("Enter")
-        term.wait_for(f"Recorded {LOST_POINT}", what="the recorded point")
+        record_point(term, LOST_POINT)
         term.wait_for("points.yaml *", what="the unsaved mark")
         term.keys("C-z")                                  # undo and redo over a real terminal
         term.wait_for(f"Undid record {LOST_POINT}", what="the record undone")
         term.keys("C-y")
         term.wait_for(f"Redid record {LOST_POINT}", what="the record redone")
         assert wait_for_file_text(recovery_folder, LOST_POINT), "no recovery file names the point"
-        client, app = read_pid(client_pid_file), read_pid(app_pid_file)
-        kill(client)                                      # the connection drops, unannounced
-        term.wait_for(re.compile(r"command exited \d+"), what="the ssh client to be gone")
-        assert wait_gone(app), "the remote application kept running after its connection dropped"
+        drop_connection(term, client_pid_file, app_pid_file)     # unannounced
     finally:
         term.kill()
 
