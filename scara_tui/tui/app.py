@@ -33,6 +33,7 @@ from scara_tui.tui.screens.teach import TeachScreen
 from scara_tui.tui.screens.teach_recovery import points_recovery_pending
 from scara_tui.tui.screens.view import ViewScreen
 from scara_tui.tui.session import Session
+from scara_tui.tui.session_cell import start_kernel_warm_up
 from scara_tui.tui.state_keeper import StateKeeping
 from scara_tui.tui.textual_private import keep_text_from_driving_the_terminal, mode_screens, set_ascii_output
 from scara_tui.workspace.folder import Workspace
@@ -102,6 +103,7 @@ class ScaraApp(StateKeeping, OrderedKeysApp):
         self.program = program
 
     def on_mount(self) -> None:
+        start_kernel_warm_up()
         self.update_titles()
         try:
             keymap = self.session.workspace.keymap()
