@@ -291,10 +291,12 @@ class Playback:
             self.playing = False
         # a marker at the very start counts once, on the tick that leaves the start (a tick
         # that does not move, e.g. a clock that has not moved on, passes nothing)
-        passed = self.markers_between(old, self._time, include_start=old <= self.start < self._time)
         resumed, self.stopped_at = self.stopped_at, None
-        if resumed is not None and old == resumed.time:
-            passed = [m for m in passed if m is not resumed]       # paused there: reported already
+        resuming = resumed is not None and old == resumed.time   # what is at `old` was reported then
+        passed = self.markers_between(old, self._time,
+                                      include_start=old <= self.start < self._time and not resuming)
+        if resuming:
+            passed = [m for m in passed if m is not resumed]
         for marker in passed:
             if marker.kind in self.stop_at:
                 self._time = min(max(marker.time, self.start), self.end)

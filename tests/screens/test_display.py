@@ -7,7 +7,7 @@ from __future__ import annotations
 from contextlib import asynccontextmanager
 
 import numpy as np
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 from screen_support import (
     DEMO_PROGRAM,
@@ -32,9 +32,11 @@ HOME
 
 
 @given(times=st.lists(st.floats(0.0, 1.0), min_size=1, max_size=6, unique=True),
-       steps=st.lists(st.floats(0.001, 0.25), min_size=1, max_size=200))
-def test_playback_stops_at_each_display_once_and_reports_every_marker_once(times, steps):
-    markers = [Marker(t, "display", f"d{k}") for k, t in enumerate(times)] + [Marker(0.5, "print", "p")]
+       steps=st.lists(st.floats(0.001, 0.25), min_size=1, max_size=200),
+       print_at=st.sampled_from([0.0, 0.5, 1.0]))
+@example(times=[0.0], steps=[0.25], print_at=0.0)          # a PRINT with a DISPLAY at the start
+def test_playback_stops_at_each_display_once_and_reports_every_marker_once(times, steps, print_at):
+    markers = [Marker(t, "display", f"d{k}") for k, t in enumerate(times)] + [Marker(print_at, "print", "p")]
     pb = Playback(np.linspace(0.0, 1.0, 1001), markers=markers, stop_at=("display",))
     seen: list[Marker] = []
     stops: list[float] = []
