@@ -217,7 +217,8 @@ class StateKeeping(_Base):
     def _copy_run(self, record: RunRecord, folder: Path) -> None:
         """Save a copy of ``record`` into ``folder`` (in a thread); posts RunCopied."""
         try:
-            _csv, json_path = export_run(record, folder)
+            # every step: a restored run must evaluate to the same figures as the run itself
+            _csv, json_path = export_run(record, folder, full_rate=True)
         except OSError as exc:
             self.post_message(RunCopied(record, None, exc.strerror or str(exc)))
         except Exception as exc:  # noqa: BLE001 - a run that cannot be copied is said, never a traceback
