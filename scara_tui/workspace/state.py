@@ -111,9 +111,12 @@ def load_state(folder: Path) -> tuple[WorkspaceState, str | None]:
         says why it was ignored.
     """
     path = state_path(folder)
-    if not (path.exists() or path.is_symlink()):
-        return WorkspaceState(), None
     shown = f"{STATE_FOLDER}/{STATE_FILE}"
+    try:
+        if not (path.exists() or path.is_symlink()):
+            return WorkspaceState(), None
+    except OSError as exc:
+        return WorkspaceState(), f"{shown} ignored: {exc.strerror or exc}"
     try:
         resolve_in(folder, f"{STATE_FOLDER}/{STATE_FILE}")
         data = json.loads(read_bounded(path, MAX_STATE_BYTES, "the state file").decode("utf-8"))
@@ -192,12 +195,14 @@ def prune_run_copies(folder: Path, keep: tuple[str, ...]) -> list[Path]:
         copies = runs_folder(folder)
     except WorkspaceError:
         return []
-    if not copies.is_dir():
-        return []
     kept = {PurePosixPath(name).name for name in keep
             if PurePosixPath(name).parent.as_posix() == f"{STATE_FOLDER}/{RUNS_FOLDER}"}
     removed = []
-    for item in copies.iterdir():
+    try:
+        items = list(copies.iterdir()) if copies.is_dir() else []
+    except OSError:
+        return []
+    for item in items:
         if item.suffix in (".json", ".csv") and item.with_suffix(".json").name not in kept and item.is_file():
             try:
                 item.unlink()

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+from pathlib import Path
 
 import pytest
 from hypothesis import given
@@ -112,3 +113,16 @@ def test_pruning_removes_only_unlisted_copies_of_the_app(tmp_path):
     assert sorted(p.name for p in removed) == ["b.csv", "b.json"]
     assert sorted(p.name for p in copies.iterdir()) == ["a.csv", "a.json"]
     assert (tmp_path / "results" / "c.json").exists()
+
+
+def test_a_state_folder_that_cannot_be_read_is_ignored_with_a_notice(tmp_path, monkeypatch):
+    real_exists = Path.exists
+
+    def exists(path: Path) -> bool:
+        if STATE_FOLDER in path.parts:
+            raise PermissionError(13, "Permission denied")
+        return real_exists(path)
+
+    monkeypatch.setattr(Path, "exists", exists)
+    state, notice = load_state(tmp_path)
+    assert state == WorkspaceState() and "ignored" in notice and "Permission denied" in notice
