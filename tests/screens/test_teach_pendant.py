@@ -288,3 +288,19 @@ async def test_going_to_a_point_through_the_feeder_is_refused(workspace):
         await fill(pilot, app.screen, ["350", "400", "230", "0", "r"])     # over the top: free
         await arrive(pilot, screen)
         np.testing.assert_allclose(robot.fk(app.session.q)[:3], [0.350, 0.400, 0.230], atol=1e-9)
+
+
+async def test_the_speed_override_does_not_change_under_a_running_move(workspace):
+    app = make_app(workspace)
+    async with app.run_test(size=(80, 24)) as pilot:
+        screen = await open_teach(app, pilot)
+        screen.move_duration = 60.0                                  # still moving when v arrives
+        screen.start_move(app.session.q + np.array([0.3, 0.0, 0.0, 0.0]), "the goal")
+        assert screen.moving
+        before = (screen.speed_override, screen.move_frames)
+        await pilot.press("v")
+        await pilot.pause()
+        assert (screen.speed_override, screen.move_frames) == before and screen.moving
+        assert "moving" in screen_text(app)
+        await pilot.press("escape")
+        await wait_for(pilot, lambda: not screen.moving, "the move to stop")

@@ -74,7 +74,7 @@ class ExportControls(_Base):
         figures = {"joints": (joints_figure(self.run, self.compare), 2), "world": (world, 1)}
         self._export_worker(record, compared, figures, folder, full_rate)
 
-    @work(thread=True, exclusive=True, group="evaluate-export")
+    @work(thread=True, exclusive=True, group="evaluate-export", exit_on_error=False)
     def _export_worker(self, record: RunRecord, compared: RunRecord | None,
                        figures: dict[str, tuple[list[PlotData], int]], folder: Path, full_rate: bool) -> None:
         """Write the files (in a thread); posts :class:`ExportFinished` (no DOM access here)."""
@@ -102,6 +102,8 @@ class ExportControls(_Base):
                 except (OSError, ScaraError) as exc:
                     problems.append(f"cannot write {path.name}: "
                                     f"{plain_reason(exc) if isinstance(exc, OSError) else exc}")
+                except Exception as exc:  # noqa: BLE001 - a figure that cannot be drawn is said, never a crash
+                    problems.append(f"cannot draw {path.name}: {type(exc).__name__}: {exc}")
                 else:
                     written.append(path)
         both = " (A and B; the plots show both)" if compared is not None else ""

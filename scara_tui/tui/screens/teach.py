@@ -265,7 +265,11 @@ class TeachScreen(PointEditControls, PointsRecoveryControls, PointsFileControls,
         self.say(f"Step {self.step.label}")
 
     def action_speed(self) -> None:
-        """Next speed override: 10, 25, 50, 100 %, then 10 % again."""
+        """Next speed override: 10, 25, 50, 100 %, then 10 % again (not while a move runs: its
+        frames are counted at the speed it started with)."""
+        if self.moving:
+            self.say("The robot is moving (Esc stops it).", "warning")
+            return
         self.speed_index = (self.speed_index + 1) % len(SPEED_OVERRIDES)
         self.refresh_robot()
         self.say(f"Speed override {self.speed_override} %: a move to a point or a typed target takes "
