@@ -236,7 +236,7 @@ def _unreachable(robot: "Robot", pose: NDArray[np.float64], q: NDArray[np.float6
             n = distinct_digits(value, lo, hi)
             msg = (f"{where} needs joint {j + 1} ({JOINT_NAMES[j]}) = {fixed(value, n)}{unit}, outside "
                    f"its limits {fixed(lo, n)} .. {fixed(hi, n)}{unit} with the {hand} hand")
-            if j == 1:
+            if j == 1 and r < robot.inner_reach:
                 msg += f": it is {_dead_zone_text(robot, r)}"
                 return UnreachableError(msg, "joint_limit", j, index, radial_mm=(robot.inner_reach - r) * 1000,
                                         other_hand=False)

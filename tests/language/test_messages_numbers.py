@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import math
 import re
+from importlib import resources
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -196,3 +198,23 @@ def test_a_straight_line_keeps_the_roll_it_is_given(x, y, dx, dy, roll):
     assert abs(math.remainder(float(sample.pose[0, 3]) - p0[3], 2 * math.pi)) < 1e-9
     wrapped = np.remainder(ROBOT.fk(sample.q)[:, 3] - p0[3] + math.pi, 2 * math.pi) - math.pi
     np.testing.assert_allclose(wrapped, 0.0, atol=1e-9)
+
+
+def test_joint_2_beyond_an_asymmetric_limit_outside_the_dead_zone_is_no_dead_zone(tmp_path):
+    text = (Path(resources.files("scara_tui.data").joinpath("fara.robot.yaml"))).read_text(encoding="utf-8")
+    assert "min_deg: -145" in text
+    path = tmp_path / "robot.yaml"
+    path.write_text(text.replace("min_deg: -145", "min_deg: -100"), encoding="utf-8")
+    robot = load_robot(path)
+    # 303 mm from the axis, well outside the dead zone: one hand needs θ2 below -100°, the other reaches it
+    errors = []
+    for hand in ("right", "left"):
+        try:
+            robot.ik(pose_from_human(np.array([303.0, 0.0, 200.0, 0.0])), hand)
+        except UnreachableError as exc:
+            errors.append(exc)
+    (error,) = errors
+    assert error.joint == 1 and "dead zone" not in str(error)
+    assert error.other_hand is True and error.radial_mm is None
+    hint = unreachable_hint(error)
+    assert hint is None or "neither hand" not in hint
