@@ -113,9 +113,9 @@ class ScaraApp(StateKeeping, OrderedKeysApp):
             if keymap:
                 self.set_keymap(keymap)
         self.switch_mode("menu")
-        self.start_state()
         if points_recovery_pending(self.session.workspace):
             self.switch_mode("teach")          # TEACH offers the unsaved points of the last session back
+        self.start_state()                     # its questions go on the screen the user sees
         if self.session.workspace.is_empty():
             self.push_screen(
                 ConfirmScreen(f"The folder {self.session.workspace.folder} holds no programs yet.\n"

@@ -10,6 +10,7 @@ from screen_support import (
     make_app,
     make_workspace,
     screen_text,
+    teach_with_p1,
     type_at_command_line,
     wait_for,
 )
@@ -18,7 +19,7 @@ from scara_tui.engine.control import ControllerConfig
 from scara_tui.tui.screens.controller_settings import ControllerSettingsScreen
 from scara_tui.tui.screens.dialogs import ConfirmScreen
 from scara_tui.tui.screens.menu import MenuScreen
-from scara_tui.workspace.state import STATE_FOLDER, load_state, state_path
+from scara_tui.workspace.state import STATE_FOLDER, WorkspaceState, load_state, save_state, state_path
 
 
 async def test_program_runs_and_controller_come_back_after_a_restart(tmp_path):
@@ -127,3 +128,21 @@ async def test_a_discarded_draft_is_not_offered_again(tmp_path):
         assert app.session.controller == ControllerConfig()
     state, _ = load_state(folder)
     assert state.controller_draft is None
+
+
+async def test_with_points_to_recover_too_the_draft_offer_is_on_the_teach_screen(tmp_path):
+    folder = make_workspace(tmp_path / "ws")
+    async with teach_with_p1(folder):                   # unsaved taught points: TEACH opens on start
+        pass
+    save_state(folder, WorkspaceState(controller_draft={"values": {"bandwidth": "33"}, "switches": {}}))
+    again = make_app(folder)
+    async with again.run_test(size=(80, 24)) as pilot:
+        questions = []
+        for _ in range(2):                              # both offers come up on the screen in view
+            await wait_for(pilot, lambda: isinstance(again.screen, ConfirmScreen)
+                           and again.screen.question not in questions, "the next offer")
+            assert again.current_mode == "teach"
+            questions.append(again.screen.question)
+            await pilot.press("n")
+        assert any("Controller settings" in q for q in questions)
+        assert any("Unsaved taught points" in q for q in questions)
