@@ -233,12 +233,13 @@ def _margin_of(world: CollisionWorld, cell: Workcell | None) -> Callable[[str], 
     return margin
 
 
-def _mass_at(plan: Plan, time: float) -> float:
-    mass = float(plan.robot.payload.mass)
-    for change in plan.payload_changes:
-        if change.time <= time:
-            mass = change.mass
-    return mass
+def _masses_at(plan: Plan, times: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The payload mass (kg) at each of ``times`` (K,): the last change at or before it (the
+    changes are in time order), else the robot's own payload."""
+    changes = plan.payload_changes
+    masses = np.array([float(plan.robot.payload.mass)] + [float(c.mass) for c in changes])
+    at = np.searchsorted(np.array([float(c.time) for c in changes]), times, side="right")
+    return masses[at]
 
 
 def jump_targets(plan: Plan) -> dict[int, MotionTarget]:
@@ -266,11 +267,11 @@ def motion_spans(plan: Plan, world: CollisionWorld) -> list[MotionSpan]:
     segments = plan.trajectory.segments
     ends = np.array([t for s in segments for t in (s.start, s.end)])
     points = plan.trajectory.sample(ends).pose[:, :3]
+    carried = _masses_at(plan, np.array([0.5 * (s.start + s.end) for s in segments])) > 0.0
     spans = []
     for i, seg in enumerate(segments):
         line = seg.label if isinstance(seg.label, int) else None
-        carrying = _mass_at(plan, 0.5 * (seg.start + seg.end)) > 0.0
-        spans.append(MotionSpan(line, seg.start, seg.end, carrying,
+        spans.append(MotionSpan(line, seg.start, seg.end, bool(carried[i]),
                                 world.objects_at(points[2 * i]), world.objects_at(points[2 * i + 1])))
     return spans
 
@@ -373,7 +374,7 @@ def collision_hint(plan: Plan, world: CollisionWorld, contact: ContactNote) -> s
         return None
     ends = plan.trajectory.sample(np.array([seg.start, seg.end])).q
     name = next((t.name for t in plan.targets if t.line == contact.line), None)
-    carrying = _mass_at(plan, 0.5 * (seg.start + seg.end)) > 0.0
+    carrying = bool(_masses_at(plan, np.array([0.5 * (seg.start + seg.end)]))[0] > 0.0)
     try:
         return go_collision_hint(plan.robot, world, ends[0], ends[1], contact.line, target=name, carrying=carrying)
     except ScaraError:
