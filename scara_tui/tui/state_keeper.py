@@ -27,14 +27,13 @@ from scara_tui.tui.messages import RunCopied, RunsRestored
 from scara_tui.tui.screens.dialogs import ConfirmScreen
 from scara_tui.tui.screens.menu import MenuScreen
 from scara_tui.tui.screens.program import ProgramScreen
-from scara_tui.workspace.folder import WorkspaceError, resolve_in
+from scara_tui.workspace.folder import WorkspaceError, relative_name, resolve_in
 from scara_tui.workspace.state import (
     MAX_STATE_RUNS,
     STATE_FOLDER,
     WorkspaceState,
     load_state,
     prune_run_copies,
-    relative_name,
     runs_folder,
     save_state,
 )

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from importlib import resources
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 
 from scara_tui.core.fileio import UnreadableFile, atomic_write_text, read_bounded, remove_stale_temporaries
 from scara_tui.core.paths import PathOutside, resolve_inside
@@ -40,6 +40,14 @@ class WorkspaceError(ScaraError):
 def outside_error(exc: PathOutside) -> WorkspaceError:
     """The app's message for a name :func:`resolve_inside` refused (the folder is the workspace)."""
     return WorkspaceError(str(exc).replace("the folder", "the workspace"))
+
+
+def relative_name(folder: Path, path: Path) -> str | None:
+    """``path`` relative to the workspace folder (POSIX), or None when it is not inside it."""
+    try:
+        return PurePosixPath(Path(path).resolve().relative_to(Path(folder).resolve())).as_posix()
+    except (ValueError, OSError, RuntimeError):
+        return None
 
 
 def resolve_in(folder: str | Path, relative: str | Path) -> Path:

@@ -27,11 +27,11 @@ import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from pathlib import Path, PurePosixPath
+from pathlib import Path
 
 from scara_tui.core.errors import ScaraError
 from scara_tui.core.fileio import UnreadableFile, atomic_write_text, read_bounded
-from scara_tui.workspace.folder import WorkspaceError, resolve_in
+from scara_tui.workspace.folder import WorkspaceError, relative_name, resolve_in
 
 RECOVERY_FOLDER = ".scara-recovery"
 SUFFIX = ".recovery"
@@ -113,8 +113,11 @@ class RecoveryStore:
         self.suffix = suffix
 
     def relative_name(self, path: Path) -> str:
-        """``path`` relative to the workspace, with POSIX separators."""
-        return PurePosixPath(Path(path).resolve().relative_to(self.workspace_folder.resolve())).as_posix()
+        """``path`` relative to the workspace, with POSIX separators (ValueError when outside)."""
+        found = relative_name(self.workspace_folder, path)
+        if found is None:
+            raise ValueError(f"{path} is not inside the workspace")
+        return found
 
     def path_for(self, relative: str) -> Path:
         """The recovery file of a workspace file (unchecked; see :meth:`checked_path`)."""

@@ -93,14 +93,6 @@ def runs_folder(folder: Path) -> Path:
     return resolve_in(folder, f"{STATE_FOLDER}/{RUNS_FOLDER}")
 
 
-def relative_name(folder: Path, path: Path) -> str | None:
-    """``path`` relative to the workspace folder (POSIX), or None when it is not inside it."""
-    try:
-        return PurePosixPath(Path(path).resolve().relative_to(Path(folder).resolve())).as_posix()
-    except (ValueError, OSError, RuntimeError):
-        return None
-
-
 def load_state(folder: Path) -> tuple[WorkspaceState, str | None]:
     """The workspace's state, and a notice when a state file was there but ignored.
 
