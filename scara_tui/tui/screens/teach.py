@@ -317,13 +317,14 @@ class TeachScreen(PointEditControls, PointsRecoveryControls, PointsFileControls,
         frame += 1
         self._move = (q_start, q_goal, frame, label)
         s = frame / self.move_frames
-        self.session.set_q(interpolate_joints(q_start, q_goal, s))
-        self.refresh_robot()
-        if s >= 1.0:
-            self.session.set_q(q_goal)
-            self.action_stop(quiet=True)
+        if s < 1.0:
+            self.session.set_q(interpolate_joints(q_start, q_goal, s))
             self.refresh_robot()
-            self.say(f"At {label}.")
+            return
+        self.session.set_q(q_goal)
+        self.action_stop(quiet=True)
+        self.refresh_robot()
+        self.say(f"At {label}.")
 
     def action_stop(self, quiet: bool = False) -> None:
         if self._move_timer is not None:
