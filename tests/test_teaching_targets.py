@@ -6,8 +6,9 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import assume, given
 from hypothesis import strategies as st
+from test_teaching import SETTINGS, joints_within
 
 from scara_tui.language.points import Point
 from scara_tui.teaching import TeachError, point_from_q
@@ -22,13 +23,6 @@ from scara_tui.teaching.targets import (
     read_number,
     read_point,
 )
-
-SETTINGS = settings(max_examples=80, deadline=None)
-
-
-def joints_within(robot):
-    lower, upper = robot.q_lower, robot.q_upper
-    return st.tuples(*[st.floats(float(lo), float(hi)) for lo, hi in zip(lower, upper)]).map(np.array)
 
 
 @pytest.mark.parametrize("text", ["", "abc", "1,5", "nan", "inf", "1e9"])

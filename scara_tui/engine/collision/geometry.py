@@ -60,20 +60,22 @@ def _boundary_distance(pa, ka, pb, kb):  # pragma: no cover - compiled
     return best
 
 
+@njit(cache=True, inline="always")
+def _projection(p, k, nx, ny):  # pragma: no cover - compiled
+    """The interval (lo, hi) of the first k points of ``p`` projected on the axis (nx, ny)."""
+    lo = INF
+    hi = -INF
+    for i in range(k):
+        v = p[i, 0] * nx + p[i, 1] * ny
+        lo = min(lo, v)
+        hi = max(hi, v)
+    return lo, hi
+
+
 @njit(cache=True)
 def _axis_gap(pa, ka, pb, kb, nx, ny):  # pragma: no cover - compiled
-    lo_a = INF
-    hi_a = -INF
-    for i in range(ka):
-        v = pa[i, 0] * nx + pa[i, 1] * ny
-        lo_a = min(lo_a, v)
-        hi_a = max(hi_a, v)
-    lo_b = INF
-    hi_b = -INF
-    for i in range(kb):
-        v = pb[i, 0] * nx + pb[i, 1] * ny
-        lo_b = min(lo_b, v)
-        hi_b = max(hi_b, v)
+    lo_a, hi_a = _projection(pa, ka, nx, ny)
+    lo_b, hi_b = _projection(pb, kb, nx, ny)
     return max(lo_b - hi_a, lo_a - hi_b)
 
 
